@@ -1,0 +1,41 @@
+# Full reproduction of Duprat, Aristoff & Stone (2011). Every key is described in
+# workflow/schemas/config.schema.yaml; dimensional values are SI (m, N m, Pa s, kg/m^3, N/m).
+statics:
+  grid:                     # 400 x 300 = 120,000 (E, B) pairs, as in the paper's Fig. 2
+    E: {min: 0.1, max: 1000.0, n: 400, spacing: log}
+    B: {min: 1.0, max: 10.0, n: 300, spacing: log}
+  chunks: 4
+  allow_tensile: false
+  examples: [[7.2, 1.7], [12.0, 1.9], [192.0, 3.9]]
+
+dynamics:
+  solver:
+    n_nodes: 80
+    rtol: 1.0e-6
+    t_end: 10.0
+    zm0: 1.0e-3
+    contact: sharp
+  cases:
+    # Fig. 4: h0 = 0.18 mm, V100, glass sheets (Bs = 0.022 N m)
+    fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
+    fig4b: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}}
+    fig4c: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}}
+    # the viscosity trio at l = 25 mm (Fig. 5's collapse); V100 at 25 mm is fig4b
+    V10_l25: {dimensional: {length: 0.025, h0: 0.00018, fluid: V10}}
+    V50_l25: {dimensional: {length: 0.025, h0: 0.00018, fluid: V50}}
+    # the family of sheet lengths at h0 = 0.18 mm (Figs. 3 and 5)
+    V100_l10: {dimensional: {length: 0.010, h0: 0.00018, fluid: V100}}
+    V100_l15: {dimensional: {length: 0.015, h0: 0.00018, fluid: V100}}
+    V100_l20: {dimensional: {length: 0.020, h0: 0.00018, fluid: V100}}
+    V100_l30: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}}
+    V100_l40: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}}
+    V100_l50: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}}
+
+analysis:
+  t_star_fraction: 0.99
+  t_prime_departure: 0.05
+  plateau_exponent: 0.05
+
+figures:
+  dpi: 150
+  formats: [png, pdf]

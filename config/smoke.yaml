@@ -1,0 +1,19 @@
+# CI smoke run: a 20 x 15 grid and two short dynamic runs; finishes in well under two minutes on 2 cores.
+statics:
+  grid:
+    E: {min: 0.1, max: 1000.0, n: 20, spacing: log}
+    B: {min: 1.0, max: 10.0, n: 15, spacing: log}
+  chunks: 2
+
+dynamics:
+  solver:
+    n_nodes: 40
+    rtol: 1.0e-5
+    t_end: 0.5
+  cases:
+    fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
+    rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}, t_end: 20000.0}
+
+figures:
+  dpi: 60
+  formats: [png]

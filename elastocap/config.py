@@ -1,0 +1,185 @@
+"""The workflow configuration: checks with messages that name the key, and the values derived from it.
+
+The JSON Schema (workflow/schemas/config.schema.yaml) describes every key; `check_config` applies it and
+the checks a schema cannot express (min <= max, one form per dynamic case, a complete fluid), returning
+one message per problem, each starting with the dotted key it is about.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from . import params
+
+MAX_GRID_POINTS = 10**8
+
+
+def load_schema(path) -> dict:
+    with open(path) as fh:
+        return yaml.safe_load(fh)
+
+
+def _key(path) -> str:
+    return ".".join(str(p) for p in path) or "<top level>"
+
+
+def _nonfinite(node, path=()):
+    if isinstance(node, dict):
+        for k, v in node.items():
+            yield from _nonfinite(v, (*path, k))
+    elif isinstance(node, list):
+        for i, v in enumerate(node):
+            yield from _nonfinite(v, (*path, i))
+    elif isinstance(node, float) and not math.isfinite(node):
+        yield f"{_key(path)}: {node!r} is not a finite number"
+
+
+def _schema_errors(config, schema):
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(schema)
+    for error in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
+        path = list(error.absolute_path)
+        if error.validator == "additionalProperties" and isinstance(error.instance, dict):
+            allowed = set(error.schema.get("properties", {}))
+            for extra in sorted(set(error.instance) - allowed):
+                yield f"{_key([*path, extra])}: unknown key"
+            continue
+        if error.validator == "required":
+            yield f"{_key(path)}: {error.message}"
+            continue
+        yield f"{_key(path)}: {error.message}"
+
+
+def _axis_errors(axis, path):
+    if not isinstance(axis, dict):
+        return
+    lo, hi = axis.get("min"), axis.get("max")
+    if isinstance(lo, (int, float)) and isinstance(hi, (int, float)) and lo > hi:
+        yield f"{_key(path)}: min ({lo}) is greater than max ({hi})"
+
+
+def _case_errors(name, case):
+    path = ("dynamics", "cases", name)
+    forms = [f for f in ("dimensional", "dimensionless") if f in case]
+    if len(forms) == 2:
+        yield f"{_key(path)}: give either 'dimensional' or 'dimensionless', not both"
+        return
+    if not forms:
+        yield f"{_key(path)}: needs a 'dimensional' or a 'dimensionless' block"
+        return
+    block = case[forms[0]]
+    if forms[0] == "dimensional":
+        props = ("viscosity", "density", "surface_tension")
+        given = [p for p in props if p in block]
+        if "fluid" in block and given:
+            yield f"{_key((*path, 'dimensional'))}: give 'fluid' or {', '.join(props)}, not both"
+        elif "fluid" not in block and len(given) != len(props):
+            missing = [p for p in props if p not in block]
+            yield f"{_key((*path, 'dimensional'))}: needs 'fluid' or all of {', '.join(props)} (missing {', '.join(missing)})"
+    else:
+        if "k" in block and ("tanner_gamma" in block or "aspect" in block):
+            yield f"{_key((*path, 'dimensionless'))}: give 'k' or 'tanner_gamma' with 'aspect', not both"
+        elif "k" not in block and ("tanner_gamma" in block) != ("aspect" in block):
+            yield f"{_key((*path, 'dimensionless'))}: 'tanner_gamma' and 'aspect' go together"
+        elif "k" not in block and "tanner_gamma" not in block:
+            yield f"{_key((*path, 'dimensionless'))}: needs 'k' (0 for no dynamic contact angle) or 'tanner_gamma' with 'aspect'"
+
+
+def check_config(config, schema) -> list[str]:
+    """Every problem with `config`, one message each, naming the offending key; [] when it is valid."""
+    if not isinstance(config, dict):
+        return ["<top level>: the configuration must be a mapping"]
+    errors = list(_nonfinite(config))
+    if errors:
+        return errors
+    errors = list(_schema_errors(config, schema))
+    grid = config.get("statics", {}).get("grid", {}) if isinstance(config.get("statics"), dict) else {}
+    if isinstance(grid, dict):
+        for axis in ("E", "B"):
+            errors += _axis_errors(grid.get(axis), ("statics", "grid", axis))
+        try:
+            n = grid["E"]["n"] * grid["B"]["n"]
+            if n > MAX_GRID_POINTS:
+                errors.append(f"statics.grid: {n} points is more than the supported {MAX_GRID_POINTS}")
+        except (KeyError, TypeError):
+            pass
+    cases = config.get("dynamics", {}).get("cases", {}) if isinstance(config.get("dynamics"), dict) else {}
+    if isinstance(cases, dict):
+        for name, case in cases.items():
+            if isinstance(case, dict):
+                errors += _case_errors(name, case)
+    return errors
+
+
+def grid_axis(axis: dict) -> np.ndarray:
+    """The values of one grid axis {min, max, n, spacing}."""
+    if axis.get("spacing", "log") == "log":
+        return np.geomspace(axis["min"], axis["max"], axis["n"])
+    return np.linspace(axis["min"], axis["max"], axis["n"])
+
+
+def grid_points(grid: dict) -> tuple[np.ndarray, np.ndarray]:
+    """Flattened (E, B) of the statics grid, E varying fastest."""
+    E, B = np.meshgrid(grid_axis(grid["E"]), grid_axis(grid["B"]), indexing="xy")
+    return E.ravel(), B.ravel()
+
+
+def chunk_bounds(n_points: int, chunks: int, index: int) -> tuple[int, int]:
+    """[start, stop) of chunk `index` of `chunks` near-equal contiguous pieces of the flattened grid."""
+    edges = np.linspace(0, n_points, chunks + 1).round().astype(int)
+    return int(edges[index]), int(edges[index + 1])
+
+
+def resolve_case(case: dict, solver: dict) -> dict:
+    """One dynamic case as the numbers a run needs: E, B, k, contact settings, and the scales if known.
+
+    Dimensional cases go through `elastocap.params.dimensionless`; a dimensionless case has k given, or
+    k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.
+    """
+    run = {
+        "contact": case.get("contact", solver.get("contact", "sharp")),
+        "delta": case.get("delta", solver.get("delta")),
+        "film_amplitude": case.get("film_amplitude"),
+        "t_end": case.get("t_end", solver.get("t_end", 10.0)),
+        "n_nodes": case.get("n_nodes", solver.get("n_nodes", 80)),
+    }
+    if "dimensional" in case:
+        d = dict(case["dimensional"])
+        fluid = params.fluid(d["fluid"]) if "fluid" in d else params.Fluid(
+            d["viscosity"], d["density"], d["surface_tension"])
+        dims = params.dimensionless(
+            d["length"], d["h0"], d.get("stiffness", params.GLASS.stiffness), fluid.viscosity,
+            fluid.density, fluid.surface_tension, d.get("tanner_gamma", params.TANNER_GAMMA))
+        run.update(dims.as_dict())
+        run.update(fluid=d.get("fluid"), viscosity=fluid.viscosity)
+    else:
+        d = case["dimensionless"]
+        k = d["k"] if "k" in d else params.tanner_constant(d["E"], d["aspect"], d["tanner_gamma"])
+        run.update(E=float(d["E"]), B=float(d["B"]), G=float(d["E"] * d["B"]), k=float(k))
+    return run
+
+
+def code_hash(*directories) -> str:
+    """SHA-256 of the Python sources under `directories`, so that a change of solver code reruns its rules."""
+    digest = hashlib.sha256()
+    for directory in directories:
+        for path in sorted(Path(directory).rglob("*.py")):
+            digest.update(str(path.relative_to(directory)).encode())
+            digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def canonical(node):
+    """`node` with every mapping's keys sorted: Snakemake compares params by their text, so key order
+    in a config file must not look like a change."""
+    if isinstance(node, dict):
+        return {k: canonical(node[k]) for k in sorted(node)}
+    if isinstance(node, list):
+        return [canonical(v) for v in node]
+    return node

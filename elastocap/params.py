@@ -1,0 +1,126 @@
+"""Dimensional inputs to the paper's dimensionless numbers (Duprat et al. 2011, section 2.1).
+
+All inputs are SI: lengths in metres, stiffness per unit width ``Bs`` in N·m, viscosity in Pa·s,
+density in kg/m^3, surface tension in N/m.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+GRAVITY = 9.81
+TANNER_GAMMA = 60.0
+
+
+@dataclass(frozen=True)
+class Fluid:
+    viscosity: float
+    density: float
+    surface_tension: float
+
+
+@dataclass(frozen=True)
+class Sheet:
+    stiffness: float
+    thickness: float
+    width: float
+
+
+FLUIDS: dict[str, Fluid] = {
+    "V100": Fluid(viscosity=0.096, density=963.0, surface_tension=0.021),
+    "V50": Fluid(viscosity=0.048, density=960.0, surface_tension=0.021),
+    "V10": Fluid(viscosity=0.0093, density=930.0, surface_tension=0.021),
+}
+
+GLASS = Sheet(stiffness=2.2e-2, thickness=160e-6, width=5e-3)
+
+
+def fluid(name: str) -> Fluid:
+    """The named silicone-oil preset (paper section 2.1)."""
+    try:
+        return FLUIDS[name]
+    except KeyError:
+        raise ValueError(f"unknown fluid {name!r}; known: {', '.join(sorted(FLUIDS))}") from None
+
+
+def capillary_gravity_length(h0, density, surface_tension, g=GRAVITY):
+    """l_cg = gamma / (rho g h0): the rigid-plate Jurin height."""
+    return surface_tension / (density * g * h0)
+
+
+def elastocapillary_length(h0, stiffness, surface_tension):
+    """l_ec = (Bs h0^2 / gamma)^(1/4)."""
+    return (stiffness * h0**2 / surface_tension) ** 0.25
+
+
+def elastogravity_length(h0, stiffness, density, g=GRAVITY):
+    """l_eg = (Bs h0 / (rho g))^(1/5)."""
+    return (stiffness * h0 / (density * g)) ** 0.2
+
+
+def bond_number(length, h0, density, surface_tension, g=GRAVITY):
+    """B = l / l_cg."""
+    return length / capillary_gravity_length(h0, density, surface_tension, g)
+
+
+def elastocapillary_number(length, h0, stiffness, surface_tension):
+    """E = (l / l_ec)^4 = l^4 gamma / (Bs h0^2)."""
+    return length**4 * surface_tension / (stiffness * h0**2)
+
+
+def rigid_rise_time(h0, viscosity, density, surface_tension, g=GRAVITY):
+    """tau_r = 3 mu gamma / (h0^3 (rho g)^2)."""
+    return 3.0 * viscosity * surface_tension / (h0**3 * (density * g) ** 2)
+
+
+def viscoelastic_time(length, h0, stiffness, viscosity):
+    """tau_ve = 3 mu l^6 / (Bs h0^3) = B^2 E tau_r."""
+    return 3.0 * viscosity * length**6 / (stiffness * h0**3)
+
+
+def tanner_constant(E, aspect, tanner_gamma=TANNER_GAMMA):
+    """k = Gamma h0 / (3 E l), so that theta_d^3 = k dZm/dT (paper eq. 3.4 made dimensionless)."""
+    return tanner_gamma * aspect / (3.0 * E)
+
+
+@dataclass(frozen=True)
+class Dimensionless:
+    """The dimensionless description of one experiment, with the scales that undo it."""
+
+    E: float
+    B: float
+    G: float
+    k: float
+    l_cg: float
+    l_ec: float
+    l_eg: float
+    tau_r: float
+    tau_ve: float
+    length: float
+    h0: float
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def dimensionless(length, h0, stiffness, viscosity, density, surface_tension,
+                  tanner_gamma=TANNER_GAMMA, g=GRAVITY) -> Dimensionless:
+    """All dimensionless numbers and scales of model.md section 1 for one dimensional set-up."""
+    values = dict(length=length, h0=h0, stiffness=stiffness, viscosity=viscosity,
+                  density=density, surface_tension=surface_tension, tanner_gamma=tanner_gamma)
+    for name, value in values.items():
+        if not (isinstance(value, (int, float)) and math.isfinite(value)) or value < 0 or (
+                value == 0 and name != "tanner_gamma"):
+            raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    E = elastocapillary_number(length, h0, stiffness, surface_tension)
+    B = bond_number(length, h0, density, surface_tension, g)
+    return Dimensionless(
+        E=E, B=B, G=B * E, k=tanner_constant(E, h0 / length, tanner_gamma),
+        l_cg=capillary_gravity_length(h0, density, surface_tension, g),
+        l_ec=elastocapillary_length(h0, stiffness, surface_tension),
+        l_eg=elastogravity_length(h0, stiffness, density, g),
+        tau_r=rigid_rise_time(h0, viscosity, density, surface_tension, g),
+        tau_ve=viscoelastic_time(length, h0, stiffness, viscosity),
+        length=length, h0=h0,
+    )

@@ -1,0 +1,53 @@
+import json
+import subprocess
+import sys
+
+import pytest
+
+from conftest import subprocess_env
+
+
+def cli(*args):
+    return subprocess.run([sys.executable, "-m", "elastocap", *args], capture_output=True, text=True,
+                          env=subprocess_env(), timeout=120)
+
+
+def test_params_json_matches_library():
+    from elastocap import params
+
+    proc = cli("params", "--length", "0.025", "--h0", "0.00018", "--fluid", "V100", "--json")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    lib = params.dimensionless(0.025, 0.00018, 0.022, **vars(params.fluid("V100")))
+    assert out["E"] == pytest.approx(lib.E) and out["k"] == pytest.approx(lib.k)
+
+
+def test_params_table():
+    proc = cli("params", "--length", "0.022", "--h0", "0.00018", "--viscosity", "0.1", "--density", "960",
+               "--surface-tension", "0.021")
+    assert proc.returncode == 0 and "tau_ve" in proc.stdout
+
+
+@pytest.mark.parametrize("command", [None, "params"])
+def test_help(command):
+    proc = cli(*([command] if command else []), "--help")
+    assert proc.returncode == 0 and "usage" in proc.stdout
+
+
+@pytest.mark.parametrize("args, name", [
+    (["params", "--length", "-1", "--h0", "1e-4", "--fluid", "V10"], "--length"),
+    (["params", "--length", "nan", "--h0", "1e-4", "--fluid", "V10"], "--length"),
+    (["params", "--length", "0.02", "--h0", "inf", "--fluid", "V10"], "--h0"),
+    (["params", "--length", "0.02", "--h0", "abc", "--fluid", "V10"], "--h0"),
+    (["params", "--length", "0.02", "--h0", "1e-4", "--fluid", "water"], "--fluid"),
+    (["params", "--length", "0.02", "--h0", "1e-4"], "--fluid"),
+    (["params", "--length", "0.02", "--h0", "1e-4", "--fluid", "V10", "--tanner-gamma", "-3"], "--tanner-gamma"),
+    (["params", "--h0", "1e-4", "--fluid", "V10"], "--length"),
+    (["frobnicate"], "frobnicate"),
+])
+def test_bad_arguments_one_line_exit_2(args, name):
+    proc = cli(*args)
+    assert proc.returncode == 2
+    assert name in proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr

@@ -1,0 +1,125 @@
+"""Bad configurations are refused before any job, naming the offending key, without a traceback."""
+
+import copy
+import subprocess
+
+import pytest
+import yaml
+
+from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
+from elastocap.config import check_config, chunk_bounds, grid_axis, load_schema, resolve_case
+
+SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
+SMOKE = yaml.safe_load((ROOT / "config/smoke.yaml").read_text())
+
+
+def mutate(path, value):
+    config = copy.deepcopy(SMOKE)
+    node = config
+    for key in path[:-1]:
+        node = node.setdefault(key, {})
+    if value is DELETE:
+        del node[path[-1]]
+    else:
+        node[path[-1]] = value
+    return config
+
+
+DELETE = object()
+E_AXIS = ("statics", "grid", "E")
+FIG4A = {"dimensional": {"length": 0.022, "h0": 0.00018, "fluid": "V100"}}
+
+BAD = {
+    "negative bound": (mutate((*E_AXIS, "min"), -0.1), "statics.grid.E.min"),
+    "zero bound": (mutate(("statics", "grid", "B", "max"), 0), "statics.grid.B.max"),
+    "non-numeric count": (mutate((*E_AXIS, "n"), "many"), "statics.grid.E.n"),
+    "fractional count": (mutate((*E_AXIS, "n"), 2.5), "statics.grid.E.n"),
+    "zero count (empty grid)": (mutate(("statics", "grid", "B", "n"), 0), "statics.grid.B.n"),
+    "NaN bound": (mutate((*E_AXIS, "max"), float("nan")), "statics.grid.E.max"),
+    "infinite bound": (mutate((*E_AXIS, "max"), float("inf")), "statics.grid.E.max"),
+    "min > max": (mutate(E_AXIS, {"min": 10.0, "max": 1.0, "n": 3}), "statics.grid.E"),
+    "unknown spacing": (mutate((*E_AXIS, "spacing"), "cubic"), "statics.grid.E.spacing"),
+    "unknown top-level key": (mutate(("plots",), {}), "plots"),
+    "unknown statics key": (mutate(("statics", "gird"), {}), "statics.gird"),
+    "missing grid": (mutate(("statics", "grid"), DELETE), "statics"),
+    "absurd grid": (mutate(("statics", "grid"), {"E": {"min": 1, "max": 2, "n": 100000},
+                                                  "B": {"min": 1, "max": 2, "n": 100000}}), "statics.grid"),
+    "zero chunks": (mutate(("statics", "chunks"), 0), "statics.chunks"),
+    "unknown fluid": (mutate(("dynamics", "cases", "x"), {"dimensional": {"length": 0.02, "h0": 2e-4,
+                                                                          "fluid": "water"}}),
+                      "dynamics.cases.x.dimensional.fluid"),
+    "both forms": (mutate(("dynamics", "cases", "x"), {**FIG4A, "dimensionless": {"E": 1, "B": 2, "k": 0}}),
+                   "dynamics.cases.x"),
+    "neither form": (mutate(("dynamics", "cases", "x"), {"t_end": 1.0}), "dynamics.cases.x"),
+    "fluid and viscosity": (mutate(("dynamics", "cases", "x"), {"dimensional": {
+        "length": 0.02, "h0": 2e-4, "fluid": "V10", "viscosity": 1.0}}), "dynamics.cases.x.dimensional"),
+    "incomplete fluid": (mutate(("dynamics", "cases", "x"), {"dimensional": {
+        "length": 0.02, "h0": 2e-4, "viscosity": 1.0}}), "dynamics.cases.x.dimensional"),
+    "negative length": (mutate(("dynamics", "cases", "x"), {"dimensional": {
+        "length": -0.02, "h0": 2e-4, "fluid": "V10"}}), "dynamics.cases.x.dimensional.length"),
+    "k and tanner_gamma": (mutate(("dynamics", "cases", "x"), {"dimensionless": {
+        "E": 1, "B": 2, "k": 0.1, "tanner_gamma": 60, "aspect": 0.01}}), "dynamics.cases.x.dimensionless"),
+    "no Tanner information": (mutate(("dynamics", "cases", "x"), {"dimensionless": {"E": 1, "B": 2}}),
+                              "dynamics.cases.x.dimensionless"),
+    "unknown contact": (mutate(("dynamics", "cases", "x"), {**FIG4A, "contact": "glue"}),
+                        "dynamics.cases.x.contact"),
+    "string dpi": (mutate(("figures", "dpi"), "high"), "figures.dpi"),
+    "unknown format": (mutate(("figures", "formats"), ["bmp"]), "figures.formats.0"),
+    "fraction above one": (mutate(("analysis", "t_star_fraction"), 1.5), "analysis.t_star_fraction"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD))
+def test_check_config_names_the_key(name):
+    config, key = BAD[name]
+    errors = check_config(config, SCHEMA)
+    assert errors, name
+    assert any(e.startswith(key + ":") or e.startswith(key + " ") for e in errors), errors
+
+
+def test_shipped_configs_are_valid():
+    for path in ("config/config.yaml", "config/smoke.yaml"):
+        assert check_config(yaml.safe_load((ROOT / path).read_text()), SCHEMA) == [], path
+
+
+def test_default_grid_is_the_papers_120000_points():
+    grid = yaml.safe_load((ROOT / "config/config.yaml").read_text())["statics"]["grid"]
+    E, B = grid_axis(grid["E"]), grid_axis(grid["B"])
+    assert E.size * B.size == 120_000
+    assert E[0] <= 0.1 and E[-1] >= 1000 and B[0] <= 1 and B[-1] >= 10
+
+
+def test_chunks_cover_the_grid_exactly_once():
+    n, chunks = 1003, 7
+    bounds = [chunk_bounds(n, chunks, i) for i in range(chunks)]
+    assert bounds[0][0] == 0 and bounds[-1][1] == n
+    assert all(a[1] == b[0] for a, b in zip(bounds, bounds[1:]))
+
+
+def test_dimensionless_case_with_gamma_and_aspect():
+    run = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "tanner_gamma": 60, "aspect": 0.18 / 25}}, {})
+    assert run["k"] == pytest.approx(60 * 0.18 / 25 / (3 * 11.4))
+
+
+# Through Snakemake itself: a subset, since each start costs about a second.
+WORKFLOW_BAD = ["negative bound", "NaN bound", "non-numeric count", "min > max", "unknown top-level key",
+                "unknown fluid", "both forms", "infinite bound"]
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    return copy_workflow(tmp_path_factory.mktemp("badconfig"))
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize("name", WORKFLOW_BAD)
+def test_snakemake_refuses_bad_config(workdir, name):
+    config, key = BAD[name]
+    path = workdir / "bad.yaml"
+    path.write_text(yaml.safe_dump(config))
+    proc = subprocess.run(snakemake_cmd("-j1", "--configfile", "bad.yaml"), cwd=workdir,
+                          capture_output=True, text=True, env=subprocess_env(), timeout=120)
+    assert proc.returncode != 0
+    assert key in proc.stderr
+    assert "Traceback" not in proc.stderr and 'File "' not in proc.stderr, proc.stderr
+    assert not (workdir / "results").exists()

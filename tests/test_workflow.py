@@ -1,0 +1,80 @@
+"""The smoke configuration end to end through Snakemake, and reruns scoped to what a change touches."""
+
+import re
+import subprocess
+from collections import Counter
+
+import pytest
+import yaml
+
+from conftest import copy_workflow, snakemake_cmd, subprocess_env
+
+pytestmark = pytest.mark.workflow
+
+
+def run(workdir, *args, timeout=600):
+    proc = subprocess.run(snakemake_cmd(*args), cwd=workdir, capture_output=True, text=True,
+                          env=subprocess_env(), timeout=timeout)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return proc.stdout + proc.stderr
+
+
+def planned(output: str) -> Counter:
+    """Rule -> job count from a dry run's 'Job stats' table (empty when nothing is to be done)."""
+    jobs = Counter()
+    if "Job stats" not in output:
+        return jobs
+    table = output.split("Job stats:")[1]
+    for line in table.splitlines()[3:]:
+        match = re.match(r"^(\w+)\s+(\d+)$", line.strip())
+        if not match:
+            break
+        if match.group(1) != "total":
+            jobs[match.group(1)] = int(match.group(2))
+    return jobs
+
+
+@pytest.fixture(scope="module")
+def smoke(tmp_path_factory):
+    workdir = copy_workflow(tmp_path_factory.mktemp("smoke"))
+    run(workdir, "-j2", "--configfile", "config/smoke.yaml")
+    return workdir
+
+
+def dry_run_with(workdir, change):
+    config = yaml.safe_load((workdir / "config/smoke.yaml").read_text())
+    change(config)
+    (workdir / "changed.yaml").write_text(yaml.safe_dump(config))
+    return planned(run(workdir, "-n", "--configfile", "changed.yaml"))
+
+
+def test_smoke_outputs_exist(smoke):
+    smoke_config = yaml.safe_load((smoke / "config/smoke.yaml").read_text())
+    expected = ["results/statics/grid.parquet", "results/tables/cases.csv", "results/figures/cases_EB.png"]
+    expected += [f"results/dynamics/{case}/parameters.json" for case in smoke_config["dynamics"]["cases"]]
+    for path in expected:
+        assert (smoke / path).stat().st_size > 0, path
+
+
+def test_second_dry_run_has_nothing_to_do(smoke):
+    assert planned(run(smoke, "-n", "--configfile", "config/smoke.yaml")) == Counter()
+
+
+def test_figures_change_plans_only_figures(smoke):
+    jobs = dry_run_with(smoke, lambda c: c["figures"].update(dpi=61))
+    assert jobs and set(jobs) - {"all"} <= {r for r in jobs if r.startswith("fig")}, jobs
+
+
+def test_one_case_change_plans_only_that_case(smoke):
+    jobs = dry_run_with(smoke, lambda c: c["dynamics"]["cases"]["rigid"].update(t_end=100.0))
+    assert jobs, jobs
+    assert not any(r.startswith("statics") for r in jobs), jobs
+    for rule, count in jobs.items():
+        if rule.startswith("case_") or rule.startswith("dynamics_"):
+            assert count == 1, jobs
+
+
+def test_statics_change_plans_only_the_statics_chain(smoke):
+    jobs = dry_run_with(smoke, lambda c: c["statics"]["grid"]["E"].update(n=21))
+    assert "statics_grid" in jobs, jobs
+    assert not any(r.startswith(("case_", "dynamics_", "cases_")) for r in jobs), jobs

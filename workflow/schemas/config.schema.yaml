@@ -1,0 +1,146 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: elastocap workflow configuration
+description: >
+  Names follow Duprat, Aristoff & Stone (2011): E the elastocapillary number, B the Bond number, k the
+  dimensionless Tanner constant, Zm = zm/l, T = t/tau_ve. Dimensional inputs are SI units.
+type: object
+additionalProperties: false
+$defs:
+  positive:
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+12
+  axis:
+    type: object
+    additionalProperties: false
+    required: [min, max, n]
+    properties:
+      min: {$ref: "#/$defs/positive"}
+      max: {$ref: "#/$defs/positive"}
+      n: {type: integer, minimum: 1, maximum: 100000}
+      spacing: {type: string, enum: [log, linear], default: log}
+  fluid_name:
+    type: string
+    enum: [V10, V50, V100]
+  case:
+    type: object
+    additionalProperties: false
+    description: one dynamic run, given either dimensionally or dimensionlessly (not both)
+    properties:
+      dimensional:
+        type: object
+        additionalProperties: false
+        required: [length, h0]
+        properties:
+          length: {$ref: "#/$defs/positive", description: sheet length l in m}
+          h0: {$ref: "#/$defs/positive", description: half the clamped gap in m}
+          stiffness: {$ref: "#/$defs/positive", default: 0.022, description: bending stiffness per unit width Bs in N m}
+          fluid: {$ref: "#/$defs/fluid_name"}
+          viscosity: {$ref: "#/$defs/positive", description: Pa s}
+          density: {$ref: "#/$defs/positive", description: kg/m^3}
+          surface_tension: {$ref: "#/$defs/positive", description: N/m}
+          tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60, description: Tanner's Gamma; 0 disables the dynamic contact angle}
+      dimensionless:
+        type: object
+        additionalProperties: false
+        required: [E, B]
+        properties:
+          E: {$ref: "#/$defs/positive"}
+          B: {$ref: "#/$defs/positive"}
+          k: {type: number, minimum: 0, maximum: 1.0e+6, description: Tanner constant k = Gamma h0 / (3 E l); 0 disables it}
+          tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6}
+          aspect: {$ref: "#/$defs/positive", description: h0 / l}
+      contact: {type: string, enum: [sharp, film]}
+      delta: {$ref: "#/$defs/positive", description: residual film thickness (film contact)}
+      film_amplitude: {$ref: "#/$defs/positive", description: disjoining-pressure amplitude; default E}
+      t_end: {$ref: "#/$defs/positive", description: end time in units of tau_ve}
+      n_nodes: {type: integer, minimum: 8, maximum: 4000}
+properties:
+  statics:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      grid:
+        type: object
+        additionalProperties: false
+        required: [E, B]
+        properties:
+          E: {$ref: "#/$defs/axis"}
+          B: {$ref: "#/$defs/axis"}
+      chunks: {type: integer, minimum: 1, maximum: 100000, default: 4}
+      allow_tensile: {type: boolean, default: false, description: accept tensile tip/edge contact forces}
+      collocation:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_nodes: {type: integer, minimum: 4, maximum: 200, default: 12}
+          tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2, default: 1.0e-11}
+          threads: {type: integer, minimum: 1, maximum: 256, default: 1}
+          max_iter: {type: integer, minimum: 1, maximum: 1000, default: 50}
+      agreement:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          zm: {type: number, exclusiveMinimum: 0, default: 1.0e-10}
+          zc: {type: number, exclusiveMinimum: 0, default: 1.0e-9}
+      examples:
+        type: array
+        default: [[7.2, 1.7], [12.0, 1.9], [192.0, 3.9]]
+        items: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+    required: [grid]
+  dynamics:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      solver:
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 80}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
+          t_end: {$ref: "#/$defs/positive", default: 10.0}
+          zm0: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 1.0e-3}
+          steady_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 1.0e-6}
+          max_steps: {type: integer, minimum: 1, maximum: 100000000, default: 200000}
+          contact: {type: string, enum: [sharp, film], default: sharp}
+          delta: {$ref: "#/$defs/positive", default: 3.0e-3}
+      cases:
+        type: object
+        default: {}
+        propertyNames: {pattern: "^[A-Za-z0-9_.-]+$"}
+        additionalProperties: {$ref: "#/$defs/case"}
+  analysis:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      t_star_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.99}
+      t_prime_departure: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05}
+      plateau_exponent: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05}
+      fits:
+        type: object
+        default: {}
+        description: power-law fit windows [T0, T1] in units of tau_ve, per named law
+        additionalProperties:
+          type: array
+          items: {$ref: "#/$defs/positive"}
+          minItems: 2
+          maxItems: 2
+  figures:
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      dpi: {type: integer, minimum: 30, maximum: 1200, default: 150}
+      formats:
+        type: array
+        default: [png, pdf]
+        minItems: 1
+        uniqueItems: true
+        items: {type: string, enum: [png, pdf, svg]}
+required: [statics]

@@ -1,0 +1,7 @@
+import pandas as pd
+
+from _common import setup_log
+from elastocap.io import read_json, write_table
+
+log = setup_log(snakemake)
+write_table(pd.DataFrame([read_json(p) for p in snakemake.input]), snakemake.output[0])
