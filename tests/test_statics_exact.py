@@ -1,0 +1,247 @@
+"""Exact static equilibria (elastocap.statics.exact) against things it did not produce: the sympy
+re-derivation, the rigid-sheet closed form, scipy's collocation BVP solver on the full wet + dry problem,
+a companion-matrix root finder, hand closed forms of the filled state, and finite differences of R(s)."""
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_bvp
+from scipy.optimize import brentq
+
+from elastocap.statics import exact as ex
+
+
+# ---------------------------------------------------------------- independent reference: solve_bvp
+
+def bvp_equilibrium(regime, E, B, zm, zc=0.0, n=60, tol=1e-8, max_nodes=20000):
+    """Solve the static problem of model.md section 2 directly with scipy.integrate.solve_bvp.
+
+    Wet region Z = z0 + (s - z0) xi and dry region Z = s + (1 - s) xi, both on xi in [0, 1]; unknowns
+    H..H''' in each; parameters s (and c in III). Boundary conditions: the regime's lower-end conditions,
+    continuity of H..H''' at the meniscus, the clamp H(1) = 1, H'(1) = 0 and B s H(s) = 1. No use of the
+    Table 1 matching formulas or of any polynomial of exact.py. zm, zc are the initial guesses; the initial
+    profile is the rigid one, H = 1 on the dry part and a linear ramp on the wet part.
+    """
+    G = B * E
+    three = regime == "III"
+
+    def rhs(xi, y, p):
+        s, c = p[0], (p[1] if three else 0.0)
+        Lw, Ld = s - c, 1.0 - s
+        Z = c + Lw * xi
+        return np.vstack([Lw * y[1], Lw * y[2], Lw * y[3], -Lw * G * Z,
+                          Ld * y[5], Ld * y[6], Ld * y[7], 0.0 * xi])
+
+    def bc(ya, yb, p):
+        s = p[0]
+        lower = {"I": [ya[2], ya[3]], "II": [ya[0], ya[2]], "III": [ya[0], ya[1], ya[2]]}[regime]
+        return np.array(lower + list(yb[:4] - ya[4:]) + [yb[4] - 1.0, yb[5], B * s * yb[0] - 1.0])
+
+    xi = np.linspace(0.0, 1.0, n)
+    y0 = np.zeros((8, n))
+    h_s = 1.0 / (B * zm)
+    y0[0] = (h_s if regime == "I" else 0.0) + (h_s - (h_s if regime == "I" else 0.0)) * xi
+    y0[4] = h_s + (1.0 - h_s) * xi
+    p0 = [zm, zc] if three else [zm]
+    return solve_bvp(rhs, bc, xi, y0, p=np.array(p0), tol=tol, max_nodes=max_nodes)
+
+
+def _branches_at(E, B, **kw):
+    return ex.enumerate_equilibria(np.array([E], float), np.array([B], float), **kw)
+
+
+# ---------------------------------------------------------------- coefficients cannot drift
+
+def test_hard_coded_coefficients_equal_sympy_derivation():
+    from elastocap.statics import derivation
+
+    tables = derivation.coefficient_tables()
+    for name in ex.TABLES:
+        num, den = ex.dense_table(name)
+        ref_num, ref_den = tables[name]
+        assert den == ref_den, name
+        np.testing.assert_array_equal(num, ref_num, err_msg=name)
+
+
+# ---------------------------------------------------------------- rigid limit
+
+@pytest.mark.parametrize("B", [1.3, 2.0, 4.0, 9.0])
+def test_rigid_limit_jurin_height_and_stable(B):
+    br = _branches_at(1e-7, B)
+    assert list(br.regime) == ["I"]
+    np.testing.assert_allclose(br.zm[0], 1.0 / B, rtol=1e-6)
+    np.testing.assert_allclose(br.h_tip[0], 1.0, atol=1e-6)
+    np.testing.assert_allclose(br.dR_ds[0], -B, rtol=1e-5)  # R = 1 - B s for rigid sheets
+    assert br.stable[0]
+
+
+# ---------------------------------------------------------------- each branch solves the BVP
+
+BVP_POINTS = [(7.2, 1.7), (43.9, 2.8), (192.0, 3.9), (12.45, 8.38), (600.0, 8.0), (40.0, 50.0)]
+
+
+@pytest.mark.parametrize("E,B", BVP_POINTS)
+def test_every_branch_solves_the_full_bvp(E, B):
+    br = _branches_at(E, B)
+    assert len(br) >= 1
+    for k in range(len(br)):
+        regime, zm, zc = br.regime[k], br.zm[k], br.zc[k]
+        sol = bvp_equilibrium(regime, E, B, zm * 1.01, zc * 1.03)
+        assert sol.status == 0, sol.message
+        np.testing.assert_allclose(sol.p[0], zm, atol=1e-6)
+        if regime == "III":
+            np.testing.assert_allclose(sol.p[1], zc, atol=1e-6)
+        Z = zc + (zm - zc) * sol.x
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z), sol.y[0], atol=1e-6)
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z, order=3), sol.y[3], atol=1e-4)
+        Zd = zm + (1 - zm) * sol.x
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Zd), sol.y[4], atol=1e-6)
+        if regime == "I":
+            np.testing.assert_allclose(br.h_tip[k], sol.y[0, 0], atol=1e-6)
+        elif regime == "II":
+            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], atol=1e-4)
+            np.testing.assert_allclose(br.slope_tip[k], sol.y[1, 0], atol=1e-6)
+        else:  # edge force = jump of H''' at Zc; H''' = 0 on the flat contact zone
+            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], rtol=1e-5)
+        assert br.residual[k] < 1e-10
+
+
+@pytest.mark.parametrize("E,B,regimes,stable", [
+    (12.45, 8.38, ["I", "I", "II"], [True, False, True]),
+    (47.0, 20.0, ["II", "II", "III"], [True, False, True]),
+    (40.0, 50.0, ["I", "I", "II", "II", "III"], [True, False, True, False, True]),
+])
+def test_all_branches_at_coexistence_points_are_kept(E, B, regimes, stable):
+    br = _branches_at(E, B)
+    assert list(br.regime) == regimes
+    assert list(br.stable) == stable
+    assert len(np.unique(np.round(br.zm, 6))) == len(regimes)
+
+
+# ---------------------------------------------------------------- I / II boundary
+
+@pytest.mark.parametrize("B", [1.5, 3.0])
+def test_I_II_boundary_is_continuous(B):
+    def tip_force(E):
+        br = _branches_at(E, B, allow_tensile=True)
+        f = br.tip_force[br.regime == "II"]
+        assert len(f) == 1
+        return f[0]
+
+    E_star = brentq(tip_force, 2.0, 60.0, xtol=1e-12)
+    below, above = _branches_at(E_star * (1 - 1e-6), B), _branches_at(E_star * (1 + 1e-6), B)
+    h_tip = below.h_tip[below.regime == "I"]
+    assert len(h_tip) == 1 and 0 < h_tip[0] < 1e-4
+    assert "I" not in above.regime
+    force = above.tip_force[above.regime == "II"]
+    assert len(force) == 1 and 0 <= force[0] < 1e-4
+    np.testing.assert_allclose(below.zm[below.regime == "I"], above.zm[above.regime == "II"], atol=1e-5)
+
+
+# ---------------------------------------------------------------- filled
+
+@pytest.mark.parametrize("E,B,shape", [(1e-3, 0.5, "I"), (5.0, 0.9, "I"), (100.0, 0.5, "II"),
+                                       (500.0, 0.5, "III")])
+def test_filled_below_unit_bond_number(E, B, shape):
+    # at s = 1 the wet region is the whole sheet: I is admissible for G < 30 (H(0) = 1 - G/30), II for
+    # 30 <= G <= 180 (H'''(0) = G/10 - 3 >= 0, H'(0) = 3/2 - G/120 >= 0), III beyond (hand closed forms).
+    br = _branches_at(E, B)
+    assert list(br.regime) == ["filled"]
+    assert list(br.shape_regime) == [shape]
+    assert br.zm[0] == 1.0 and br.stable[0]
+    if shape == "I":
+        np.testing.assert_allclose(br.h_tip[0], 1 - B * E / 30, rtol=1e-12)
+    if shape == "II":
+        np.testing.assert_allclose(br.tip_force[0], B * E / 10 - 3, rtol=1e-12)
+
+
+def test_no_filled_state_above_unit_bond_number():
+    br = ex.enumerate_equilibria(np.array([1e-3, 10.0, 300.0]), np.array([1.01, 1.2, 1.5]))
+    assert "filled" not in br.regime
+    assert set(br.point) == {0, 1, 2}
+
+
+# ---------------------------------------------------------------- root finding is complete
+
+def test_bracketed_roots_match_companion_eigenvalues():
+    rng = np.random.default_rng(1)
+    E = 10 ** rng.uniform(-1, 3, 3000)
+    B = 10 ** rng.uniform(0, 1, 3000)
+    for table in (ex._I_EQ, ex._II_EQ):
+        coefs = ex._poly_s_coefficients(table, B * E, B)
+        r1, x1 = ex.bracketed_roots_in(coefs, 0.0, 1.0)
+        r2, x2 = ex.companion_roots_in(coefs, 0.0, 1.0)
+        np.testing.assert_array_equal(r1, r2)
+        np.testing.assert_allclose(x1, x2, atol=1e-10)
+
+
+def test_regime_III_roots_independent_of_mesh():
+    rng = np.random.default_rng(2)
+    E = 10 ** rng.uniform(1, 3, 1500)
+    B = 10 ** rng.uniform(0, 1, 1500)
+    coarse = ex._regime_III_candidates(E, B, mesh_size=(90, 90))
+    fine = ex._regime_III_candidates(E, B, mesh_size=(400, 400))
+    np.testing.assert_array_equal(coarse[0], fine[0])
+    np.testing.assert_allclose(coarse[1], fine[1], atol=1e-9)
+    np.testing.assert_allclose(coarse[2], fine[2], atol=1e-9)
+
+
+# ---------------------------------------------------------------- stability slope
+
+@pytest.mark.parametrize("E,B", [(7.2, 1.7), (43.9, 2.8), (192.0, 3.9), (12.45, 8.38)])
+def test_dR_ds_matches_finite_difference_of_quasi_static_shape(E, B):
+    br = _branches_at(E, B)
+    h = 1e-6
+    for k in range(len(br)):
+        regime, s, zc = br.regime[k], br.zm[k], br.zc[k]
+        R = []
+        for sk in (s - h, s + h):
+            if regime == "III":
+                shape = ex.shape_at("III", E, B, sk)
+                c = shape.zc[np.argmin(np.abs(shape.zc - zc))]
+            else:
+                c = 0.0
+            R.append(1.0 - B * sk * ex.profile(regime, E, B, sk, c, sk))
+        np.testing.assert_allclose(br.dR_ds[k], (R[1] - R[0]) / (2 * h), rtol=1e-5, atol=1e-6)
+        shape = ex.shape_at(regime, E, B, s)
+        j = np.argmin(np.abs(shape.zc - zc))
+        assert shape.admissible[j]
+        np.testing.assert_allclose(shape.R[j], 0.0, atol=1e-10)
+        np.testing.assert_allclose(shape.dR_ds[j], br.dR_ds[k], rtol=1e-9)
+
+
+# ---------------------------------------------------------------- map and conventions
+
+def test_map_from_branches_and_tensile_convention():
+    E = np.array([1e-3, 12.45, 43.9, 192.0, 1.0])
+    B = np.array([2.0, 8.38, 2.8, 3.9, 0.5])
+    br = ex.enumerate_equilibria(E, B)
+    m = ex.map_from_branches(len(E), br)
+    np.testing.assert_array_equal(m["has_I"], [True, True, False, False, False])
+    np.testing.assert_array_equal(m["has_II"], [False, True, True, False, False])
+    np.testing.assert_array_equal(m["has_III"], [False, False, False, True, False])
+    np.testing.assert_array_equal(m["filled"], [False, False, False, False, True])
+    np.testing.assert_array_equal(m["n_branches"], [1, 3, 1, 1, 1])
+    np.testing.assert_array_equal(m["n_stable"], [1, 2, 1, 1, 1])
+    tensile = ex.enumerate_equilibria(E, B, allow_tensile=True)
+    assert np.any(tensile.tip_force[tensile.regime == "II"] < 0)
+    assert np.all(br.tip_force[br.regime != "I"] >= 0)
+    # regime III is the same under both conventions (a tensile edge force makes H < 0 next to Zc)
+    np.testing.assert_array_equal(tensile.zm[tensile.regime == "III"], br.zm[br.regime == "III"])
+
+
+def test_rejects_bad_input():
+    with pytest.raises(ValueError):
+        ex.enumerate_equilibria(np.array([1.0, 2.0]), np.array([1.0]))
+    with pytest.raises(ValueError):
+        ex.enumerate_equilibria(np.array([-1.0]), np.array([2.0]))
+
+
+def test_stable_minus_unstable_count_is_one_everywhere():
+    # With the compressive convention the admissible quasi-static shapes form one path from s = 0
+    # (R = 1) to the clamp (R = 1 - B) through I -> II -> III, so roots of R alternate in stability and
+    # #stable - #unstable = 1 at every point; a missed or spurious root breaks this parity.
+    rng = np.random.default_rng(3)
+    E = 10 ** rng.uniform(-1, 4, 20000)
+    B = 10 ** rng.uniform(0, 2, 20000)
+    m = ex.map_from_branches(len(E), ex.enumerate_equilibria(E, B))
+    np.testing.assert_array_equal(2 * m["n_stable"] - m["n_branches"], 1)
