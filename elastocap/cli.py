@@ -38,6 +38,16 @@ def nonnegative(text: str) -> float:
     return value
 
 
+def node_count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
+    if not 4 <= value <= 4000:
+        raise argparse.ArgumentTypeError(f"must be between 4 and 4000, got {value}")
+    return value
+
+
 def _print_table(rows: list[tuple[str, object, str]]) -> None:
     width = max(len(name) for name, _, _ in rows)
     for name, value, note in rows:
@@ -73,6 +83,53 @@ def _cmd_params(args) -> int:
     return 0
 
 
+def _cmd_equilibria(args) -> int:
+    from .statics.search import equilibria_at
+
+    rows = equilibria_at(args.E, args.B, allow_tensile=args.allow_tensile,
+                         collocation_only=args.collocation_only, n_nodes=args.n_nodes)
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return 0
+    if not rows:
+        print(f"no admissible equilibrium at E = {args.E:g}, B = {args.B:g}")
+        return 0
+    columns = ["regime", "zm", "zc", "h_tip", "tip_force", "stable", "method"]
+    print("  ".join(f"{c:>18}" for c in columns))
+    for row in rows:
+        print("  ".join(f"{row[c]:>18.10g}" if isinstance(row[c], float) else f"{str(row[c]):>18}"
+                        for c in columns))
+    return 0
+
+
+def _cmd_simulate(args) -> int:
+    from pathlib import Path
+
+    from .dynamics.simulate import simulate
+    from .io import write_table
+    from .params import tanner_constant
+
+    if args.no_tanner:
+        k = 0.0
+    elif args.k is not None:
+        k = args.k
+    elif args.gamma is not None and args.aspect is not None:
+        k = tanner_constant(args.E, args.aspect, args.gamma)
+    else:
+        return _fail(args, "argument --k: give --k, or --gamma with --aspect, or --no-tanner")
+    if args.contact == "film" and args.delta is None:
+        return _fail(args, "argument --delta: required with --contact film")
+    out = Path(args.out)
+    if out.suffix not in (".csv", ".parquet"):
+        return _fail(args, f"argument --out: must end in .csv or .parquet, got {args.out!r}")
+    result = simulate(args.E, args.B, k=k, contact=args.contact, delta=args.delta, t_end=args.t_end,
+                      n_nodes=args.n_nodes)
+    write_table(result.trajectory, out)
+    write_table(result.profiles, out.with_name(out.stem + ".profiles" + out.suffix))
+    print(f"{result.status}: {result.message} ({len(result.trajectory)} rows -> {out})")
+    return 0 if result.success else 1
+
+
 def _fail(args, message: str) -> int:
     sys.stderr.write(f"{args.prog}: error: {message}\n")
     return 2
@@ -96,6 +153,36 @@ def build_parser() -> argparse.ArgumentParser:
                    help="Tanner's Gamma (default 60; 0 for no dynamic contact angle)")
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=_cmd_params, prog="elastocap params")
+
+    q = sub.add_parser("equilibria", help="every admissible static equilibrium at one (E, B)",
+                       description="Every admissible static equilibrium (regimes I, II, III, filled) at one "
+                                   "(E, B): exact polynomial roots verified by CasADi collocation.")
+    q.add_argument("--E", type=positive, required=True, help="elastocapillary number")
+    q.add_argument("--B", type=positive, required=True, help="Bond number")
+    q.add_argument("--json", action="store_true", help="print a JSON list, one object per equilibrium")
+    q.add_argument("--collocation-only", action="store_true",
+                   help="find the branches by collocation alone, from a sweep of initial guesses")
+    q.add_argument("--allow-tensile", action="store_true",
+                   help="accept tensile tip/edge contact forces (relaxes the admissibility convention)")
+    q.add_argument("--n-nodes", type=node_count, default=None, help="collocation nodes per region")
+    q.set_defaults(func=_cmd_equilibria, prog="elastocap equilibria")
+
+    r = sub.add_parser("simulate", help="one dynamic run of the free-boundary problem",
+                       description="Integrate the dynamic free-boundary problem (model.md section 3) from "
+                                   "Zm = 0.001 to equilibrium or --t-end; write the trajectory.")
+    r.add_argument("--E", type=positive, required=True, help="elastocapillary number")
+    r.add_argument("--B", type=positive, required=True, help="Bond number")
+    tanner = r.add_mutually_exclusive_group()
+    tanner.add_argument("--k", type=nonnegative, help="Tanner constant k (theta_d^3 = k dZm/dT)")
+    tanner.add_argument("--gamma", type=nonnegative, help="Tanner's Gamma (with --aspect)")
+    tanner.add_argument("--no-tanner", action="store_true", help="theta_d = 0")
+    r.add_argument("--aspect", type=positive, help="h0 / l (with --gamma)")
+    r.add_argument("--contact", choices=["sharp", "film"], default="sharp", help="contact model")
+    r.add_argument("--delta", type=positive, help="film thickness (with --contact film)")
+    r.add_argument("--t-end", type=positive, default=10.0, help="end time in units of tau_ve")
+    r.add_argument("--n-nodes", type=node_count, default=80, help="grid nodes on the wet part")
+    r.add_argument("--out", required=True, help="trajectory file (.csv or .parquet)")
+    r.set_defaults(func=_cmd_simulate, prog="elastocap simulate")
     return parser
 
 

@@ -165,12 +165,14 @@ def resolve_case(case: dict, solver: dict) -> dict:
     return run
 
 
-def code_hash(*directories) -> str:
-    """SHA-256 of the Python sources under `directories`, so that a change of solver code reruns its rules."""
+def code_hash(*paths) -> str:
+    """SHA-256 of the Python sources at `paths` (files or directories), so that a change of solver code
+    reruns the rules that run it."""
     digest = hashlib.sha256()
-    for directory in directories:
-        for path in sorted(Path(directory).rglob("*.py")):
-            digest.update(str(path.relative_to(directory)).encode())
+    for root in map(Path, paths):
+        files = sorted(root.rglob("*.py")) if root.is_dir() else [root]
+        for path in files:
+            digest.update(path.name.encode())
             digest.update(path.read_bytes())
     return digest.hexdigest()[:16]
 

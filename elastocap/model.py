@@ -45,6 +45,7 @@ def disjoining_pressure(H, delta, amplitude, n=9, m=3):
 
     Positive (pushing the sheets apart) for H < delta and zero at H = delta; it enters the plate load as
     H'''' = p + Pi(H), with p the liquid pressure, so that touching sheets keep a film of order delta.
+    H may be a number, a numpy array or a CasADi symbol.
     """
-    r = delta / np.asarray(H, dtype=float)
+    r = delta / H
     return amplitude * (r**n - r**m)

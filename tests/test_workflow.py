@@ -50,10 +50,25 @@ def dry_run_with(workdir, change):
 
 def test_smoke_outputs_exist(smoke):
     smoke_config = yaml.safe_load((smoke / "config/smoke.yaml").read_text())
-    expected = ["results/statics/grid.parquet", "results/tables/cases.csv", "results/figures/cases_EB.png"]
+    expected = ["results/statics/grid.parquet", "results/statics/equilibria.parquet",
+                "results/statics/regime_map.parquet", "results/statics/example_profiles.parquet",
+                "results/tables/statics_summary.csv", "results/tables/regime_I_edge_exponents.csv",
+                "results/tables/cases.csv", "results/figures/cases_EB.png",
+                "results/figures/fig2_regime_map.png", "results/figures/fig2_profiles.png"]
     expected += [f"results/dynamics/{case}/parameters.json" for case in smoke_config["dynamics"]["cases"]]
     for path in expected:
         assert (smoke / path).stat().st_size > 0, path
+
+
+def test_smoke_regime_map_has_one_row_per_point_and_no_disagreement(smoke):
+    import pandas as pd
+
+    grid = yaml.safe_load((smoke / "config/smoke.yaml").read_text())["statics"]["grid"]
+    regime_map = pd.read_parquet(smoke / "results/statics/regime_map.parquet")
+    assert len(regime_map) == grid["E"]["n"] * grid["B"]["n"]
+    assert regime_map["point"].is_unique and regime_map["status"].notna().all()
+    summary = pd.read_csv(smoke / "results/tables/statics_summary.csv").set_index("quantity")["value"]
+    assert summary["n_disagreements"] == 0 and summary["n_points"] == len(regime_map)
 
 
 def test_second_dry_run_has_nothing_to_do(smoke):

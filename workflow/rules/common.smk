@@ -1,6 +1,12 @@
 # Shared helpers: output lists and the config subsections that each rule receives as params, so that
 # Snakemake's params rerun trigger sees exactly what a rule depends on.
+from pathlib import Path
+
+import elastocap
 from elastocap.config import canonical, code_hash, resolve_case
+
+PACKAGE = Path(elastocap.__file__).parent
+STATICS_CODE = code_hash(PACKAGE / "statics", PACKAGE / "discretization", PACKAGE / "model.py")
 
 CASES = sorted(config["dynamics"]["cases"])
 FORMATS = config["figures"]["formats"]
@@ -15,7 +21,9 @@ def figure_files(stem):
 
 
 def all_outputs():
-    outputs = ["results/statics/grid.parquet", "results/tables/cases.csv"]
+    outputs = ["results/statics/equilibria.parquet", "results/statics/regime_map.parquet",
+               "results/tables/statics_summary.csv", "results/statics/example_profiles.parquet",
+               "results/tables/regime_I_edge_exponents.csv", "results/tables/cases.csv"]
     outputs += expand("results/dynamics/{case}/parameters.json", case=CASES)
-    outputs += figure_files("cases_EB")
+    outputs += figure_files("cases_EB") + figure_files("fig2_regime_map") + figure_files("fig2_profiles")
     return outputs

@@ -1,3 +1,6 @@
+DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py")
+
+
 rule case_parameters:
     output:
         "results/dynamics/{case}/parameters.json",
@@ -7,3 +10,21 @@ rule case_parameters:
         "logs/dynamics/{case}/parameters.log",
     script:
         "../scripts/case_parameters.py"
+
+
+rule dynamics_simulate:
+    input:
+        "results/dynamics/{case}/parameters.json",
+    output:
+        trajectory="results/dynamics/{case}/trajectory.parquet",
+        profiles="results/dynamics/{case}/profiles.parquet",
+        events="results/dynamics/{case}/events.csv",
+        result="results/dynamics/{case}/result.json",
+    params:
+        run=case_run,
+        solver=canonical(config["dynamics"]["solver"]),
+        code=DYNAMICS_CODE,
+    log:
+        "logs/dynamics/{case}/simulate.log",
+    script:
+        "../scripts/dynamics_simulate.py"

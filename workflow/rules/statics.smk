@@ -1,3 +1,11 @@
+STATICS_CHUNKS = range(config["statics"]["chunks"])
+
+
+def statics_solver():
+    keys = ("allow_tensile", "collocation", "agreement")
+    return canonical({k: config["statics"][k] for k in keys} | {"code": STATICS_CODE})
+
+
 rule statics_grid:
     output:
         "results/statics/grid.parquet",
@@ -7,3 +15,60 @@ rule statics_grid:
         "logs/statics/grid.log",
     script:
         "../scripts/statics_grid.py"
+
+
+rule statics_chunk:
+    input:
+        "results/statics/grid.parquet",
+    output:
+        equilibria="results/statics/chunks/{chunk}.equilibria.parquet",
+        regime_map="results/statics/chunks/{chunk}.map.parquet",
+    params:
+        solver=statics_solver(),
+        chunks=config["statics"]["chunks"],
+    threads: config["statics"]["collocation"]["threads"]
+    log:
+        "logs/statics/chunk_{chunk}.log",
+    script:
+        "../scripts/statics_chunk.py"
+
+
+rule statics_merge:
+    input:
+        equilibria=expand("results/statics/chunks/{chunk}.equilibria.parquet", chunk=STATICS_CHUNKS),
+        regime_map=expand("results/statics/chunks/{chunk}.map.parquet", chunk=STATICS_CHUNKS),
+    output:
+        equilibria="results/statics/equilibria.parquet",
+        regime_map="results/statics/regime_map.parquet",
+        summary="results/tables/statics_summary.csv",
+    log:
+        "logs/statics/merge.log",
+    script:
+        "../scripts/statics_merge.py"
+
+
+rule statics_examples:
+    output:
+        "results/statics/example_profiles.parquet",
+    params:
+        examples=config["statics"]["examples"],
+        allow_tensile=config["statics"]["allow_tensile"],
+        code=STATICS_CODE,
+    log:
+        "logs/statics/examples.log",
+    script:
+        "../scripts/statics_examples.py"
+
+
+rule statics_edge:
+    output:
+        edge="results/tables/regime_I_edge.csv",
+        exponents="results/tables/regime_I_edge_exponents.csv",
+    params:
+        edge=canonical(config["statics"]["edge"]),
+        allow_tensile=config["statics"]["allow_tensile"],
+        code=STATICS_CODE,
+    log:
+        "logs/statics/edge.log",
+    script:
+        "../scripts/statics_edge.py"

@@ -78,7 +78,6 @@ properties:
           n_nodes: {type: integer, minimum: 4, maximum: 200, default: 12}
           tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2, default: 1.0e-11}
           threads: {type: integer, minimum: 1, maximum: 256, default: 1}
-          max_iter: {type: integer, minimum: 1, maximum: 1000, default: 50}
       agreement:
         type: object
         additionalProperties: false
@@ -90,6 +89,18 @@ properties:
         type: array
         default: [[7.2, 1.7], [12.0, 1.9], [192.0, 3.9]]
         items: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      edge:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: the upper edge of regime I, E_I(B), located by bisection in E on its own B axis
+        properties:
+          B: {$ref: "#/$defs/axis", default: {min: 1.05, max: 1000.0, n: 80, spacing: log}}
+          E_range: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, default: [1.0e-3, 1.0e+5]}
+          fits:
+            type: object
+            default: {small_B: [1.1, 3.0], large_B: [100.0, 1000.0]}
+            additionalProperties: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
     required: [grid]
   dynamics:
     type: object

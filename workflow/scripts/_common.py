@@ -2,6 +2,7 @@
 
 import logging
 import sys
+from pathlib import Path
 
 
 def setup_log(snakemake):
@@ -10,3 +11,10 @@ def setup_log(snakemake):
     logging.basicConfig(level=logging.INFO, handlers=handlers, force=True,
                         format="%(asctime)s %(levelname)s %(message)s")
     return logging.getLogger(snakemake.rule)
+
+
+def figure_stem(snakemake) -> str:
+    """The common stem of a figure rule's outputs (one file per format)."""
+    stems = {str(Path(p).with_suffix("")) for p in snakemake.output}
+    assert len(stems) == 1, stems
+    return stems.pop()

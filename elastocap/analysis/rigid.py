@@ -1,0 +1,163 @@
+"""Capillary rise between rigid sheets with the dynamic contact angle (paper eqs. 4.2-4.3).
+
+In the dimensionless variables of the elastic problem (Zm = zm/l, T = t/tau_ve) the rigid-sheet rise of
+paper eq. 4.2, dZhat/dThat = cos(theta_d)/Zhat - 1 with Zhat = Zm B and That = T E B^2, reads
+
+    dZm/dT = E cos(theta_d) / Zm - E B,          theta_d^3 = k dZm/dT    (Tanner, paper eq. 3.4).
+
+The speed relation is implicit; for 0 < Zm < 1/B it has exactly one root with 0 < theta_d < pi/2, since
+theta^3 - k E (cos(theta)/Zm - B) increases strictly in theta from a negative value at 0 to a positive one
+at pi/2. With k = 0 the rise is eq. 4.3, That = -Zhat - ln(1 - Zhat).
+
+Without gravity (B Zm << 1) the problem has no length scale besides k E: with Zm = k E zeta and
+T = k^2 E tau it is zeta dzeta/dtau = cos(theta), theta^3 = dzeta/dtau, solved exactly in parametric form by
+``gravity_free_rise`` (theta from pi/2 at tau = 0 down to 0 as tau -> infinity). The early-time law
+Zm = alpha sqrt(2 E T) therefore has no constant alpha: alpha^2 = zeta^2 / (2 tau) is a function of
+tau = T / (k^2 E) only, rising from alpha^2 ~ (pi/2)^6 tau / 2 (tau << 1, meniscus at the speed
+(pi/2)^3 / k) to alpha^2 ~ 1 - (3/4) (2 tau)^(-1/3) (tau >> 1).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from scipy.integrate import quad, solve_ivp
+from scipy.optimize import brentq
+from scipy.special import sici
+
+from elastocap.model import tanner_angle
+
+HALF_PI = 0.5 * math.pi
+
+
+def meniscus_speed(zm, E, B, k):
+    """dZm/dT of the rigid-sheet rise at height Zm: the root of the implicit Tanner relation (eq. 4.2).
+
+    Returns E (1/Zm - B) when k = 0. For Zm >= 1/B the meniscus does not advance and theta_d = 0
+    (``model.tanner_angle`` gives a receding meniscus no dynamic angle).
+    """
+    if not zm > 0.0:
+        raise ValueError(f"zm must be positive, got {zm!r}")
+    drive = 1.0 / zm - B
+    if k == 0.0 or drive <= 0.0:
+        return E * drive
+    kE = k * E
+    theta = brentq(lambda th: th**3 - kE * (math.cos(th) / zm - B), 0.0, HALF_PI,
+                   xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
+    return theta**3 / k
+
+
+def dynamic_angle(zm, E, B, k):
+    """theta_d of the rigid-sheet rise at height Zm, consistent with ``model.tanner_angle`` (eq. 3.4)."""
+    return float(tanner_angle(meniscus_speed(zm, E, B, k), k))
+
+
+def time_to_reach(zm, E, B, k):
+    """T at which the rigid-sheet meniscus, starting from Zm = 0 at T = 0, reaches Zm: int_0^Zm dZ / v(Z).
+
+    The integrand is regular at Z = 0 (it tends to Z/E for k = 0 and to k/(pi/2)^3 for k > 0).
+    """
+    if zm == 0.0:
+        return 0.0
+    value, _ = quad(lambda z: 1.0 / meniscus_speed(z, E, B, k) if z > 0 else
+                    (0.0 if k == 0 else k / HALF_PI**3), 0.0, zm, epsabs=0.0, epsrel=1e-13, limit=200)
+    return value
+
+
+def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
+    """Zm(T) of the rigid-sheet rise with the Tanner contact angle (paper eq. 4.2), for an array T >= 0.
+
+    The rise starts from Zm = zm0 at T = 0 (zm0 = 0: the classical start; zm0 > 0 matches the initial
+    meniscus height of a dynamic run). It is integrated with solve_ivp (DOP853) in the logarithmic
+    variables ln Zm against ln T, where the early law is smooth, from a start Zm_s at 1e-9 of the
+    smallest length scale (1, 1/B, k E) whose time is the exact quadrature ``time_to_reach``. When B <= 1
+    the liquid reaches the clamp (Zm = 1, "filled") and Zm stays 1 afterwards.
+    """
+    T = np.asarray(T, dtype=float)
+    if np.any(~np.isfinite(T)) or np.any(T < 0):
+        raise ValueError("T must be finite and non-negative")
+    if not (E > 0 and B >= 0 and k >= 0 and 0 <= zm0 < 1):
+        raise ValueError(f"need E > 0, B >= 0, k >= 0, 0 <= zm0 < 1; got E={E}, B={B}, k={k}, zm0={zm0}")
+    if B > 0 and zm0 >= 1.0 / B:
+        raise ValueError(f"zm0 = {zm0} is at or above the rigid equilibrium 1/B = {1.0 / B}")
+    shift = time_to_reach(zm0, E, B, k)
+    times = T.ravel() + shift
+    out = np.empty_like(times)
+
+    scales = [1.0] + ([1.0 / B] if B > 0 else []) + ([k * E] if k > 0 else [])
+    zm_start = 1e-9 * min(scales)
+    t_start = time_to_reach(zm_start, E, B, k)
+
+    early = times < t_start
+    for i in np.flatnonzero(early):
+        out[i] = 0.0 if times[i] == 0 else brentq(
+            lambda z: time_to_reach(z, E, B, k) - times[i], 0.0, zm_start, xtol=1e-300, rtol=1e-14)
+
+    late = ~early
+    if np.any(late):
+        order = np.argsort(times[late])
+        s_eval = np.log(times[late][order])
+
+        def rhs(s, y):
+            zm = math.exp(y[0])
+            return [math.exp(s) * meniscus_speed(zm, E, B, k) / zm]
+
+        def reaches_clamp(s, y):
+            return y[0]
+        reaches_clamp.terminal = True
+        reaches_clamp.direction = 1
+
+        s0 = math.log(t_start)
+        s1 = max(s_eval[-1], s0)
+        sol = solve_ivp(rhs, (s0, s1), [math.log(zm_start)], method="DOP853", t_eval=s_eval,
+                        rtol=rtol, atol=rtol * 1e-2, events=reaches_clamp if B <= 1 else None)
+        if sol.status < 0:
+            raise RuntimeError(f"rigid_rise integration failed: {sol.message}")
+        zm_late = np.ones(s_eval.size)
+        zm_late[:sol.y.shape[1]] = np.exp(sol.y[0])
+        tmp = np.empty_like(zm_late)
+        tmp[order] = zm_late
+        out[late] = tmp
+    return out.reshape(T.shape)
+
+
+def gravity_free_rise(theta):
+    """Exact parametric solution of the gravity-free rigid rise with the Tanner angle (module docstring).
+
+    Returns (zeta, tau) with Zm = k E zeta and T = k^2 E tau, as functions of the dynamic angle
+    theta in (0, pi/2]: zeta = cos(theta) / theta^3 and tau = F(pi/2) - F(theta), where
+    F(x) = [x^6 Ci(x) - x^5 sin x + x^4 cos x + 2 x^3 sin x - 6 x^2 cos x - 24 x sin x - 120 cos x] / (240 x^6)
+    is an antiderivative of sin(x)/x^6 + 3 cos(x)/x^7 = -(dzeta/dx) / x^3.
+    """
+    theta = np.asarray(theta, dtype=float)
+
+    def F(x):
+        s, c = np.sin(x), np.cos(x)
+        ci = sici(x)[1]
+        return (x**6 * ci - x**5 * s + x**4 * c + 2 * x**3 * s - 6 * x**2 * c - 24 * x * s - 120 * c) / (
+            240.0 * x**6)
+
+    zeta = np.cos(theta) / theta**3
+    tau = F(HALF_PI) - F(theta)
+    return zeta, tau
+
+
+def early_prefactor(tau):
+    """alpha in Zm = alpha sqrt(2 E T) for the gravity-free rigid rise, as a function of tau = T/(k^2 E).
+
+    alpha^2 = zeta^2 / (2 tau) on the exact solution of ``gravity_free_rise``; tau is inverted for theta
+    by bracketing (tau decreases strictly in theta). Valid while B Zm << 1.
+    """
+    tau = np.atleast_1d(np.asarray(tau, dtype=float))
+    alpha = np.empty_like(tau)
+    for i, t in enumerate(tau):
+        if not t > 0:
+            raise ValueError("tau must be positive")
+        lo = 1e-3
+        while gravity_free_rise(lo)[1] < t:
+            lo *= 0.5
+        theta = brentq(lambda th: gravity_free_rise(th)[1] - t, lo, HALF_PI, xtol=1e-300, rtol=1e-15)
+        zeta, _ = gravity_free_rise(theta)
+        alpha[i] = zeta / math.sqrt(2.0 * t)
+    return alpha

@@ -1,0 +1,497 @@
+"""The paper's figures (Duprat, Aristoff & Stone 2011, Figs. 2-6) drawn from result tables.
+
+Each function takes DataFrames / dicts (the table contracts of ``elastocap.analysis``), writes
+``out_stem.<fmt>`` through ``style.save`` and returns the caption text. Nothing here solves a model: the
+rigid-sheet curves, profiles and measures arrive as tables; only fitting a prefactor to plotted points
+(``measures.fit_scaling``) and reading the contact time off a trajectory are done here.
+
+A dynamic case is passed as a pair ``(trajectory, params)``: the trajectory table (T, zm, regime, ...) and
+the case parameters (E, B, k and, when dimensional, length [m], h0 [m], tau_r [s], tau_ve [s], fluid).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+import pandas as pd
+from matplotlib import colormaps
+from matplotlib.cm import ScalarMappable
+from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+from matplotlib.ticker import NullFormatter
+
+from elastocap.analysis import measures as ms
+from elastocap.model import FILLED, REGIMES
+from elastocap.plotting import style
+from elastocap.plotting.style import math as sym
+
+PAPER_EXAMPLES = ((7.2, 1.7, "I"), (12.0, 1.9, "II"), (192.0, 3.9, "III"))
+PAPER_BOUNDARIES = (10.0, 30.0, 100.0)
+CATEGORY_ORDER = REGIMES + (FILLED,)
+FLUID_MARKERS = {"V100": "D", "V50": "*", "V10": "+"}
+FLUID_ORDER = ("V10", "V50", "V100")
+
+
+def _fluids(table):
+    names = table["fluid"].astype(str).unique()
+    return sorted(names, key=lambda f: (FLUID_ORDER.index(f) if f in FLUID_ORDER else len(FLUID_ORDER), f))
+
+
+def _fluid_style(fluid):
+    marker = FLUID_MARKERS.get(fluid, "o")
+    return dict(marker=marker, ms=8 if marker == "D" else 6, mfc="none" if marker in "Do" else None)
+
+
+def _marker(regime):
+    return style.REGIME_MARKERS.get(regime, "v")
+
+
+def _category(counts, extra=0):
+    names = [name if counts.get(name, 0) == 1 else f"{name}×{counts[name]}"
+             for name in CATEGORY_ORDER if counts.get(name, 0) > 0]
+    if not names:
+        return "none"
+    return "/".join(names) + ("+" if extra > 0 else "")
+
+
+def regime_labels(regime_map, equilibria=None, stable_only=False):
+    """The category of each regime-map row: its admissible equilibria as 'I', 'I/II', 'II×2', 'filled', ...
+
+    With ``equilibria`` (one row per branch, matched on E and B) the branches are counted per regime,
+    optionally the stable ones only; from the map alone, the has_* / filled flags name the regimes and a
+    trailing '+' marks n_branches exceeding their number (a second branch of one of them). Points with no
+    branch are 'none'.
+    """
+    if equilibria is not None:
+        eq = equilibria[equilibria["stable"].astype(bool)] if stable_only else equilibria
+        key = ["point"] if "point" in eq.columns and "point" in regime_map.columns else ["E", "B"]
+        per_point = {}
+        for (*where, regime), n in eq.groupby(key + ["regime"]).size().items():
+            per_point.setdefault(tuple(where), {})[regime] = int(n)
+        points = zip(*(regime_map[c] for c in key))
+        return pd.Series([_category(per_point.get(tuple(p), {})) for p in points], index=regime_map.index)
+    flags = {name: regime_map[f"has_{name}"].astype(bool).to_numpy() for name in REGIMES}
+    flags[FILLED] = (regime_map["filled"].astype(bool).to_numpy() if "filled" in regime_map.columns
+                     else np.zeros(len(regime_map), bool))
+    n_named = sum(f.astype(int) for f in flags.values())
+    n_branches = (regime_map["n_branches"].to_numpy(int) if "n_branches" in regime_map.columns else n_named)
+    labels = [_category(dict(zip(CATEGORY_ORDER, map(int, row[:-1]))), row[-1])
+              for row in zip(*(flags[c] for c in CATEGORY_ORDER), n_branches - n_named)]
+    return pd.Series(labels, index=regime_map.index)
+
+
+def _order_key(label):
+    parts = label.rstrip("+").split("/")
+    first = parts[0].partition("×")[0]
+    rank = CATEGORY_ORDER.index(first) if first in CATEGORY_ORDER else len(CATEGORY_ORDER)
+    return (label == "none", len(parts), "×" in label or label.endswith("+"), rank, label)
+
+
+def _log_edges(values):
+    v = np.asarray(values, dtype=float)
+    if v.size == 1:
+        return np.array([v[0] / 1.1, v[0] * 1.1])
+    mid = np.sqrt(v[1:] * v[:-1])
+    return np.concatenate(([v[0] ** 2 / mid[0]], mid, [v[-1] ** 2 / mid[-1]]))
+
+
+def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=None, stable_only=False,
+                    examples=PAPER_EXAMPLES, boundaries=PAPER_BOUNDARIES, formats=("png", "pdf"), dpi=150):
+    """Paper Fig. 2: the static regimes and their coexistence in the (E, B) plane, on log axes.
+
+    ``dynamic_finals`` (optional; columns E, B, final_regime) overlays the final states of dynamic runs,
+    one marker per final regime, which makes this also the 'regime map with dynamic final states'.
+    """
+    labels = regime_labels(regime_map, equilibria, stable_only)
+    cats = sorted(labels.unique(), key=_order_key)
+    code = {c: i for i, c in enumerate(cats)}
+    E_vals = np.unique(regime_map["E"].to_numpy(float))
+    B_vals = np.unique(regime_map["B"].to_numpy(float))
+    n = len(regime_map)
+    with style.context():
+        fig = style.figure("map")
+        ax = fig.add_subplot()
+        cmap = ListedColormap([style.regime_colour(c) for c in cats])
+        norm = BoundaryNorm(np.arange(len(cats) + 1) - 0.5, len(cats))
+        gridded = E_vals.size * B_vals.size <= 4 * n
+        if gridded:
+            grid = np.full((B_vals.size, E_vals.size), np.nan)
+            iE = np.searchsorted(E_vals, regime_map["E"].to_numpy(float))
+            iB = np.searchsorted(B_vals, regime_map["B"].to_numpy(float))
+            grid[iB, iE] = [code[c] for c in labels]
+            ax.pcolormesh(_log_edges(E_vals), _log_edges(B_vals), np.ma.masked_invalid(grid),
+                          cmap=cmap, norm=norm, shading="flat", rasterized=True)
+        else:
+            ax.scatter(regime_map["E"], regime_map["B"], c=[code[c] for c in labels], cmap=cmap,
+                       norm=norm, marker="s", s=12, linewidths=0)
+        if "status" in regime_map.columns:
+            bad = regime_map["status"].astype(str).isin(["unverified"]).to_numpy()
+            if bad.any():
+                ax.plot(regime_map["E"][bad], regime_map["B"][bad], "x", color="k", ms=3, mew=0.6)
+        for E in boundaries:
+            ax.axvline(E, color="k", ls="--", lw=1.0)
+        for E, B, regime in examples:
+            ax.plot(E, B, _marker(regime), color="k", ms=7, mec="w", mew=0.8)
+        handles = [Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=c) for c in cats]
+        handles.append(Line2D([], [], color="k", ls="--", lw=1.0,
+                              label=r"paper: $\mathcal{E}$ = " + ", ".join(f"{b:g}" for b in boundaries)))
+        handles += [Line2D([], [], ls="", marker=_marker(r), color="k", mec="w",
+                           label=f"paper example {r} ({E:g}, {B:g})") for E, B, r in examples]
+        n_dyn = 0
+        if dynamic_finals is not None and len(dynamic_finals):
+            for regime, group in dynamic_finals.groupby("final_regime", sort=True):
+                ax.plot(group["E"], group["B"], _marker(str(regime)), ls="", ms=8, mfc="none",
+                        mec="k", mew=1.4)
+                handles.append(Line2D([], [], ls="", marker=_marker(str(regime)), mfc="none",
+                                      mec="k", mew=1.4, ms=8, label=f"dynamics ends in {regime}"))
+                n_dyn += len(group)
+        ax.set(xscale="log", yscale="log", xlabel=f"elastocapillary number {sym('E')}",
+               ylabel=f"Bond number {sym('B')}")
+        ax.set_xlim(_log_edges(E_vals)[[0, -1]])
+        ax.set_ylim(_log_edges(B_vals)[[0, -1]])
+        fig.legend(handles=handles, loc="outside right upper", fontsize=7.5)
+        style.save(fig, out_stem, formats, dpi)
+
+    share = labels.value_counts()
+    parts = ", ".join(f"{c}: {share[c]} ({100 * share[c] / n:.1f} %)" for c in cats)
+    caption = (f"Static regime map on {n} (E, B) points"
+               + (f" ({E_vals.size} x {B_vals.size} log grid)" if gridded else "")
+               + ", shaded by the set of admissible equilibria"
+               + (" (stable branches only)" if stable_only else "")
+               + f" -- {parts}. 'A/B' marks coexistence of regimes A and B, 'A×2' two branches of A"
+               + ("; x marks points with an unverified branch" if "status" in regime_map.columns
+                  and (regime_map["status"].astype(str) == "unverified").any() else "")
+               + ". Dashed lines: the paper's stated boundaries E = "
+               + ", ".join(f"{b:g}" for b in boundaries)
+               + "; black markers: the paper's examples "
+               + ", ".join(f"({E:g}, {B:g}) {r}" for E, B, r in examples) + ".")
+    if n_dyn:
+        caption += f" Open markers: final states of {n_dyn} dynamic runs, by final regime."
+    return caption
+
+
+def _split_wet(profile):
+    """Wet and dry parts of one profile sorted by Z, each including the meniscus point so they join."""
+    p = profile.sort_values("Z")
+    wet = p["wet"].astype(bool).to_numpy()
+    Z, H = p["Z"].to_numpy(float), p["H"].to_numpy(float)
+    if wet.any():
+        i = int(np.flatnonzero(wet)[-1])
+        zm, hm = Z[i], H[i]
+        dry_idx = np.concatenate(([i], np.flatnonzero(~wet & (Z > zm))))
+    else:
+        zm, hm, dry_idx = math.nan, math.nan, np.flatnonzero(~wet)
+    return (Z[wet], H[wet]), (Z[dry_idx], H[dry_idx]), (zm, hm)
+
+
+def _draw_profile(ax, profile, colour, z_scale=1.0, label=None, fill=True):
+    (Zw, Hw), (Zd, Hd), (zm, hm) = _split_wet(profile)
+    for sign in (1, -1):
+        ax.plot(sign * Hw, Zw * z_scale, "-", color=colour, label=label if sign == 1 else None)
+        ax.plot(sign * Hd, Zd * z_scale, "--", color=colour, lw=1.0)
+    if fill and Zw.size:
+        ax.fill_betweenx(Zw * z_scale, -Hw, Hw, color=colour, alpha=0.15, lw=0)
+    if math.isfinite(zm):
+        ax.plot([-hm, hm], [zm * z_scale] * 2, ":", color=colour, lw=1.0)
+        ax.plot([-hm, hm], [zm * z_scale] * 2, "o", color=colour, ms=3.5)
+    return zm
+
+
+def _point_title(key, plain=False):
+    if isinstance(key, tuple) and len(key) == 2:
+        E, B = ("E", "B") if plain else (sym("E"), sym("B"))
+        return f"{E} = {key[0]:g}, {B} = {key[1]:g}"
+    return str(key)
+
+
+def fig2_profiles(profiles_by_point, out_stem, *, formats=("png", "pdf"), dpi=150):
+    """Paper Fig. 2 profiles: static sheet shapes H(Z) at the example points, both sheets drawn (+-H).
+
+    ``profiles_by_point`` maps a point (an (E, B) tuple or a label) to a long-form table Z, H, wet and
+    optionally regime (one curve per regime when several branches coexist). Wet part solid and shaded,
+    dry part dashed, the meniscus marked by a dotted chord with dots.
+    """
+    keys = list(profiles_by_point)
+    with style.context():
+        fig = style.figure((3.0 * max(len(keys), 1) + 0.6, 3.8))
+        axes = fig.subplots(1, max(len(keys), 1), sharey=True, squeeze=False)[0]
+        notes = []
+        for ax, key in zip(axes, keys):
+            table = profiles_by_point[key]
+            groups = list(table.groupby("regime", sort=False)) if "regime" in table.columns else [("", table)]
+            for regime, prof in groups:
+                colour = style.REGIME_COLOURS.get(str(regime), "k") if regime != "" else "k"
+                zm = _draw_profile(ax, prof, colour, label=str(regime) if regime != "" else None)
+                notes.append(f"{_point_title(key, plain=True)}"
+                             + (f" regime {regime}" if regime != "" else "") + f": Zm = {zm:.3f}")
+            ax.set_title(_point_title(key))
+            ax.set_xlabel(r"$\pm H = \pm h/h_0$")
+            ax.set_xlim(-1.15, 1.15)
+            ax.axvline(0, color="0.8", lw=0.6, zorder=0)
+            if len(groups) > 1:
+                ax.legend(loc="lower right")
+        axes[0].set_ylabel(r"$Z = z/\ell$")
+        axes[0].set_ylim(0, 1.02)
+        style.save(fig, out_stem, formats, dpi)
+    return ("Static sheet profiles, both sheets drawn (+-H against Z, the bath at Z = 0 and the clamp at "
+            "Z = 1); wet region solid and shaded, dry region dashed, meniscus marked. " + "; ".join(notes)
+            + ".")
+
+
+def _finite(df, *cols):
+    ok = np.ones(len(df), dtype=bool)
+    for c in cols:
+        ok &= np.isfinite(pd.to_numeric(df[c], errors="coerce").to_numpy(float))
+    return df[ok]
+
+
+def _omitted(df, value, reason):
+    bad = df[~np.isfinite(pd.to_numeric(df[value], errors="coerce").to_numpy(float))]
+    if bad.empty:
+        return ""
+    reasons = bad[reason].astype(str).value_counts() if reason in bad.columns else pd.Series({"?": len(bad)})
+    return (f" {len(bad)} case(s) without {value} are not drawn ("
+            + "; ".join(f"{n} x {r}" for r, n in reasons.items()) + ").")
+
+
+def fig3(measures, out_stem, *, h0=0.18e-3, formats=("png", "pdf"), dpi=150):
+    """Paper Fig. 3: (a) t* in seconds against l in mm at h0 = 0.18 mm for V10, V50, V100;
+    (b) t*/tau_r against B^2 E with t* = 3.6 tau_r (dotted) and t*/tau_r = B^2 E (solid).
+
+    ``measures``: one row per case with length, h0, fluid, t_star_s, t_star_over_tau_r, B2E (from
+    ``measures.summarise``) and t_star_reason.
+    """
+    m = measures.copy()
+    if "B2E" not in m.columns:
+        m["B2E"] = m["B"] ** 2 * m["E"]
+    with style.context():
+        fig = style.figure("wide")
+        ax_a, ax_b = fig.subplots(1, 2)
+        at_h0 = m[np.isclose(pd.to_numeric(m["h0"], errors="coerce"), h0, rtol=1e-6)]
+        drawn_a = _finite(at_h0, "t_star_s", "length")
+        for fluid in _fluids(drawn_a):
+            g = drawn_a[drawn_a["fluid"].astype(str) == fluid].sort_values("length")
+            ax_a.plot(g["length"] * 1e3, g["t_star_s"], ls="-", lw=0.8, label=fluid, **_fluid_style(fluid))
+        ax_a.set(yscale="log", xlabel=r"sheet length $\ell$ (mm)", ylabel=r"$t^*$ (s)",
+                 title=rf"(a) $h_0$ = {h0 * 1e3:g} mm")
+        if len(drawn_a):
+            ax_a.legend()
+        drawn_b = _finite(m, "t_star_over_tau_r", "B2E")
+        for fluid in _fluids(drawn_b):
+            g = drawn_b[drawn_b["fluid"].astype(str) == fluid]
+            ax_b.plot(g["B2E"], g["t_star_over_tau_r"], ls="", label=fluid or "dimensionless",
+                      **_fluid_style(fluid))
+        x = (np.geomspace(max(drawn_b["B2E"].min() / 3, 1e-3), drawn_b["B2E"].max() * 3, 50)
+             if len(drawn_b) else np.geomspace(0.1, 1e3, 50))
+        ax_b.plot(x, np.full_like(x, 3.6), ":", color="k", label=r"$t^* = 3.6\,\tau_r$")
+        ax_b.plot(x, x, "-", color="k", lw=1.0, label=r"$t^*/\tau_r = \mathcal{B}^2\mathcal{E}$")
+        ax_b.set(xscale="log", yscale="log", xlabel=r"$\mathcal{B}^2\mathcal{E} = \tau_{ve}/\tau_r$",
+                 ylabel=r"$t^*/\tau_r$", title="(b)")
+        ax_b.legend()
+        style.save(fig, out_stem, formats, dpi)
+    return ("Time to reach equilibrium, t* = first time zm reaches 99 % of its final value. (a) t* in seconds "
+            f"against the sheet length for h0 = {h0 * 1e3:g} mm ({len(drawn_a)} cases). (b) t*/tau_r against "
+            f"B^2 E ({len(drawn_b)} cases); dotted t* = 3.6 tau_r (rigid sheets), solid t* = tau_ve."
+            + _omitted(m, "t_star_over_tau_r", "t_star_reason"))
+
+
+def _case_axes_units(params):
+    length, tau_ve = params.get("length"), params.get("tau_ve")
+    if length is not None and tau_ve is not None and all(np.isfinite([float(length), float(tau_ve)])):
+        return float(length) * 1e3, float(tau_ve), True
+    return 1.0, 1.0, False
+
+
+def _profile_times(profile_table, n_max=5):
+    times = np.unique(profile_table["T"].to_numpy(float))
+    if times.size <= n_max:
+        return times
+    pick = np.unique(np.round(np.linspace(0, times.size - 1, n_max)).astype(int))
+    return times[pick]
+
+
+def fig4(trajectories, rigid_curves, profiles, out_stem, *, n_profiles=5, formats=("png", "pdf"), dpi=150):
+    """Paper Fig. 4: meniscus height zm (mm) against t (s) for the three regimes (panels a, b, c), each with
+    its rigid-sheet curve (same contact-angle law), and the sheet profiles at the marked times below.
+
+    ``trajectories``: key -> (trajectory, params); ``rigid_curves``: key -> table T, zm; ``profiles``:
+    key -> long-form table T, Z, H, wet. Falls back to Zm against T when a case is not dimensional.
+    """
+    keys = list(trajectories)
+    ncol = max(len(keys), 1)
+    notes = []
+    with style.context():
+        fig = style.figure((3.3 * ncol, 6.4))
+        axes = fig.subplots(2, ncol, squeeze=False, height_ratios=[1.0, 1.1])
+        for j, key in enumerate(keys):
+            traj, params = trajectories[key]
+            z_mm, t_s, dim = _case_axes_units(params)
+            ax, axp = axes[0, j], axes[1, j]
+            ax.plot(traj["T"] * t_s, traj["zm"] * z_mm, color="0.45", lw=2.0, label="elastic sheets")
+            if key in rigid_curves:
+                rc = rigid_curves[key]
+                ax.plot(rc["T"] * t_s, rc["zm"] * z_mm, color="k", lw=1.0, label="rigid sheets")
+            final = str(traj["regime"].iloc[-1]) if "regime" in traj.columns and len(traj) else "?"
+            title = f"({chr(97 + j)}) {sym('E')} = {params['E']:.3g}, {sym('B')} = {params['B']:.3g}"
+            ax.set_title(title)
+            ax.set_xlabel(r"$t$ (s)" if dim else r"$T = t/\tau_{ve}$")
+            ax.set_ylabel(r"$z_m$ (mm)" if dim else r"$Z_m = z_m/\ell$")
+            ax.set_ylim(bottom=0)
+            ax.set_xlim(left=0)
+            if j == 0:
+                ax.legend(loc="lower right")
+            prof = profiles.get(key) if profiles is not None else None
+            if prof is not None and len(prof):
+                times = _profile_times(prof, n_profiles)
+                colours = [colormaps["viridis"](x) for x in np.linspace(0.0, 0.85, times.size)]
+                for t, c in zip(times, colours):
+                    zm_t = _draw_profile(axp, prof[prof["T"] == t], c, z_scale=z_mm,
+                                         label=(f"t = {t * t_s:.3g} s" if dim else f"T = {t:.3g}"), fill=False)
+                    ax.plot(t * t_s, np.interp(t, traj["T"], traj["zm"]) * z_mm, "o", color=c, ms=5,
+                            mec="k", mew=0.5, zorder=5)
+                axp.legend(loc="upper left", fontsize=7)
+            axp.set_xlabel(r"$\pm H = \pm h/h_0$")
+            axp.set_ylabel(r"$z$ (mm)" if dim else r"$Z$")
+            axp.set_xlim(-1.15, 1.15)
+            axp.set_ylim(0, z_mm * 1.02)
+            notes.append(f"({chr(97 + j)}) E = {params['E']:.3g}, B = {params['B']:.3g}"
+                         + (f", l = {z_mm:.3g} mm" if dim else "") + f", final regime {final}")
+        style.save(fig, out_stem, formats, dpi)
+    return ("Meniscus height against time (grey: elastic sheets; black: rigid sheets with the same dynamic "
+            "contact angle) and sheet profiles at the marked times (wet solid, dry dashed, meniscus dotted). "
+            + "; ".join(notes) + ".")
+
+
+def fig5(trajectories, measures, out_stem, *, formats=("png", "pdf"), dpi=150):
+    """Paper Fig. 5: (zm/l)(2E)^(-1/2) against T = t/tau_ve for a family of E, with the classical
+    sqrt(T) line (and the fitted early prefactor alpha when ``measures`` has fit_early_prefactor);
+    inset: T' against E with the E^(-3/2) line and its fitted prefactor.
+
+    ``trajectories``: key -> (trajectory, params); ``measures``: one row per case with E, t_prime.
+    """
+    keys = list(trajectories)
+    Es = np.array([float(trajectories[k][1]["E"]) for k in keys])
+    with style.context():
+        fig = style.figure((6.0, 4.4))
+        ax = fig.add_subplot()
+        norm = LogNorm(vmin=Es.min() if Es.size else 1, vmax=max(Es.max(), Es.min() * 1.01) if Es.size else 10)
+        cmap = colormaps["viridis"]
+        tmin, tmax = math.inf, 0.0
+        for key, E in zip(keys, Es):
+            traj = trajectories[key][0]
+            t = traj[traj["T"] > 0]
+            ax.plot(t["T"], t["zm"] / math.sqrt(2 * E), color=cmap(norm(E)), lw=1.2)
+            if len(t):
+                tmin, tmax = min(tmin, t["T"].min()), max(tmax, t["T"].max())
+        if not math.isfinite(tmin):
+            tmin, tmax = 1e-6, 1.0
+        x = np.geomspace(tmin, tmax, 50)
+        ax.plot(x, np.sqrt(x), "--", color="k", lw=1.0, label=r"$Z_m = \sqrt{2\mathcal{E}T}$ (rigid, $\theta_d = 0$)")
+        alpha = math.nan
+        if measures is not None and "fit_early_prefactor" in measures.columns:
+            vals = pd.to_numeric(measures["fit_early_prefactor"], errors="coerce").dropna()
+            if len(vals):
+                alpha = float(np.median(vals))
+                ax.plot(x, alpha * np.sqrt(x), "-", color="k", lw=1.0,
+                        label=rf"$Z_m = {alpha:.2f}\sqrt{{2\mathcal{{E}}T}}$ (median fit)")
+        ax.set(xscale="log", yscale="log", xlabel=r"$T = t/\tau_{ve}$",
+               ylabel=r"$(z_m/\ell)\,(2\mathcal{E})^{-1/2}$")
+        ax.legend(loc="upper left")
+        if Es.size:
+            sm = ScalarMappable(norm=norm, cmap=cmap)
+            bar = fig.colorbar(sm, ax=ax, label=sym("E"))
+            ticks = np.unique(Es)
+            if ticks.size <= 8:
+                bar.set_ticks(ticks, labels=[f"{e:.3g}" for e in ticks])
+                bar.ax.yaxis.set_minor_formatter(NullFormatter())
+        prefactor = ms.fit_scaling([], [], -1.5)
+        n_tp = 0
+        if measures is not None and {"E", "t_prime"} <= set(measures.columns):
+            pts = _finite(measures, "E", "t_prime")
+            pts = pts[pts["t_prime"] > 0]
+            n_tp = len(pts)
+            inset = ax.inset_axes([0.62, 0.1, 0.35, 0.36])
+            inset.plot(pts["E"], pts["t_prime"], "+", color="k", ms=6)
+            prefactor = ms.fit_scaling(pts["E"], pts["t_prime"], -1.5)
+            if prefactor.ok:
+                xe = np.geomspace(pts["E"].min() / 1.5, pts["E"].max() * 1.5, 20)
+                inset.plot(xe, prefactor.value * xe**-1.5, "-", color="k", lw=0.8)
+                inset.text(0.95, 0.92, rf"${prefactor.value:.3g}\,\mathcal{{E}}^{{-3/2}}$",
+                           transform=inset.transAxes, ha="right", va="top", fontsize=7.5)
+            inset.set(xscale="log", yscale="log")
+            inset.set_xlabel(sym("E"), fontsize=8, labelpad=1)
+            inset.set_ylabel(r"$T'$", fontsize=8, labelpad=1)
+            inset.tick_params(labelsize=7)
+            inset.xaxis.set_minor_formatter(NullFormatter())
+            inset.yaxis.set_minor_formatter(NullFormatter())
+        style.save(fig, out_stem, formats, dpi)
+    caption = (f"Rescaled meniscus position (zm/l)(2E)^(-1/2) against T = t/tau_ve for {len(keys)} cases "
+               f"(colour: E from {Es.min():.3g} to {Es.max():.3g}); dashed: classical rise sqrt(T)"
+               if Es.size else "No trajectories")
+    if math.isfinite(alpha):
+        caption += f"; solid: median fitted early prefactor alpha = {alpha:.3f} (paper 0.65)"
+    if n_tp:
+        caption += (f". Inset: T' (departure from the rigid rise with the same contact law) against E for "
+                    f"{n_tp} cases" + (f", with T' = {prefactor.value:.3g} E^(-3/2) fitted (paper 0.25)"
+                                       if prefactor.ok else f" ({prefactor.reason})"))
+    if measures is not None and "t_prime" in measures.columns:
+        caption += "." + _omitted(measures, "t_prime", "t_prime_reason")
+    return caption
+
+
+PAPER_FIG6 = {"early": (0.65, 0.5), "wedge": (0.28, 1 / 3), "late": (0.11, 1 / 13)}
+
+
+def _fit_values(fit):
+    if isinstance(fit, Mapping):
+        window = fit.get("window", (fit.get("T0", math.nan), fit.get("T1", math.nan)))
+        return float(fit["exponent"]), float(fit["prefactor"]), tuple(window), fit.get("reason", "")
+    return fit.exponent, fit.prefactor, tuple(fit.window), fit.reason
+
+
+def fig6(trajectory, fits, out_stem, *, formats=("png", "pdf"), dpi=150):
+    """Paper Fig. 6(b): (zm/l)(2E)^(-1/2) against T on log-log axes with the fitted power laws
+    c T^n (solid inside its fit window, dotted outside; windows shaded), and the first contact marked.
+
+    ``trajectory``: (trajectory, params); ``fits``: name -> ``measures.PowerLawFit`` or a dict with
+    exponent, prefactor and window (or T0, T1).
+    """
+    traj, params = trajectory
+    E = float(params["E"])
+    t = traj[traj["T"] > 0]
+    notes = []
+    with style.context():
+        fig = style.figure((5.6, 4.2))
+        ax = fig.add_subplot()
+        ax.plot(t["T"], t["zm"] / math.sqrt(2 * E), color="0.45", lw=2.0, label="numerics")
+        palette = ["#1f5fa8", "#c8424a", "#2a8a4a", "#8a4aa8", "#a87a2a"]
+        T_lo, T_hi = (t["T"].min(), t["T"].max()) if len(t) else (1e-6, 1.0)
+        for i, (name, fit) in enumerate(fits.items()):
+            n, c, (T0, T1), reason = _fit_values(fit)
+            colour = palette[i % len(palette)]
+            if reason or not (math.isfinite(n) and math.isfinite(c)):
+                notes.append(f"{name}: not fitted ({reason})")
+                continue
+            ax.axvspan(T0, T1, color=colour, alpha=0.08, lw=0)
+            xw = np.geomspace(T0, T1, 30)
+            ax.plot(xw, c * xw**n, "-", color=colour, lw=1.3, label=rf"{name}: ${c:.3g}\,T^{{{n:.3f}}}$")
+            xo = np.geomspace(max(T0 / 10, T_lo), min(T1 * 10, T_hi), 60)
+            ax.plot(xo, c * xo**n, ":", color=colour, lw=1.0)
+            paper = PAPER_FIG6.get(name)
+            notes.append(f"{name}: Zm = {c:.3g} sqrt(2E) T^{n:.4f} on [{T0:g}, {T1:g}]"
+                         + (f" (paper {paper[0]:g} T^{paper[1]:.3g})" if paper else ""))
+        contact = ms.t_contact(traj)
+        if contact.ok:
+            ax.axvline(contact.value, color="k", ls="--", lw=0.8, label=rf"first contact $T$ = {contact.value:.3g}")
+        ax.set(xscale="log", yscale="log", xlabel=r"$T = t/\tau_{ve}$",
+               ylabel=r"$(z_m/\ell)\,(2\mathcal{E})^{-1/2}$",
+               title=f"{sym('E')} = {E:.3g}, {sym('B')} = {float(params['B']):.3g}")
+        ax.legend(loc="lower right", fontsize=7.5)
+        style.save(fig, out_stem, formats, dpi)
+    return (f"Meniscus position for E = {E:.3g}, B = {float(params['B']):.3g} on log-log axes with fitted "
+            "power laws (solid in the shaded fit window, dotted outside). " + "; ".join(notes)
+            + (f"; first contact at T = {contact.value:.4g} (paper 0.118)." if contact.ok
+               else f"; {contact.reason}."))
