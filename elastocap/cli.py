@@ -48,6 +48,16 @@ def node_count(text: str) -> int:
     return value
 
 
+def step_count(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
+    if not 1 <= value <= 10_000_000:
+        raise argparse.ArgumentTypeError(f"must be between 1 and 10000000, got {value}")
+    return value
+
+
 def _print_table(rows: list[tuple[str, object, str]]) -> None:
     width = max(len(name) for name, _, _ in rows)
     for name, value, note in rows:
@@ -123,7 +133,7 @@ def _cmd_simulate(args) -> int:
     if out.suffix not in (".csv", ".parquet"):
         return _fail(args, f"argument --out: must end in .csv or .parquet, got {args.out!r}")
     result = simulate(args.E, args.B, k=k, contact=args.contact, delta=args.delta, t_end=args.t_end,
-                      n_nodes=args.n_nodes)
+                      n_nodes=args.n_nodes, rtol=args.rtol, max_steps=args.max_steps)
     write_table(result.trajectory, out)
     write_table(result.profiles, out.with_name(out.stem + ".profiles" + out.suffix))
     print(f"{result.status}: {result.message} ({len(result.trajectory)} rows -> {out})")
@@ -181,6 +191,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--delta", type=positive, help="film thickness (with --contact film)")
     r.add_argument("--t-end", type=positive, default=10.0, help="end time in units of tau_ve")
     r.add_argument("--n-nodes", type=node_count, default=80, help="grid nodes on the wet part")
+    r.add_argument("--rtol", type=positive, default=1e-6, help="local error tolerance of the BDF2 stepper")
+    r.add_argument("--max-steps", type=step_count, default=20000, help="stop (exit 1) after this many steps")
     r.add_argument("--out", required=True, help="trajectory file (.csv or .parquet)")
     r.set_defaults(func=_cmd_simulate, prog="elastocap simulate")
     return parser

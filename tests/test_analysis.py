@@ -9,7 +9,7 @@ from scipy.integrate import quad
 from scipy.optimize import brentq
 
 from elastocap.analysis import measures as ms
-from elastocap.analysis import rigid
+from elastocap import rigid
 from elastocap.model import rigid_rise_time_hat, tanner_angle
 
 

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar
 
-from elastocap.analysis.rigid import rigid_rise
+from elastocap.rigid import rigid_rise
 
 CONTACT_REGIMES = ("II", "III")
 

@@ -1,4 +1,4 @@
-DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py")
+DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py")
 
 
 rule case_parameters:
