@@ -12,7 +12,7 @@ dynamics:
   solver:
     n_nodes: 80
     rtol: 1.0e-6
-    t_end: 10.0
+    t_end: 100.0
     zm0: 1.0e-3
     contact: sharp
   cases:
@@ -30,6 +30,13 @@ dynamics:
     V100_l30: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}}
     V100_l40: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}}
     V100_l50: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}}
+    # the film model (model.md section 3) at three film thicknesses, for Figs. 4(b) and 4(c)
+    fig4b_film_1e-2: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-2}
+    fig4b_film_3e-3: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 3.0e-3}
+    fig4b_film_1e-3: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-3}
+    fig4c_film_1e-2: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-2}
+    fig4c_film_3e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 3.0e-3}
+    fig4c_film_1e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-3}
 
 analysis:
   t_star_fraction: 0.99

@@ -17,3 +17,5 @@ dynamics:
 figures:
   dpi: 60
   formats: [png]
+  fig4_cases: [fig4a]
+  fig6_case: fig4a

@@ -17,6 +17,7 @@ import yaml
 from . import params
 
 MAX_GRID_POINTS = 10**8
+FIGURE_CASES = {"fig4_cases": ["fig4a", "fig4b", "fig4c"], "fig6_case": "fig4b"}
 
 
 def load_schema(path) -> dict:
@@ -114,6 +115,13 @@ def check_config(config, schema) -> list[str]:
         for name, case in cases.items():
             if isinstance(case, dict):
                 errors += _case_errors(name, case)
+        figures = config.get("figures", {}) if isinstance(config.get("figures"), dict) else {}
+        named = [("figures.fig4_cases", c) for c in figures.get("fig4_cases", FIGURE_CASES["fig4_cases"])
+                 if isinstance(c, str)]
+        named.append(("figures.fig6_case", figures.get("fig6_case", FIGURE_CASES["fig6_case"])))
+        for key, case in named:
+            if cases and isinstance(case, str) and case not in cases:
+                errors.append(f"{key}: {case!r} is not one of dynamics.cases ({', '.join(sorted(cases))})")
     return errors
 
 

@@ -65,6 +65,7 @@ BAD = {
                         "dynamics.cases.x.contact"),
     "string dpi": (mutate(("figures", "dpi"), "high"), "figures.dpi"),
     "unknown format": (mutate(("figures", "formats"), ["bmp"]), "figures.formats.0"),
+    "figure case not a case": (mutate(("figures", "fig6_case"), "fig9"), "figures.fig6_case"),
     "fraction above one": (mutate(("analysis", "t_star_fraction"), 1.5), "analysis.t_star_fraction"),
 }
 

@@ -4,21 +4,19 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from . import style
 
 
 def cases_plane(cases, outputs, dpi=150):
     """Scatter of each case's (E, B) on log axes, labelled by case name; one file per output path."""
-    fig, ax = plt.subplots(figsize=(5.0, 3.6), layout="constrained")
-    ax.scatter(cases["E"], cases["B"], s=18, color="k")
-    for _, row in cases.iterrows():
-        ax.annotate(row["case"], (row["E"], row["B"]), fontsize=7, xytext=(3, 3), textcoords="offset points")
-    ax.set(xscale="log", yscale="log", xlabel=r"elastocapillary number $\mathcal{E}$",
-           ylabel=r"Bond number $\mathcal{B}$", title="dynamic cases")
-    for path in outputs:
-        meta = {"CreationDate": None} if Path(path).suffix == ".pdf" else {"Software": None}
-        fig.savefig(path, dpi=dpi, metadata=meta)
-    plt.close(fig)
+    with style.context():
+        fig = style.figure((5.0, 3.6))
+        ax = fig.add_subplot()
+        ax.scatter(cases["E"], cases["B"], s=18, color="k")
+        for _, row in cases.iterrows():
+            ax.annotate(row["case"], (row["E"], row["B"]), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.set(xscale="log", yscale="log", xlabel=f"elastocapillary number {style.math('E')}",
+               ylabel=f"Bond number {style.math('B')}", title="dynamic cases")
+    stems = {str(Path(p).with_suffix("")) for p in outputs}
+    formats = [Path(p).suffix[1:] for p in outputs]
+    style.save(fig, stems.pop(), formats=formats, dpi=dpi)

@@ -1,3 +1,6 @@
+ANALYSIS_CODE = code_hash(PACKAGE / "analysis", PACKAGE / "model.py", PACKAGE / "rigid.py")
+
+
 rule cases_table:
     input:
         expand("results/dynamics/{case}/parameters.json", case=CASES),
@@ -7,3 +10,52 @@ rule cases_table:
         "logs/analysis/cases_table.log",
     script:
         "../scripts/cases_table.py"
+
+
+rule analysis_case:
+    input:
+        trajectory="results/dynamics/{case}/trajectory.parquet",
+        result="results/dynamics/{case}/result.json",
+    output:
+        measures="results/dynamics/{case}/measures.json",
+        rigid="results/dynamics/{case}/rigid.parquet",
+    params:
+        analysis=canonical(config["analysis"]),
+        allow_tensile=config["statics"]["allow_tensile"],
+        code=ANALYSIS_CODE,
+    log:
+        "logs/analysis/{case}.log",
+    script:
+        "../scripts/analysis_case.py"
+
+
+rule dynamics_measures:
+    input:
+        expand("results/dynamics/{case}/measures.json", case=CASES),
+    output:
+        csv="results/tables/dynamics_measures.csv",
+        parquet="results/tables/dynamics_measures.parquet",
+    log:
+        "logs/analysis/dynamics_measures.log",
+    script:
+        "../scripts/dynamics_measures.py"
+
+
+rule paper_comparison:
+    input:
+        regime_map="results/statics/regime_map.parquet",
+        example_profiles="results/statics/example_profiles.parquet",
+        edge="results/tables/regime_I_edge_exponents.csv",
+        measures="results/tables/dynamics_measures.parquet",
+    output:
+        csv=report("results/tables/paper_comparison.csv", caption="../report/paper_comparison.rst",
+                   category="Comparison"),
+        md="results/tables/paper_comparison.md",
+    params:
+        figures=canonical({k: config["figures"][k] for k in ("fig4_cases", "fig6_case")}),
+        examples=config["statics"]["examples"],
+        code=ANALYSIS_CODE,
+    log:
+        "logs/analysis/paper_comparison.log",
+    script:
+        "../scripts/paper_comparison.py"

@@ -26,4 +26,13 @@ def all_outputs():
                "results/tables/regime_I_edge_exponents.csv", "results/tables/cases.csv"]
     outputs += expand("results/dynamics/{case}/parameters.json", case=CASES)
     outputs += figure_files("cases_EB") + figure_files("fig2_regime_map") + figure_files("fig2_profiles")
+    outputs += figure_files("fig2_regime_map_other_convention")
+    outputs += expand("results/dynamics/{case}/{name}", case=CASES,
+                      name=["trajectory.parquet", "profiles.parquet", "events.csv", "result.json",
+                            "measures.json"])
+    outputs += ["results/tables/dynamics_measures.csv", "results/tables/paper_comparison.csv",
+                "results/tables/paper_comparison.md"]
+    for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
+                 "regime_map_dynamics"):
+        outputs += figure_files(stem)
     return outputs

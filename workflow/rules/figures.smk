@@ -39,3 +39,103 @@ rule figure_fig2_profiles:
         "logs/figures/fig2_profiles.log",
     script:
         "../scripts/figure_fig2_profiles.py"
+
+
+rule figure_fig2_regime_map_other_convention:
+    input:
+        regime_map="results/statics/other_convention/regime_map.parquet",
+        equilibria="results/statics/other_convention/equilibria.parquet",
+    output:
+        report(figure_files("fig2_regime_map_other_convention"), caption="../report/fig2_regime_map_other_convention.rst",
+               category="Statics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/fig2_regime_map_other_convention.log",
+    script:
+        "../scripts/figure_fig2_regime_map.py"
+
+
+def case_files(cases, name):
+    return [f"results/dynamics/{case}/{name}" for case in cases]
+
+
+FIG4_CASES = config["figures"]["fig4_cases"]
+FIG6_CASE = config["figures"]["fig6_case"]
+
+
+rule figure_fig3:
+    input:
+        "results/tables/dynamics_measures.parquet",
+    output:
+        report(figure_files("fig3_equilibrium_time"), caption="../report/fig3.rst", category="Dynamics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/fig3.log",
+    script:
+        "../scripts/figure_fig3.py"
+
+
+rule figure_fig4:
+    input:
+        trajectories=case_files(FIG4_CASES, "trajectory.parquet"),
+        results=case_files(FIG4_CASES, "result.json"),
+        rigid=case_files(FIG4_CASES, "rigid.parquet"),
+        profiles=case_files(FIG4_CASES, "profiles.parquet"),
+    output:
+        report(figure_files("fig4_regimes"), caption="../report/fig4.rst", category="Dynamics"),
+    params:
+        figures=FIGURES,
+        cases=FIG4_CASES,
+    log:
+        "logs/figures/fig4.log",
+    script:
+        "../scripts/figure_fig4.py"
+
+
+rule figure_fig5:
+    input:
+        trajectories=case_files(CASES, "trajectory.parquet"),
+        results=case_files(CASES, "result.json"),
+        measures="results/tables/dynamics_measures.parquet",
+    output:
+        report(figure_files("fig5_collapse"), caption="../report/fig5.rst", category="Dynamics"),
+    params:
+        figures=FIGURES,
+        cases=CASES,
+    log:
+        "logs/figures/fig5.log",
+    script:
+        "../scripts/figure_fig5.py"
+
+
+rule figure_fig6:
+    input:
+        trajectory=f"results/dynamics/{FIG6_CASE}/trajectory.parquet",
+        result=f"results/dynamics/{FIG6_CASE}/result.json",
+        measures=f"results/dynamics/{FIG6_CASE}/measures.json",
+    output:
+        report(figure_files("fig6_power_laws"), caption="../report/fig6.rst", category="Dynamics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/fig6.log",
+    script:
+        "../scripts/figure_fig6.py"
+
+
+rule figure_regime_map_dynamics:
+    input:
+        regime_map="results/statics/regime_map.parquet",
+        equilibria="results/statics/equilibria.parquet",
+        measures="results/tables/dynamics_measures.parquet",
+    output:
+        report(figure_files("regime_map_dynamics"), caption="../report/regime_map_dynamics.rst",
+               category="Dynamics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/regime_map_dynamics.log",
+    script:
+        "../scripts/figure_regime_map_dynamics.py"

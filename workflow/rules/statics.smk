@@ -72,3 +72,19 @@ rule statics_edge:
         "logs/statics/edge.log",
     script:
         "../scripts/statics_edge.py"
+
+
+rule statics_other_convention:
+    input:
+        "results/statics/grid.parquet",
+    output:
+        equilibria="results/statics/other_convention/equilibria.parquet",
+        regime_map="results/statics/other_convention/regime_map.parquet",
+    params:
+        solver=canonical(statics_solver() | {"allow_tensile": not config["statics"]["allow_tensile"]}),
+        chunks=1,
+    threads: config["statics"]["collocation"]["threads"]
+    log:
+        "logs/statics/other_convention.log",
+    script:
+        "../scripts/statics_chunk.py"

@@ -132,10 +132,19 @@ properties:
     properties:
       t_star_fraction: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.99}
       t_prime_departure: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05}
-      plateau_exponent: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05}
+      plateau_exponent: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05,
+                         description: a plateau is where d ln Zm / d ln T stays below this}
+      settled_exponent: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 1.0e-3,
+                         description: a run is settled when its final local exponent is below this}
+      exponent_smoothing: {type: number, minimum: 0, maximum: 10, default: 0.0}
+      final_value: {type: string, enum: [last_row, equilibrium], default: last_row,
+                    description: "t*: the final zm from the run's last row or from the matching static equilibrium"}
+      contact_gap: {type: [number, "null"], minimum: 0, default: null,
+                    description: film model -- the tips count as touching when H(0) is below this}
+      t_prime_t_min: {type: number, minimum: 0, default: 0.0}
       fits:
         type: object
-        default: {}
+        default: {early: [1.0e-5, 1.0e-3], wedge: [1.0e-2, 1.0e-1], late: [0.3, 3.0]}
         description: power-law fit windows [T0, T1] in units of tau_ve, per named law
         additionalProperties:
           type: array
@@ -154,4 +163,7 @@ properties:
         minItems: 1
         uniqueItems: true
         items: {type: string, enum: [png, pdf, svg]}
+      fig4_cases: {type: array, items: {type: string}, default: [fig4a, fig4b, fig4c], maxItems: 6}
+      fig6_case: {type: string, default: fig4b}
+      family_h0: {$ref: "#/$defs/positive", default: 0.00018, description: "h0 (m) of the sheet-length family of Figs. 3a and 5"}
 required: [statics]

@@ -5,7 +5,7 @@ from elastocap.statics.grid import solve_points
 
 log = setup_log(snakemake)
 grid = read_table(snakemake.input[0])
-lo, hi = chunk_bounds(len(grid), snakemake.params.chunks, int(snakemake.wildcards.chunk))
+lo, hi = chunk_bounds(len(grid), snakemake.params.chunks, int(snakemake.wildcards.get("chunk", 0)))
 part = grid.iloc[lo:hi]
 solver = snakemake.params.solver
 colloc = dict(solver["collocation"], threads=snakemake.threads)

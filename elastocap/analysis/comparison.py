@@ -1,0 +1,138 @@
+"""The paper's reported numbers (model.md section 5) set beside the computed ones.
+
+Each row: id, figure, quantity, paper value, computed value, relative difference (numbers) or
+match/differ (labels), and the definition used for the computed value. Values the computation cannot
+provide (e.g. no run reached equilibrium) are written as missing with the reason in `note`, never as a
+made-up number.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from .measures import fit_scaling
+
+PAPER = {
+    "fig2_points": ("Fig. 2", "number of (E, B) pairs in the map", 120000),
+    "fig2_example_I": ("Fig. 2", "regime at (E, B) = (7.2, 1.7)", "I"),
+    "fig2_example_II": ("Fig. 2", "regime at (E, B) = (12, 1.9)", "II"),
+    "fig2_example_III": ("Fig. 2", "regime at (E, B) = (192, 3.9)", "III"),
+    "fig2_I_upper_B2": ("Fig. 2", "upper E of regime I at B = 2 (paper: I for E <~ 10)", 10.0),
+    "fig2_III_lower_B2": ("Fig. 2", "lowest E of regime III at B = 2 (paper: III for E >~ 100)", 100.0),
+    "fig2_coexist_lo_B2": ("Fig. 2", "I/II coexistence, lower E at B = 2", 10.0),
+    "fig2_coexist_hi_B2": ("Fig. 2", "I/II coexistence, upper E at B = 2", 30.0),
+    "fig2_edge_small_B": ("Fig. 2", "exponent of the regime-I upper edge E(B), small B", -1.0),
+    "fig2_edge_large_B": ("Fig. 2", "exponent of the regime-I upper edge E(B), B >> 1", 1.0),
+    "fig3_rigid": ("Fig. 3(b)", "t*/tau_r for B^2 E <~ 10", 3.6),
+    "fig3_viscoelastic": ("Fig. 3(b)", "t*/tau_ve for B^2 E >~ 10", 1.0),
+    "fig5_alpha": ("Fig. 5", "early prefactor alpha in Zm = alpha sqrt(2 E T)", 0.65),
+    "fig5_Tprime": ("Fig. 5", "prefactor c of T' = c E^(-3/2)", 0.25),
+    "fig5_zm_prime": ("Fig. 5", "zm / l_ec at T'", 0.5),
+    "fig5_max_E": ("Fig. 5", "largest E whose run reaches equilibrium", 35.0),
+    "fig6_early_exponent": ("Fig. 6", "early exponent", 0.5),
+    "fig6_early_prefactor": ("Fig. 6", "early prefactor c in Zm = c sqrt(2E) T^n", 0.65),
+    "fig6_wedge_exponent": ("Fig. 6", "wedge exponent", 1.0 / 3.0),
+    "fig6_wedge_prefactor": ("Fig. 6", "wedge prefactor", 0.28),
+    "fig6_late_exponent": ("Fig. 6", "late exponent", 1.0 / 13.0),
+    "fig6_late_prefactor": ("Fig. 6", "late prefactor (numerics)", 0.11),
+    "fig6_contact": ("Fig. 6", "time T at which the sheets touch", 0.118),
+}
+
+COLUMNS = ["id", "figure", "quantity", "paper", "computed", "relative_difference", "note"]
+
+
+def _row_at_B(regime_map, B):
+    Bs = np.unique(regime_map["B"].to_numpy(float))
+    b = Bs[np.argmin(np.abs(np.log(Bs / B)))]
+    return regime_map[regime_map["B"] == b].sort_values("E"), b
+
+
+def _example_regimes(profiles, E, B):
+    sel = profiles[np.isclose(profiles["E"], E) & np.isclose(profiles["B"], B)]
+    regimes = sel.drop_duplicates("branch")["regime"].tolist()
+    return "+".join(regimes) if regimes else "none"
+
+
+def _measure(measures, case, column):
+    row = measures[measures["case"] == case]
+    if row.empty or column not in row:
+        return math.nan, f"case {case!r} or column {column!r} not in the measures table"
+    value = float(row[column].iloc[0])
+    reason_col = column.rsplit("_", 1)[0] + "_reason" if column.startswith("fit_") else f"{column}_reason"
+    reason = str(row[reason_col].iloc[0]) if reason_col in row and isinstance(row[reason_col].iloc[0], str) else ""
+    return value, reason
+
+
+def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples):
+    """id -> (value, note) for every row of PAPER."""
+    out = {"fig2_points": (len(regime_map), "grid points in results/statics/regime_map.parquet")}
+    for (E, B), key in zip(examples, ("fig2_example_I", "fig2_example_II", "fig2_example_III")):
+        out[key] = (_example_regimes(example_profiles, E, B), "every admissible branch at the exact point")
+    row, b = _row_at_B(regime_map, 2.0)
+    E_I = row.loc[row["has_I"], "E"]
+    out["fig2_I_upper_B2"] = (float(E_I.max()) if len(E_I) else math.nan, f"largest grid E with regime I at B = {b:.4g}")
+    E_III = row.loc[row["has_III"], "E"]
+    out["fig2_III_lower_B2"] = (float(E_III.min()) if len(E_III) else math.nan, f"smallest grid E with regime III at B = {b:.4g}")
+    both = row.loc[row["has_I"] & row["has_II"], "E"]
+    note = f"grid points with both I and II at B = {b:.4g}" if len(both) else f"no I/II coexistence at B = {b:.4g}"
+    out["fig2_coexist_lo_B2"] = (float(both.min()) if len(both) else math.nan, note)
+    out["fig2_coexist_hi_B2"] = (float(both.max()) if len(both) else math.nan, note)
+    fits = edge_exponents.set_index("window")
+    for key, window in (("fig2_edge_small_B", "small_B"), ("fig2_edge_large_B", "large_B")):
+        if window in fits.index:
+            r = fits.loc[window]
+            out[key] = (float(r["exponent"]), f"fit of ln E_I against ln B for {r['B_min']:g} <= B <= {r['B_max']:g}")
+        else:
+            out[key] = (math.nan, f"no {window} window in the edge fits")
+
+    m = measures
+    settled = m[m["run_status"] == "equilibrium"] if "run_status" in m else m.iloc[:0]
+    small, large = settled[settled["B2E"] <= 10], settled[settled["B2E"] > 10]
+    out["fig3_rigid"] = (float(small["t_star_over_tau_r"].median()) if len(small) else math.nan,
+                         f"median over {len(small)} settled runs with B^2 E <= 10")
+    out["fig3_viscoelastic"] = (float(large["t_star"].median()) if len(large) else math.nan,
+                                f"median t*/tau_ve over {len(large)} settled runs with B^2 E > 10")
+    out["fig5_alpha"] = _measure(m, fig6_case, "fit_early_prefactor")
+    tp = fit_scaling(m["E"], m["t_prime"], -1.5) if "t_prime" in m else None
+    out["fig5_Tprime"] = ((tp.value, f"geometric mean of T' E^(3/2) over {tp.details.get('n_points', 0)} runs")
+                          if tp is not None and not tp.reason else (math.nan, "no T' measured"))
+    zp = m["zm_prime_over_lec"].dropna() if "zm_prime_over_lec" in m else pd.Series(dtype=float)
+    out["fig5_zm_prime"] = (float(zp.median()) if len(zp) else math.nan, f"median over {len(zp)} runs")
+    out["fig5_max_E"] = (float(settled["E"].max()) if len(settled) else math.nan,
+                         f"largest E among {len(m)} runs with status 'equilibrium' (E up to {m['E'].max():.4g} run)")
+    for key, col in (("fig6_early_exponent", "fit_early_exponent"), ("fig6_early_prefactor", "fit_early_prefactor"),
+                     ("fig6_wedge_exponent", "fit_wedge_exponent"), ("fig6_wedge_prefactor", "fit_wedge_prefactor"),
+                     ("fig6_late_exponent", "fit_late_exponent"), ("fig6_late_prefactor", "fit_late_prefactor"),
+                     ("fig6_contact", "t_contact")):
+        out[key] = _measure(m, fig6_case, col)
+    return out
+
+
+def comparison_table(computed: dict) -> pd.DataFrame:
+    rows = []
+    for key, (figure, quantity, paper) in PAPER.items():
+        value, note = computed.get(key, (math.nan, "not computed"))
+        if isinstance(paper, str):
+            rel = "match" if value == paper else "differ"
+        else:
+            rel = (value - paper) / abs(paper) if isinstance(value, (int, float)) and math.isfinite(value) else math.nan
+        rows.append({"id": key, "figure": figure, "quantity": quantity, "paper": paper, "computed": value,
+                     "relative_difference": rel, "note": note})
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def to_markdown(table: pd.DataFrame) -> str:
+    def fmt(v):
+        if isinstance(v, float):
+            return "—" if math.isnan(v) else f"{v:.4g}"
+        return str(v)
+
+    lines = ["| " + " | ".join(COLUMNS[1:]) + " |", "|" + " --- |" * (len(COLUMNS) - 1)]
+    for rec in table.to_dict("records"):
+        rel = rec["relative_difference"]
+        rec["relative_difference"] = f"{rel:+.1%}" if isinstance(rel, float) and math.isfinite(rel) else fmt(rel)
+        lines.append("| " + " | ".join(fmt(rec[c]) for c in COLUMNS[1:]) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,12 @@
+from _common import setup_log
+from elastocap.analysis.comparison import comparison_table, computed_values, to_markdown
+from elastocap.io import read_table, write_table, write_text
+
+log = setup_log(snakemake)
+inp = snakemake.input
+values = computed_values(regime_map=read_table(inp.regime_map), example_profiles=read_table(inp.example_profiles),
+                         edge_exponents=read_table(inp.edge), measures=read_table(inp.measures),
+                         fig6_case=snakemake.params.figures["fig6_case"], examples=snakemake.params.examples)
+table = comparison_table(values)
+write_table(table.astype({"paper": str, "computed": str}), snakemake.output.csv)
+write_text(to_markdown(table), snakemake.output.md)
