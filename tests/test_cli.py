@@ -51,3 +51,32 @@ def test_bad_arguments_one_line_exit_2(args, name):
     assert name in proc.stderr
     assert "Traceback" not in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+
+
+def test_simulate_contract(tmp_path):
+    out = tmp_path / "run.csv"
+    proc = cli("simulate", "--E", "11.4", "--B", "2", "--gamma", "60", "--aspect", "0.0072", "--t-end", "0.01",
+               "--n-nodes", "21", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    import pandas as pd
+
+    table = pd.read_csv(out)
+    for column in ("T", "zm", "zc", "h_tip", "regime", "tip_force", "theta_d", "volume", "status"):
+        assert column in table
+    assert len(table) >= 200
+    assert set(table["regime"]) <= {"I", "II", "III"}
+    assert (tmp_path / "run.profiles.csv").exists()
+
+
+def test_simulate_parquet_and_failure_exit_1(tmp_path):
+    out = tmp_path / "run.parquet"
+    proc = cli("simulate", "--E", "11.4", "--B", "2", "--k", "0.0126", "--max-steps", "5", "--n-nodes", "21",
+               "--out", str(out))
+    assert proc.returncode == 1
+    assert "max_steps" in proc.stdout + proc.stderr
+    assert "Traceback" not in proc.stderr
+    import pandas as pd
+
+    table = pd.read_parquet(out)
+    assert table["status"].iloc[-1] == "max_steps"
+    assert (table["status"].iloc[:-1] == "ok").all()

@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pandas as pd
 import pytest
 from scipy.optimize import brentq
 
@@ -150,3 +151,25 @@ def test_film_model_agrees_with_sharp_before_contact(fig4c_run):
     T = f["T"][(f["T"] < 0.5 * t_contact)].to_numpy()
     diff = np.interp(T, f["T"], f["zm"]) - np.interp(T, sharp["T"], sharp["zm"])
     assert np.max(np.abs(diff)) < 1e-4
+
+
+def test_film_equilibrium_is_the_film_regularised_static_state():
+    """The film run settles (delta = 0.05) on the collocation solution of the film statics (model.md 3)."""
+    from elastocap.statics.collocation import solve_film_continued
+
+    delta = 0.05
+    run = simulate(**FIG4C, contact="film", delta=delta, t_end=1e4, n_nodes=41, steady_tol=1e-8)
+    assert run.status == "equilibrium"
+    static = solve_film_continued(FIG4C["E"], FIG4C["B"], delta, FIG4C["E"])
+    assert static.status[0] == "ok"
+    final = run.trajectory.iloc[-1]
+    # n_nodes = 41 is second order: 3.9e-4 in zm here, 1.1e-4 at 81 nodes (closing note)
+    assert abs(final["zm"] - static.zm[0]) < 1e-3
+    assert abs(final["h_tip"] - static.h_tip[0]) < 3e-3
+    assert final["h_tip"] > 0
+
+
+def test_same_inputs_same_trajectory_bit_for_bit():
+    a = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
+    b = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
+    pd.testing.assert_frame_equal(a, b, check_exact=True)

@@ -56,6 +56,22 @@ def disjoining_derivative(H, delta, amplitude, n=9, m=3):
     return amplitude * (-n * r**n + m * r**m) / H
 
 
+class _CSRPattern:
+    """The fixed sparsity of a Jacobian: entries (rows, cols) with repeats, summed into CSR data by bincount."""
+
+    def __init__(self, rows, cols, shape):
+        linear = rows.astype(np.int64) * shape[1] + cols
+        unique, self.inverse = np.unique(linear, return_inverse=True)
+        self.indices = (unique % shape[1]).astype(np.int32)
+        self.indptr = np.searchsorted(unique // shape[1], np.arange(shape[0] + 1)).astype(np.int32)
+        self.shape = shape
+        self.nnz = unique.size
+
+    def matrix(self, values):
+        data = np.bincount(self.inverse, weights=values, minlength=self.nnz)
+        return sp.csr_matrix((data, self.indices, self.indptr), shape=self.shape)
+
+
 class ElastocapillaryProblem(DAEProblem):
     """Residual and Jacobian of the semi-discrete problem for one regime (see module docstring)."""
 
@@ -80,6 +96,7 @@ class ElastocapillaryProblem(DAEProblem):
         self.m = N + (2 if regime == "III" else 1)
         self.S = np.linspace(0.0, 1.0, self.n_nodes)
         self.sealed = regime in ("II", "III")
+        self._pattern = None
 
     # ---- layout helpers -------------------------------------------------------------------------
     def col(self, node, field):
@@ -185,11 +202,18 @@ class ElastocapillaryProblem(DAEProblem):
         rows, cols, vals = [], [], []
         rg_rows, rg_cols, rg_vals = [], [], []
 
+        pattern = self._pattern
+        sizes = pattern["sizes"] if pattern is not None else []
+
         def add(r, c, v):
-            r = np.atleast_1d(r)
-            rows.append(np.broadcast_to(r, np.broadcast(r, np.atleast_1d(c)).shape).ravel())
-            cols.append(np.broadcast_to(np.atleast_1d(c), rows[-1].shape).ravel())
-            vals.append(np.broadcast_to(np.atleast_1d(v), rows[-1].shape).ravel())
+            if pattern is None:
+                r = np.atleast_1d(r)
+                rows.append(np.broadcast_to(r, np.broadcast(r, np.atleast_1d(c)).shape).ravel())
+                cols.append(np.broadcast_to(np.atleast_1d(c), rows[-1].shape).ravel())
+                sizes.append(rows[-1].size)
+            n = sizes[len(vals)]
+            v = np.asarray(v, dtype=float).ravel()
+            vals.append(v if v.size == n else np.full(n, v[0]))
 
         i0 = np.arange(N)
         i1 = i0 + 1
@@ -334,13 +358,15 @@ class ElastocapillaryProblem(DAEProblem):
         assert r == self.nvar
         if not jac:
             return R
-        Ry = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                           shape=(self.nvar, self.nvar))
-        Rg = sp.csr_matrix((np.concatenate([np.ravel(v) for v in rg_vals]),
-                            (np.concatenate([np.ravel(v) for v in rg_rows]),
-                             np.concatenate([np.ravel(v) for v in rg_cols]))),
-                           shape=(self.nvar, self.m))
-        return Ry, Rg
+        rg_data = np.concatenate([np.ravel(v) for v in rg_vals])
+        if pattern is None:
+            pattern = self._pattern = {
+                "sizes": sizes,
+                "Ry": _CSRPattern(np.concatenate(rows), np.concatenate(cols), (self.nvar, self.nvar)),
+                "Rg": _CSRPattern(np.concatenate([np.ravel(v) for v in rg_rows]),
+                                  np.concatenate([np.ravel(v) for v in rg_cols]), (self.nvar, self.m)),
+            }
+        return pattern["Ry"].matrix(np.concatenate(vals)), pattern["Rg"].matrix(rg_data)
 
     # ---- quasi-static plate for a given pressure (used for initial states) ---------------------------
     def plate_state(self, zm, P, zc=0.0, s=0.0):

@@ -7,7 +7,9 @@ angle law, ``dZm/dT = E cos(theta_d)/Zm - E B`` (paper eq. 4.2 in these units). 
 that analytic law (column ``source = "analytic"``).
 
 Equilibrium criterion: ``|dZm/dT| < steady_tol`` at every accepted step over an interval ``[T_q, T]`` with
-``T >= 2 T_q`` (the meniscus stays quiet while time doubles).
+``T >= 2 T_q`` (the meniscus stays quiet while time doubles). In the sealed regimes of the sharp model the
+same criterion gives the status ``stalled_sealed``: the channel receives no liquid, so a quiet meniscus there
+is not the static equilibrium (whose volume differs) but the sharp model's stall.
 """
 
 from __future__ import annotations
@@ -27,6 +29,12 @@ from elastocap.dynamics.stepper import integrate
 
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
+
+
+SUCCESS = ("t_end", "equilibrium", "stalled_sealed", "filled")
+"""End states of the model: reached t_end; at rest in I or with a film; at rest while the sharp model is sealed
+(II or III: no inflow, so the meniscus waits for a volume it cannot receive); liquid at the clamp. Every other
+status is a stop the model or the solver could not get past (``interior_contact``, ``newton_failed``, ...)."""
 
 
 @dataclass
@@ -162,7 +170,7 @@ def simulate(E, B, *, k=0.0, contact="sharp", delta=None, film_amplitude=None, t
             if state["quiet_since"] is None:
                 state["quiet_since"] = t
             elif t >= 2.0 * state["quiet_since"]:
-                return "equilibrium"
+                return "stalled_sealed" if p.sealed else "equilibrium"
         else:
             state["quiet_since"] = None
         return None
@@ -220,5 +228,5 @@ def _result(status, message, rows, prof, events, params):
     traj = pd.DataFrame(rows, columns=TRAJECTORY_COLUMNS)
     profiles = pd.concat(prof, ignore_index=True) if prof else pd.DataFrame(columns=["T", "Z", "H", "wet"])
     ev = pd.DataFrame(events, columns=["T", "kind", "zm"])
-    return SimulationResult(status=status, success=status in ("t_end", "equilibrium"), message=message,
+    return SimulationResult(status=status, success=status in SUCCESS, message=message,
                             trajectory=traj, profiles=profiles, events=ev, parameters=params)
