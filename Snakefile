@@ -28,6 +28,26 @@ include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 
 
+# Cheap bookkeeping, tables and figures run on the submit host under a cluster executor.
+localrules:
+    all,
+    statics_grid,
+    case_parameters,
+    cases_table,
+    dynamics_measures,
+    film_study,
+    paper_comparison,
+    figure_cases,
+    figure_fig2_regime_map,
+    figure_fig2_profiles,
+    figure_fig2_regime_map_other_convention,
+    figure_fig3,
+    figure_fig4,
+    figure_fig5,
+    figure_fig6,
+    figure_regime_map_dynamics,
+
+
 rule all:
     input:
         all_outputs(),

@@ -110,7 +110,14 @@ def check_config(config, schema) -> list[str]:
                 errors.append(f"statics.grid: {n} points is more than the supported {MAX_GRID_POINTS}")
         except (KeyError, TypeError):
             pass
-    cases = config.get("dynamics", {}).get("cases", {}) if isinstance(config.get("dynamics"), dict) else {}
+    dynamics = config.get("dynamics", {}) if isinstance(config.get("dynamics"), dict) else {}
+    threshold = dynamics.get("contact_threshold", {})
+    E_range = threshold.get("E_range") if isinstance(threshold, dict) else None
+    if isinstance(E_range, list) and len(E_range) == 2 and all(isinstance(v, (int, float)) for v in E_range) \
+            and not E_range[0] < E_range[1]:
+        errors.append(f"dynamics.contact_threshold.E_range: the lower end ({E_range[0]}) must be below the "
+                      f"upper ({E_range[1]})")
+    cases = dynamics.get("cases", {})
     if isinstance(cases, dict):
         for name, case in cases.items():
             if isinstance(case, dict):

@@ -364,3 +364,19 @@ def test_summarise_ignores_the_infinite_speed_of_the_start_row():
     traj["dzm_dT"] = np.where(zhat > 0, E * B * (1 / np.where(zhat > 0, zhat, 1) - 1), np.inf)
     row = ms.summarise(traj, {"E": E, "B": B, "k": 0.0})
     assert row["exponent_source"] == "speed" and row["t_star_reason"] == ""
+
+
+def test_film_study_pairs_each_film_run_with_its_sharp_twin():
+    from elastocap.analysis.film_study import film_study
+
+    m = pd.DataFrame({"case": ["b", "b_f1", "b_f2", "c_f1"], "E": [11.4, 11.4, 11.4, 44.0], "B": [2.0] * 4,
+                      "k": [0.0126, 0.0126, 0.0126, 0.003], "contact": ["sharp", "film", "film", "film"],
+                      "delta": [np.nan, 1e-3, 1e-2, 1e-2], "run_status": ["equilibrium"] * 4,
+                      "t_contact": [np.nan, 0.2, 0.1, 0.01], "tau_wait": [np.nan] * 4, "t_star": [1.0, 2.0, 3.0, 4.0],
+                      "zm_end": [0.5, 0.51, 0.52, 0.6], "h_tip_end": [0.1, 0.001, 0.01, 0.01],
+                      "final_regime": ["I"] * 4})
+    out = film_study(m)
+    assert list(out["case"]) == ["b_f2", "b_f1", "c_f1"]
+    assert list(out["sharp_case"]) == ["b", "b", ""]
+    assert out["sharp_t_star"].iloc[0] == 1.0 and np.isnan(out["sharp_t_star"].iloc[2])
+    assert "no sharp run" in out["sharp_run_status"].iloc[2]

@@ -35,3 +35,20 @@ def test_every_paper_number_gets_a_row():
     missing = rows.loc["fig6_contact"]
     assert math.isnan(missing["computed"]) and "not in the measures table" in missing["note"]
     assert "| Fig. 2 |" in to_markdown(table)
+
+
+def test_touch_final_regimes_and_threshold_rows():
+    t = tables()
+    t["measures"] = t["measures"].assign(h_tip_min=[0.165, 0.0], T_h_tip_min=[0.1, 0.004], t_contact=[math.nan, 0.004],
+                                         final_regime=["I", "II"], static_regimes=["I", "II"])
+    threshold = pd.DataFrame([dict(status="ok", E_threshold=20.0, E_below=19.9, E_above=20.1, aspect=0.0072)])
+    rows = comparison_table(computed_values(**t, fig4_cases=["a", "b"], contact_threshold=threshold)).set_index("id")
+    assert rows.loc["fig6_touch", "computed"] == "no" and "0.165" in rows.loc["fig6_touch", "note"]
+    assert rows.loc["fig4a_final", "relative_difference"] == "match"
+    assert rows.loc["fig4b_final", "relative_difference"] == "match"
+    assert math.isnan(rows.loc["fig4c_final", "computed"])
+    assert abs(rows.loc["contact_threshold_B2", "relative_difference"] - (20.0 - 11.4) / 11.4) < 1e-12
+    failed = pd.DataFrame([dict(status="bracket_failed", reason="the run at E_hi = 80 does not touch")])
+    rows = comparison_table(computed_values(**t, contact_threshold=failed)).set_index("id")
+    assert math.isnan(rows.loc["contact_threshold_B2", "computed"])
+    assert "does not touch" in rows.loc["contact_threshold_B2", "note"]

@@ -39,6 +39,11 @@ PAPER = {
     "fig6_late_exponent": ("Fig. 6", "late exponent", 1.0 / 13.0),
     "fig6_late_prefactor": ("Fig. 6", "late prefactor (numerics)", 0.11),
     "fig6_contact": ("Fig. 6", "time T at which the sheets touch", 0.118),
+    "fig6_touch": ("Fig. 6", "do the tips touch in the E = 11.4, B = 2 run", "yes"),
+    "contact_threshold_B2": ("Fig. 4", "smallest E at B = 2 whose run touches (paper: E = 11.4 touches)", 11.4),
+    "fig4a_final": ("Fig. 4(a)", "final regime of the E = 6.8, B = 1.8 run", "I"),
+    "fig4b_final": ("Fig. 4(b)", "final regime of the E = 11.4, B = 2 run", "II"),
+    "fig4c_final": ("Fig. 4(c)", "final regime of the E = 43.9, B = 2.8 run", "III"),
 }
 
 COLUMNS = ["id", "figure", "quantity", "paper", "computed", "relative_difference", "note"]
@@ -66,7 +71,27 @@ def _measure(measures, case, column):
     return value, reason
 
 
-def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples):
+def _final_regime(measures, case):
+    row = measures[measures["case"] == case]
+    if row.empty:
+        return math.nan, f"case {case!r} not in the measures table"
+    r = row.iloc[0]
+    note = f"case {case}: run status {r.get('run_status', '')}; static branches at its (E, B): {r.get('static_regimes', '')}"
+    return str(r.get("final_regime", "")), note
+
+
+def _touch(measures, case):
+    row = measures[measures["case"] == case]
+    if row.empty or "h_tip_min" not in row:
+        return math.nan, f"case {case!r} or column 'h_tip_min' not in the measures table"
+    r = row.iloc[0]
+    if float(r["h_tip_min"]) <= 0.0:
+        return "yes", f"first contact at T = {float(r['t_contact']):.4g}"
+    return "no", f"closest approach min H(0) = {float(r['h_tip_min']):.4g} at T = {float(r['T_h_tip_min']):.4g}"
+
+
+def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
+                    fig4_cases=(), contact_threshold=None):
     """id -> (value, note) for every row of PAPER."""
     out = {"fig2_points": (len(regime_map), "grid points in results/statics/regime_map.parquet")}
     for (E, B), key in zip(examples, ("fig2_example_I", "fig2_example_II", "fig2_example_III")):
@@ -108,6 +133,17 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                      ("fig6_late_exponent", "fit_late_exponent"), ("fig6_late_prefactor", "fit_late_prefactor"),
                      ("fig6_contact", "t_contact")):
         out[key] = _measure(m, fig6_case, col)
+    out["fig6_touch"] = _touch(m, fig6_case)
+    for key, case in zip(("fig4a_final", "fig4b_final", "fig4c_final"), fig4_cases):
+        out[key] = _final_regime(m, case)
+    if contact_threshold is not None and len(contact_threshold):
+        c = contact_threshold.iloc[0]
+        if c.get("status", "") == "ok":
+            out["contact_threshold_B2"] = (float(c["E_threshold"]),
+                                           f"bisection: no contact at E = {float(c['E_below']):.4g}, contact at "
+                                           f"E = {float(c['E_above']):.4g} (h0/l = {float(c['aspect']):g})")
+        else:
+            out["contact_threshold_B2"] = (math.nan, f"{c.get('status', '')}: {c.get('reason', '')}")
     return out
 
 

@@ -344,6 +344,15 @@ def t_contact(trajectory, *, contact_gap=None):
     return Measure(float(T[np.argmax(touching)]))
 
 
+def closest_approach(trajectory):
+    """The smallest tip gap min H(0) over the run and the first T at which it occurs (0 once the tips touch)."""
+    if "h_tip" not in trajectory.columns or not len(trajectory):
+        return _fail("no h_tip column")
+    h = trajectory["h_tip"].to_numpy(dtype=float)
+    i = int(np.nanargmin(h))
+    return Measure(float(h[i]), details={"T": float(trajectory["T"].iloc[i])})
+
+
 def _below_intervals(T, n, level):
     """Maximal intervals of T > 0 on which n < level; their ends are interpolated linearly in ln T between
     samples. Returns (start, end, closed) with closed False for an interval that reaches the last sample."""
@@ -478,6 +487,8 @@ def summarise(trajectory, params, config=None):
 
     tc = t_contact(trajectory, contact_gap=cfg["contact_gap"])
     _put(row, "t_contact", tc)
+    approach = closest_approach(trajectory)
+    row["h_tip_min"], row["T_h_tip_min"] = approach.value, approach.details.get("T", math.nan)
     tw = tau_wait(trajectory, plateau_exponent=cfg["plateau_exponent"],
                   settled_exponent=cfg["settled_exponent"], contact_gap=cfg["contact_gap"],
                   smoothing=cfg["exponent_smoothing"])
@@ -521,5 +532,5 @@ def rigid_curve(params, T, zm0=0.0):
 
 __all__ = ["ANALYSIS_DEFAULTS", "Measure", "PowerLawFit", "BrokenPowerLawFit", "local_exponent",
            "trajectory_exponent", "final_exponent", "t_star", "t_prime", "fit_power_law",
-           "fit_broken_power_law", "crossover_time", "fit_scaling", "t_contact", "tau_wait", "summarise",
+           "fit_broken_power_law", "crossover_time", "fit_scaling", "t_contact", "closest_approach", "tau_wait", "summarise",
            "matching_equilibrium", "rigid_curve"]

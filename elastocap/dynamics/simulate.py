@@ -216,9 +216,7 @@ def simulate(E, B, *, k=0.0, contact="sharp", delta=None, film_amplitude=None, t
     p = state["problem"]
     prof.append(_profile_rows(p, y, t))
     if status not in ("t_end", "equilibrium"):
-        last = dict(rows[-1])
-        last.update(status=status, newton_residual=np.nan)
-        rows.append(last)
+        rows[-1]["status"] = status
     out = _result(status, message, rows, prof, events, params)
     out.n_steps, out.n_rejected = state["steps"], n_rej
     return out

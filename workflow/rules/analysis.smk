@@ -47,6 +47,7 @@ rule paper_comparison:
         example_profiles="results/statics/example_profiles.parquet",
         edge="results/tables/regime_I_edge_exponents.csv",
         measures="results/tables/dynamics_measures.parquet",
+        contact_threshold="results/tables/contact_threshold.csv",
     output:
         csv=report("results/tables/paper_comparison.csv", caption="../report/paper_comparison.rst",
                    category="Comparison"),
@@ -59,3 +60,16 @@ rule paper_comparison:
         "logs/analysis/paper_comparison.log",
     script:
         "../scripts/paper_comparison.py"
+
+
+rule film_study:
+    input:
+        "results/tables/dynamics_measures.parquet",
+    output:
+        "results/tables/film_study.csv",
+    params:
+        code=ANALYSIS_CODE,
+    log:
+        "logs/analysis/film_study.log",
+    script:
+        "../scripts/film_study.py"

@@ -28,3 +28,17 @@ rule dynamics_simulate:
         "logs/dynamics/{case}/simulate.log",
     script:
         "../scripts/dynamics_simulate.py"
+
+
+rule dynamics_contact_threshold:
+    output:
+        summary="results/tables/contact_threshold.csv",
+        runs="results/tables/contact_threshold_runs.csv",
+    params:
+        threshold=canonical(config["dynamics"]["contact_threshold"]),
+        rtol=config["dynamics"]["solver"]["rtol"],
+        code=DYNAMICS_CODE,
+    log:
+        "logs/dynamics/contact_threshold.log",
+    script:
+        "../scripts/dynamics_contact_threshold.py"

@@ -120,6 +120,25 @@ properties:
           max_steps: {type: integer, minimum: 1, maximum: 100000000, default: 200000}
           contact: {type: string, enum: [sharp, film], default: sharp}
           delta: {$ref: "#/$defs/positive", default: 3.0e-3}
+      contact_threshold:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: bisection in E for the smallest E whose sharp-model run touches, at fixed B and h0/l
+        properties:
+          enabled: {type: boolean, default: true}
+          B: {$ref: "#/$defs/positive", default: 2.0}
+          aspect: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.0072, description: h0 / l (Fig. 4b)}
+          tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60}
+          E_range:
+            type: array
+            items: {$ref: "#/$defs/positive"}
+            minItems: 2
+            maxItems: 2
+            default: [5.0, 40.0]
+          rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
+          t_end: {$ref: "#/$defs/positive", default: 5.0}
+          n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
       cases:
         type: object
         default: {}
@@ -142,6 +161,8 @@ properties:
       contact_gap: {type: [number, "null"], minimum: 0, default: null,
                     description: film model -- the tips count as touching when H(0) is below this}
       t_prime_t_min: {type: number, minimum: 0, default: 0.0}
+      film_contact_factor: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.5,
+                            description: film runs count as touching when H(0) <= this times delta}
       fits:
         type: object
         default: {early: [1.0e-5, 1.0e-3], wedge: [1.0e-2, 1.0e-1], late: [0.3, 3.0]}

@@ -6,7 +6,9 @@ log = setup_log(snakemake)
 inp = snakemake.input
 values = computed_values(regime_map=read_table(inp.regime_map), example_profiles=read_table(inp.example_profiles),
                          edge_exponents=read_table(inp.edge), measures=read_table(inp.measures),
-                         fig6_case=snakemake.params.figures["fig6_case"], examples=snakemake.params.examples)
+                         fig6_case=snakemake.params.figures["fig6_case"], examples=snakemake.params.examples,
+                         fig4_cases=snakemake.params.figures["fig4_cases"],
+                         contact_threshold=read_table(inp.contact_threshold))
 table = comparison_table(values)
 write_table(table.astype({"paper": str, "computed": str}), snakemake.output.csv)
 write_text(to_markdown(table), snakemake.output.md)
