@@ -30,5 +30,9 @@ lint: $(STAMP)
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
 
+docs: $(STAMP)
+	$(BIN)/snakemake -j$(JOBS) docs
+	$(BIN)/python workflow/scripts/splice_readme.py
+
 clean-results:
 	find results -mindepth 1 ! -name README.md -exec rm -rf {} +

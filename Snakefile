@@ -26,11 +26,13 @@ include: "workflow/rules/statics.smk"
 include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/docs.smk"
 
 
 # Cheap bookkeeping, tables and figures run on the submit host under a cluster executor.
 localrules:
     all,
+    docs,
     statics_grid,
     case_parameters,
     cases_table,

@@ -30,6 +30,13 @@ dynamics:
     V100_l30: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}}
     V100_l40: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}}
     V100_l50: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}}
+    # V10 and V50 at three more lengths for Fig. 3(a)
+    V10_l15: {dimensional: {length: 0.015, h0: 0.00018, fluid: V10}}
+    V10_l20: {dimensional: {length: 0.020, h0: 0.00018, fluid: V10}}
+    V10_l30: {dimensional: {length: 0.030, h0: 0.00018, fluid: V10}}
+    V50_l15: {dimensional: {length: 0.015, h0: 0.00018, fluid: V50}}
+    V50_l20: {dimensional: {length: 0.020, h0: 0.00018, fluid: V50}}
+    V50_l30: {dimensional: {length: 0.030, h0: 0.00018, fluid: V50}}
     # the film model (model.md section 3) at three film thicknesses, for Figs. 4(b) and 4(c)
     fig4b_film_1e-2: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-2}
     fig4b_film_3e-3: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 3.0e-3}
@@ -37,6 +44,10 @@ dynamics:
     fig4c_film_1e-2: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-2}
     fig4c_film_3e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 3.0e-3}
     fig4c_film_1e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-3}
+    # a thicker film lets the liquid seep through within the run: equilibrium beyond the paper's E = 35
+    fig4c_film_5e-2: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 5.0e-2}
+    fig2_III_film_5e-2: {dimensionless: {E: 192.0, B: 3.9, tanner_gamma: 60.0, aspect: 0.0072}, contact: film,
+                         delta: 5.0e-2}
 
 analysis:
   t_star_fraction: 0.99

@@ -135,7 +135,7 @@ def test_fig4(tmp_path):
 def test_fig5(tmp_path):
     trajectories = {f"E{E:g}": demo_case(E, 2.0) for E in (2.0, 6.8, 11.4, 43.9)}
     meas = pd.DataFrame({"E": [2.0, 6.8, 11.4, 43.9], "t_prime": 0.25 * np.array([2.0, 6.8, 11.4, 43.9]) ** -1.5,
-                         "t_prime_reason": "", "fit_early_prefactor": [0.64, 0.65, 0.66, 0.65]})
+                         "t_prime_reason": "", "alpha": [0.64, 0.65, 0.66, 0.65]})
     meas.loc[0, "t_prime"] = math.nan
     meas.loc[0, "t_prime_reason"] = "never departs"
     cap = figures.fig5(trajectories, meas, tmp_path / "fig5")
@@ -204,3 +204,13 @@ def test_figures_survive_missing_data(tmp_path):
     assert "the sheets never touch" in cap
     for stem in ("f3", "f4", "f5", "f6"):
         assert_written(tmp_path / stem, ("png",))
+
+
+def test_fig5_without_any_t_prime(tmp_path):
+    """A run set with no finite T' (e.g. one rigid case) still draws, without the inset."""
+    trajectories = {"rigid": demo_case(0.001, 2.0)}
+    meas = pd.DataFrame({"E": [0.001], "t_prime": [math.nan], "t_prime_reason": ["never departs"],
+                         "alpha": [math.nan]})
+    cap = figures.fig5(trajectories, meas, tmp_path / "fig5")
+    assert_written(tmp_path / "fig5")
+    assert "Inset" not in cap

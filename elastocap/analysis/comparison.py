@@ -46,7 +46,34 @@ PAPER = {
     "fig4c_final": ("Fig. 4(c)", "final regime of the E = 43.9, B = 2.8 run", "III"),
 }
 
-COLUMNS = ["id", "figure", "quantity", "paper", "computed", "relative_difference", "note"]
+COLUMNS = ["id", "figure", "quantity", "paper", "computed", "relative_difference", "note", "reason"]
+
+# Why a computed value differs from the paper's (shown where they differ by more than 10 % or not at all
+# comparably); mechanisms found while building the pipeline, not fitted corrections.
+REASONS = {
+    "fig2_example_II": "at (12, 1.9) a II branch needs a tensile tip force; only I is admissible with compressive contact",
+    "fig2_I_upper_B2": "the linear-plate statics (Table 1) keep I to larger E than the paper's map, which used nonlinear statics",
+    "fig2_III_lower_B2": "the linear-plate statics (Table 1); the paper's map used nonlinear statics",
+    "fig2_coexist_lo_B2": "no I/II coexistence below B = 6.9 with compressive contact; with tensile tips II coexists with all of I",
+    "fig2_coexist_hi_B2": "no I/II coexistence below B = 6.9 with compressive contact; with tensile tips II coexists with all of I",
+    "fig2_edge_small_B": "the edge E_I(B) is curved on 1 < B < 3; a local slope over a stated window, not an asymptote",
+    "fig3_rigid": "the runs keep Tanner's dynamic angle, which slows the rise; 3.6 tau_r is the theta_d = 0 rigid value",
+    "fig3_viscoelastic": "the paper's t* ~ tau_ve is an order-of-magnitude scaling; this is the median ratio",
+    "fig5_alpha": "with Tanner's law alpha is a function of T/(k^2 E), not a constant; a windowed fit averages it",
+    "fig5_Tprime": "T' depends on the departure threshold (here analysis.t_prime_departure), which the paper does not state",
+    "fig5_zm_prime": "follows T' and its threshold",
+    "fig5_max_E": "sharp runs stall once the tips seal or touch inside; film runs reach equilibrium where liquid can seep in",
+    "fig6_early_exponent": "the early window starts at the constant-speed stage (theta_d near pi/2), where Zm grows faster than T^(1/2)",
+    "fig6_early_prefactor": "prefactor of a free-exponent fit; not comparable when the exponent differs",
+    "fig6_wedge_exponent": "the local exponent drifts continuously; a fixed window gives a window-dependent slope",
+    "fig6_wedge_prefactor": "follows the wedge window",
+    "fig6_late_exponent": "the run settles (equilibrium) instead of following a T^(1/13) law: no contact, so no wedge creep",
+    "fig6_late_prefactor": "follows the late window",
+    "fig6_contact": "E for l = 25 mm, h0 = 0.18 mm is just below the computed contact threshold at B = 2",
+    "fig6_touch": "E for l = 25 mm, h0 = 0.18 mm is just below the computed contact threshold at B = 2",
+    "fig4b_final": "no contact below the threshold, so the run settles in I, the only static branch there",
+    "fig4c_final": "the sharp run seals in II and creeps; the static map has only II at this (E, B)",
+}
 
 
 def _row_at_B(regime_map, B):
@@ -120,7 +147,9 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                          f"median over {len(small)} settled runs with B^2 E <= 10")
     out["fig3_viscoelastic"] = (float(large["t_star"].median()) if len(large) else math.nan,
                                 f"median t*/tau_ve over {len(large)} settled runs with B^2 E > 10")
-    out["fig5_alpha"] = _measure(m, fig6_case, "fit_early_prefactor")
+    alphas = m["alpha"].dropna() if "alpha" in m else pd.Series(dtype=float)
+    out["fig5_alpha"] = (float(alphas.median()) if len(alphas) else math.nan,
+                         f"median over {len(alphas)} runs of the fixed-exponent 1/2 fit over the 'early' window")
     tp = fit_scaling(m["E"], m["t_prime"], -1.5) if "t_prime" in m else None
     out["fig5_Tprime"] = ((tp.value, f"geometric mean of T' E^(3/2) over {tp.details.get('n_points', 0)} runs")
                           if tp is not None and not tp.reason else (math.nan, "no T' measured"))
@@ -155,20 +184,30 @@ def comparison_table(computed: dict) -> pd.DataFrame:
             rel = "match" if value == paper else "differ"
         else:
             rel = (value - paper) / abs(paper) if isinstance(value, (int, float)) and math.isfinite(value) else math.nan
+        far = rel == "differ" or (isinstance(rel, float) and (math.isnan(rel) or abs(rel) > 0.10))
         rows.append({"id": key, "figure": figure, "quantity": quantity, "paper": paper, "computed": value,
-                     "relative_difference": rel, "note": note})
+                     "relative_difference": rel, "note": note, "reason": REASONS.get(key, "") if far else ""})
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
-def to_markdown(table: pd.DataFrame) -> str:
+def markdown_table(frame: pd.DataFrame) -> str:
+    """A plain Markdown table of ``frame`` (floats to 4 significant digits, missing values as an em dash)."""
     def fmt(v):
-        if isinstance(v, float):
+        if isinstance(v, (float, np.floating)):
             return "—" if math.isnan(v) else f"{v:.4g}"
         return str(v)
 
-    lines = ["| " + " | ".join(COLUMNS[1:]) + " |", "|" + " --- |" * (len(COLUMNS) - 1)]
-    for rec in table.to_dict("records"):
-        rel = rec["relative_difference"]
-        rec["relative_difference"] = f"{rel:+.1%}" if isinstance(rel, float) and math.isfinite(rel) else fmt(rel)
-        lines.append("| " + " | ".join(fmt(rec[c]) for c in COLUMNS[1:]) + " |")
+    cols = list(frame.columns)
+    lines = ["| " + " | ".join(cols) + " |", "|" + " --- |" * len(cols)]
+    lines += ["| " + " | ".join(fmt(v) for v in rec) + " |" for rec in frame.itertuples(index=False)]
     return "\n".join(lines) + "\n"
+
+
+def to_markdown(table: pd.DataFrame) -> str:
+    """The comparison table as Markdown, relative differences as signed percentages."""
+    def rel(v):
+        return f"{v:+.1%}" if isinstance(v, float) and math.isfinite(v) else ("—" if isinstance(v, float) else str(v))
+
+    shown = table[COLUMNS[1:]].copy()
+    shown["relative_difference"] = [rel(v) for v in table["relative_difference"]]
+    return markdown_table(shown)

@@ -463,10 +463,10 @@ def summarise(trajectory, params, config=None):
     row["exponent_source"] = "speed" if speed_ok else "finite_difference"
     row["final_exponent"] = final_exponent(trajectory, smoothing=cfg["exponent_smoothing"])
 
-    zm_final = None
-    if cfg["final_value"] == "equilibrium":
-        zm_final = params.get("zm_equilibrium")
-    if cfg["final_value"] == "equilibrium" and zm_final is None:
+    zm_final = params.get("zm_equilibrium") if cfg["final_value"] == "equilibrium" else None
+    if row["run_status"] not in ("", "equilibrium"):
+        ts = _fail(f"the run ended with status {row['run_status']!r}, not at an equilibrium")
+    elif cfg["final_value"] == "equilibrium" and zm_final is None:
         ts = _fail("final_value is 'equilibrium' but params has no zm_equilibrium")
     else:
         ts = t_star(trajectory, fraction=cfg["t_star_fraction"], zm_final=zm_final,
@@ -507,6 +507,9 @@ def summarise(trajectory, params, config=None):
         row[f"fit_{name}_n_points"] = fit.n_points
         row[f"fit_{name}_rms"] = fit.rms_residual
         row[f"fit_{name}_reason"] = fit.reason
+    if "early" in cfg["fits"]:
+        alpha = fit_power_law(T, zm, cfg["fits"]["early"], E, exponent=0.5)
+        row["alpha"], row["alpha_reason"] = alpha.prefactor, alpha.reason
     return row
 
 

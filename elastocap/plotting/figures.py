@@ -102,8 +102,9 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
                     examples=PAPER_EXAMPLES, boundaries=PAPER_BOUNDARIES, formats=("png", "pdf"), dpi=150):
     """Paper Fig. 2: the static regimes and their coexistence in the (E, B) plane, on log axes.
 
-    ``dynamic_finals`` (optional; columns E, B, final_regime) overlays the final states of dynamic runs,
-    one marker per final regime, which makes this also the 'regime map with dynamic final states'.
+    ``dynamic_finals`` (optional; columns E, B, final_regime, optionally run_status) overlays the final
+    states of dynamic runs, one marker per final regime, white when the run came to rest at an equilibrium
+    and hollow magenta when it stopped otherwise: the 'regime map with dynamic final states'.
     """
     labels = regime_labels(regime_map, equilibria, stable_only)
     cats = sorted(labels.unique(), key=_order_key)
@@ -142,11 +143,15 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
                            label=f"paper example {r} ({E:g}, {B:g})") for E, B, r in examples]
         n_dyn = 0
         if dynamic_finals is not None and len(dynamic_finals):
-            for regime, group in dynamic_finals.groupby("final_regime", sort=True):
-                ax.plot(group["E"], group["B"], _marker(str(regime)), ls="", ms=8, mfc="none",
-                        mec="k", mew=1.4)
-                handles.append(Line2D([], [], ls="", marker=_marker(str(regime)), mfc="none",
-                                      mec="k", mew=1.4, ms=8, label=f"dynamics ends in {regime}"))
+            finals = dynamic_finals.assign(
+                settled=(dynamic_finals["run_status"] == "equilibrium") if "run_status" in dynamic_finals
+                else True)
+            for (regime, settled), group in finals.groupby(["final_regime", "settled"], sort=True):
+                look = dict(mfc="w", mec="k") if settled else dict(mfc="none", mec="m")
+                ax.plot(group["E"], group["B"], _marker(str(regime)), ls="", ms=8, mew=1.4, **look)
+                label = f"dynamics ends in {regime}" + (", at rest" if settled else ", not at rest")
+                handles.append(Line2D([], [], ls="", marker=_marker(str(regime)), mew=1.4, ms=8, label=label,
+                                      **look))
                 n_dyn += len(group)
         ax.set(xscale="log", yscale="log", xlabel=f"elastocapillary number {sym('E')}",
                ylabel=f"Bond number {sym('B')}")
@@ -340,9 +345,12 @@ def fig4(trajectories, rigid_curves, profiles, out_stem, *, n_profiles=5, format
             ax.set_xlabel(r"$t$ (s)" if dim else r"$T = t/\tau_{ve}$")
             ax.set_ylabel(r"$z_m$ (mm)" if dim else r"$Z_m = z_m/\ell$")
             ax.set_ylim(bottom=0)
-            ax.set_xlim(left=0)
+            ax.set_xscale("log")
+            positive = traj["T"][traj["T"] > 0] * t_s
+            if len(positive):
+                ax.set_xlim(max(float(positive.min()), float(positive.max()) * 1e-7), float(positive.max()))
             if j == 0:
-                ax.legend(loc="lower right")
+                ax.legend(loc="upper left")
             prof = profiles.get(key) if profiles is not None else None
             if prof is not None and len(prof):
                 times = _profile_times(prof, n_profiles)
@@ -367,7 +375,7 @@ def fig4(trajectories, rigid_curves, profiles, out_stem, *, n_profiles=5, format
 
 def fig5(trajectories, measures, out_stem, *, formats=("png", "pdf"), dpi=150):
     """Paper Fig. 5: (zm/l)(2E)^(-1/2) against T = t/tau_ve for a family of E, with the classical
-    sqrt(T) line (and the fitted early prefactor alpha when ``measures`` has fit_early_prefactor);
+    sqrt(T) line (and the fitted early prefactor alpha when ``measures`` has alpha);
     inset: T' against E with the E^(-3/2) line and its fitted prefactor.
 
     ``trajectories``: key -> (trajectory, params); ``measures``: one row per case with E, t_prime.
@@ -391,8 +399,8 @@ def fig5(trajectories, measures, out_stem, *, formats=("png", "pdf"), dpi=150):
         x = np.geomspace(tmin, tmax, 50)
         ax.plot(x, np.sqrt(x), "--", color="k", lw=1.0, label=r"$Z_m = \sqrt{2\mathcal{E}T}$ (rigid, $\theta_d = 0$)")
         alpha = math.nan
-        if measures is not None and "fit_early_prefactor" in measures.columns:
-            vals = pd.to_numeric(measures["fit_early_prefactor"], errors="coerce").dropna()
+        if measures is not None and "alpha" in measures.columns:
+            vals = pd.to_numeric(measures["alpha"], errors="coerce").dropna()
             if len(vals):
                 alpha = float(np.median(vals))
                 ax.plot(x, alpha * np.sqrt(x), "-", color="k", lw=1.0,
@@ -413,6 +421,7 @@ def fig5(trajectories, measures, out_stem, *, formats=("png", "pdf"), dpi=150):
             pts = _finite(measures, "E", "t_prime")
             pts = pts[pts["t_prime"] > 0]
             n_tp = len(pts)
+        if n_tp:
             inset = ax.inset_axes([0.62, 0.1, 0.35, 0.36])
             inset.plot(pts["E"], pts["t_prime"], "+", color="k", ms=6)
             prefactor = ms.fit_scaling(pts["E"], pts["t_prime"], -1.5)

@@ -32,7 +32,7 @@ def combinations(local, regime, n) -> np.ndarray:
 
 
 def verify(branches: exact.Branches, *, n_nodes=collocation.DEFAULT_NODES, tol=1e-11, threads=1,
-           zm_tol=1e-10, zc_tol=1e-9, max_iter=None) -> pd.DataFrame:
+           zm_tol=1e-10, zc_tol=1e-9) -> pd.DataFrame:
     """One row per branch: the exact values, the collocation residual and |dzm|, |dzc|, and a status."""
     n = len(branches)
     residual_colloc = np.full(n, np.nan)
@@ -40,13 +40,12 @@ def verify(branches: exact.Branches, *, n_nodes=collocation.DEFAULT_NODES, tol=1
     dzc = np.full(n, np.nan)
     status = np.full(n, "ok", dtype=object)
     method = np.where(branches.regime == FILLED, "exact", "exact+collocation").astype(object)
-    kwargs = {} if max_iter is None else {"max_iter": max_iter}
     for regime in REGIMES:
         idx = np.flatnonzero(branches.regime == regime)
         if idx.size == 0:
             continue
         res = collocation.polish(regime, branches.E[idx], branches.B[idx], branches.zm[idx], branches.zc[idx],
-                                 n_nodes=n_nodes, threads=threads, tol=tol, **kwargs)
+                                 n_nodes=n_nodes, threads=threads, tol=tol)
         residual_colloc[idx] = res.residual
         dzm[idx] = np.abs(res.zm - branches.zm[idx])
         dzc[idx] = np.abs(res.zc - branches.zc[idx])

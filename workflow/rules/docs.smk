@@ -1,0 +1,21 @@
+# README assets: small copies of the key figures and the comparison tables under docs/, spliced into the
+# README between its markers. Not part of `all`: `make docs` runs it after a full reproduction.
+DOC_FIGURES = ["fig2_regime_map", "fig2_profiles", "fig3_equilibrium_time", "fig4_regimes", "fig5_collapse",
+               "fig6_power_laws", "regime_map_dynamics"]
+
+
+rule docs:
+    input:
+        figures=expand("results/figures/{stem}.png", stem=DOC_FIGURES),
+        comparison="results/tables/paper_comparison.md",
+        film="results/tables/film_study.csv",
+        threshold="results/tables/contact_threshold.csv",
+        measures="results/tables/dynamics_measures.csv",
+    output:
+        figures=expand("docs/figures/{stem}.png", stem=DOC_FIGURES),
+        comparison="docs/paper_comparison.md",
+        dynamics="docs/dynamics_summary.md",
+    log:
+        "logs/docs.log",
+    script:
+        "../scripts/docs.py"
