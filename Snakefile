@@ -34,6 +34,7 @@ localrules:
     all,
     docs,
     statics_grid,
+    statics_merge,
     case_parameters,
     cases_table,
     dynamics_measures,

@@ -10,7 +10,7 @@ dynamics:
     n_nodes: 40
     rtol: 1.0e-5
     t_end: 0.5
-  contact_threshold: {B: 2.0, E_range: [5.0, 80.0], rel_tol: 0.5, t_end: 0.3, n_nodes: 21}
+  contact_threshold: {B: 2.0, E_range: [5.0, 40.0], rel_tol: 0.5, t_end: 0.3, n_nodes: 21}
   cases:
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
     rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}, t_end: 20000.0}

@@ -18,44 +18,40 @@ class _Parser(argparse.ArgumentParser):
         raise SystemExit(2)
 
 
-def positive(text: str) -> float:
+def _finite_number(text: str, *, strict: bool) -> float:
     try:
         value = float(text)
     except ValueError:
         raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
-    if not math.isfinite(value) or value <= 0:
-        raise argparse.ArgumentTypeError(f"must be a positive finite number, got {text!r}")
+    if not math.isfinite(value) or value < 0 or (strict and value == 0):
+        kind = "positive" if strict else "non-negative"
+        raise argparse.ArgumentTypeError(f"must be a {kind} finite number, got {text!r}")
     return value
+
+
+def positive(text: str) -> float:
+    return _finite_number(text, strict=True)
 
 
 def nonnegative(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
-    if not math.isfinite(value) or value < 0:
-        raise argparse.ArgumentTypeError(f"must be a non-negative finite number, got {text!r}")
-    return value
+    return _finite_number(text, strict=False)
 
 
-def node_count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
-    if not 4 <= value <= 4000:
-        raise argparse.ArgumentTypeError(f"must be between 4 and 4000, got {value}")
-    return value
+def integer_between(lo: int, hi: int):
+    """An argparse type: an integer in [lo, hi]."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"must be between {lo} and {hi}, got {value}")
+        return value
+    return parse
 
 
-def step_count(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"must be an integer, got {text!r}") from None
-    if not 1 <= value <= 10_000_000:
-        raise argparse.ArgumentTypeError(f"must be between 1 and 10000000, got {value}")
-    return value
+node_count = integer_between(4, 4000)
+step_count = integer_between(1, 10_000_000)
 
 
 def _print_table(rows: list[tuple[str, object, str]]) -> None:
@@ -94,8 +90,11 @@ def _cmd_params(args) -> int:
 
 
 def _cmd_equilibria(args) -> int:
+    from .config import MAX_STATICS_E
     from .statics.search import equilibria_at
 
+    if args.E > MAX_STATICS_E:
+        return _fail(args, f"argument --E: {args.E:g} is above the largest supported E ({MAX_STATICS_E:g})")
     rows = equilibria_at(args.E, args.B, allow_tensile=args.allow_tensile,
                          collocation_only=args.collocation_only, n_nodes=args.n_nodes)
     if args.json:
@@ -145,6 +144,11 @@ def _fail(args, message: str) -> int:
     return 2
 
 
+def _add_dimensionless_numbers(parser) -> None:
+    parser.add_argument("--E", type=positive, required=True, help="elastocapillary number")
+    parser.add_argument("--B", type=positive, required=True, help="Bond number")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="elastocap", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
@@ -167,8 +171,7 @@ def build_parser() -> argparse.ArgumentParser:
     q = sub.add_parser("equilibria", help="every admissible static equilibrium at one (E, B)",
                        description="Every admissible static equilibrium (regimes I, II, III, filled) at one "
                                    "(E, B): exact polynomial roots verified by CasADi collocation.")
-    q.add_argument("--E", type=positive, required=True, help="elastocapillary number")
-    q.add_argument("--B", type=positive, required=True, help="Bond number")
+    _add_dimensionless_numbers(q)
     q.add_argument("--json", action="store_true", help="print a JSON list, one object per equilibrium")
     q.add_argument("--collocation-only", action="store_true",
                    help="find the branches by collocation alone, from a sweep of initial guesses")
@@ -180,8 +183,7 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("simulate", help="one dynamic run of the free-boundary problem",
                        description="Integrate the dynamic free-boundary problem (model.md section 3) from "
                                    "Zm = 0.001 to equilibrium or --t-end; write the trajectory.")
-    r.add_argument("--E", type=positive, required=True, help="elastocapillary number")
-    r.add_argument("--B", type=positive, required=True, help="Bond number")
+    _add_dimensionless_numbers(r)
     tanner = r.add_mutually_exclusive_group()
     tanner.add_argument("--k", type=nonnegative, help="Tanner constant k (theta_d^3 = k dZm/dT)")
     tanner.add_argument("--gamma", type=nonnegative, help="Tanner's Gamma (with --aspect)")

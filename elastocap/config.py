@@ -17,6 +17,8 @@ import yaml
 from . import params
 
 MAX_GRID_POINTS = 10**8
+MAX_STATICS_E = 1.0e8
+"""Beyond this the exact polynomial roots lose their accuracy in double precision (E ~ 1e11 and up)."""
 FIGURE_CASES = {"fig4_cases": ["fig4a", "fig4b", "fig4c"], "fig6_case": "fig4b"}
 
 
@@ -63,6 +65,8 @@ def _axis_errors(axis, path):
     lo, hi = axis.get("min"), axis.get("max")
     if isinstance(lo, (int, float)) and isinstance(hi, (int, float)) and lo > hi:
         yield f"{_key(path)}: min ({lo}) is greater than max ({hi})"
+    if path[-1] == "E" and isinstance(hi, (int, float)) and hi > MAX_STATICS_E:
+        yield f"{_key(path)}.max: {hi} is above the largest supported E ({MAX_STATICS_E:g})"
 
 
 def _case_errors(name, case):

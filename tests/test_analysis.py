@@ -380,3 +380,8 @@ def test_film_study_pairs_each_film_run_with_its_sharp_twin():
     assert list(out["sharp_case"]) == ["b", "b", ""]
     assert out["sharp_t_star"].iloc[0] == 1.0 and np.isnan(out["sharp_t_star"].iloc[2])
     assert "no sharp run" in out["sharp_run_status"].iloc[2]
+
+
+def test_time_to_reach_refuses_heights_the_rigid_rise_never_reaches():
+    with pytest.raises(ValueError, match="never reaches"):
+        rigid.time_to_reach(0.6, 1.0, 2.0, 0.01)

@@ -43,6 +43,7 @@ def test_help(command):
     (["params", "--length", "0.02", "--h0", "1e-4"], "--fluid"),
     (["params", "--length", "0.02", "--h0", "1e-4", "--fluid", "V10", "--tanner-gamma", "-3"], "--tanner-gamma"),
     (["params", "--h0", "1e-4", "--fluid", "V10"], "--length"),
+    (["equilibria", "--E", "1e9", "--B", "2"], "--E"),
     (["frobnicate"], "frobnicate"),
 ])
 def test_bad_arguments_one_line_exit_2(args, name):

@@ -30,6 +30,7 @@ E_AXIS = ("statics", "grid", "E")
 FIG4A = {"dimensional": {"length": 0.022, "h0": 0.00018, "fluid": "V100"}}
 
 BAD = {
+    "E beyond the supported range": (mutate((*E_AXIS, "max"), 1.0e9), "statics.grid.E.max"),
     "negative bound": (mutate((*E_AXIS, "min"), -0.1), "statics.grid.E.min"),
     "zero bound": (mutate(("statics", "grid", "B", "max"), 0), "statics.grid.B.max"),
     "non-numeric count": (mutate((*E_AXIS, "n"), "many"), "statics.grid.E.n"),

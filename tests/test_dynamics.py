@@ -173,3 +173,15 @@ def test_same_inputs_same_trajectory_bit_for_bit():
     a = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
     b = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
     pd.testing.assert_frame_equal(a, b, check_exact=True)
+
+
+@pytest.mark.parametrize("zm0", [1e-3, 0.3])
+@pytest.mark.parametrize("h", [1e-8, 1e-4])
+def test_newton_matrix_is_well_conditioned(zm0, h):
+    """Row-equilibrated Newton matrix of one BDF step at Zm = zm0 (ghost-point FD: 1e19 to 1e30)."""
+    problem = ElastocapillaryProblem(11.4, 2.0, k=0.0126, n_intervals=40)
+    y = early_state(problem, zm0)
+    Ry, Rg = problem.jacobians(0.0, y, np.zeros(problem.m))
+    J = (Ry + (1.0 / h) * (Rg @ problem.g_jacobian(0.0, y))).toarray()
+    J /= np.abs(J).max(axis=1)[:, None]
+    assert np.linalg.cond(J) < 1e9

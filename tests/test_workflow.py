@@ -93,3 +93,29 @@ def test_statics_change_plans_only_the_statics_chain(smoke):
     jobs = dry_run_with(smoke, lambda c: c["statics"]["grid"]["E"].update(n=21))
     assert "statics_grid" in jobs, jobs
     assert not any(r.startswith(("case_", "dynamics_", "cases_")) for r in jobs), jobs
+
+
+def test_smoke_dynamics_tables_and_figures(smoke):
+    import pandas as pd
+
+    cases = yaml.safe_load((smoke / "config/smoke.yaml").read_text())["dynamics"]["cases"]
+    for case in cases:
+        for name in ("trajectory.parquet", "profiles.parquet", "events.csv", "result.json", "measures.json"):
+            assert (smoke / "results/dynamics" / case / name).stat().st_size > 0, (case, name)
+        trajectory = pd.read_parquet(smoke / "results/dynamics" / case / "trajectory.parquet")
+        assert len(trajectory) >= 200 and trajectory["status"].notna().all()
+    for table in ("dynamics_measures.csv", "paper_comparison.csv", "paper_comparison.md", "film_study.csv",
+                  "contact_threshold.csv"):
+        assert (smoke / "results/tables" / table).stat().st_size > 0, table
+    comparison = pd.read_csv(smoke / "results/tables/paper_comparison.csv")
+    assert {"paper", "computed", "relative_difference", "reason"} <= set(comparison.columns)
+    for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
+                 "regime_map_dynamics"):
+        assert (smoke / "results/figures" / f"{stem}.png").stat().st_size > 0, stem
+
+
+def test_report_builds(smoke):
+    run(smoke, "--report", "results/report.html", "--configfile", "config/smoke.yaml")
+    html = (smoke / "results/report.html").read_text(errors="replace")
+    for name in ("fig2_regime_map", "fig4_regimes", "paper_comparison"):
+        assert name in html, name

@@ -33,8 +33,16 @@ ANALYSIS_DEFAULTS = {
 }
 
 
+class _Outcome:
+    """``reason`` is empty when the value could be computed."""
+
+    @property
+    def ok(self) -> bool:
+        return self.reason == ""
+
+
 @dataclass(frozen=True)
-class Measure:
+class Measure(_Outcome):
     """A scalar measure: ``value`` (NaN when it cannot be computed), the ``reason`` why (empty when it
     could), a ``note`` qualifying a valid value, and measure-specific ``details``."""
 
@@ -42,10 +50,6 @@ class Measure:
     reason: str = ""
     note: str = ""
     details: dict = field(default_factory=dict)
-
-    @property
-    def ok(self) -> bool:
-        return self.reason == ""
 
 
 def _fail(reason, **details):
@@ -194,7 +198,7 @@ def t_prime(trajectory, params, *, departure=0.05, rigid_zm=None, t_min=0.0):
 
 
 @dataclass(frozen=True)
-class PowerLawFit:
+class PowerLawFit(_Outcome):
     """Zm = prefactor sqrt(2E) T^exponent fitted over ``window`` (paper Figs. 5-6)."""
 
     exponent: float
@@ -203,10 +207,6 @@ class PowerLawFit:
     n_points: int
     rms_residual: float
     reason: str = ""
-
-    @property
-    def ok(self) -> bool:
-        return self.reason == ""
 
     def __call__(self, T):
         return self.prefactor * np.asarray(T, dtype=float) ** self.exponent
@@ -249,7 +249,7 @@ def fit_power_law(T, zm, window, E, *, exponent=None):
 
 
 @dataclass(frozen=True)
-class BrokenPowerLawFit:
+class BrokenPowerLawFit(_Outcome):
     """Two power laws Zm = c_i sqrt(2E) T^n_i joined continuously at ``crossover``."""
 
     exponents: tuple
@@ -258,10 +258,6 @@ class BrokenPowerLawFit:
     n_points: int
     rms_residual: float
     reason: str = ""
-
-    @property
-    def ok(self) -> bool:
-        return self.reason == ""
 
 
 def fit_broken_power_law(T, zm, E, *, window=None, min_points=3):

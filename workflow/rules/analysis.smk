@@ -66,7 +66,7 @@ rule film_study:
     input:
         "results/tables/dynamics_measures.parquet",
     output:
-        "results/tables/film_study.csv",
+        report("results/tables/film_study.csv", caption="../report/film_study.rst", category="Dynamics"),
     params:
         code=ANALYSIS_CODE,
     log:

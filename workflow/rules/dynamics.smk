@@ -32,7 +32,8 @@ rule dynamics_simulate:
 
 rule dynamics_contact_threshold:
     output:
-        summary="results/tables/contact_threshold.csv",
+        summary=report("results/tables/contact_threshold.csv", caption="../report/contact_threshold.rst",
+                       category="Dynamics"),
         runs="results/tables/contact_threshold_runs.csv",
     params:
         threshold=canonical(config["dynamics"]["contact_threshold"]),

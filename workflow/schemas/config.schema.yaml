@@ -75,7 +75,8 @@ properties:
         additionalProperties: false
         default: {}
         properties:
-          n_nodes: {type: integer, minimum: 4, maximum: 200, default: 12}
+          n_nodes: {type: integer, minimum: 4, maximum: 200, default: 8,
+                    description: "Chebyshev nodes per region; 8 represent the quintic wet-region solution exactly"}
           tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2, default: 1.0e-11}
           threads: {type: integer, minimum: 1, maximum: 256, default: 1}
       agreement:
