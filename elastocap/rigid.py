@@ -60,7 +60,7 @@ def time_to_reach(zm, E, B, k):
     """
     if zm == 0.0:
         return 0.0
-    if not 0.0 < zm * B < 1.0:
+    if zm * B >= 1.0:
         raise ValueError(f"the rigid rise never reaches Zm = {zm!r}: it stays below 1/B = {1.0 / B!r}")
     value, _ = quad(lambda z: 1.0 / meniscus_speed(z, E, B, k) if z > 0 else
                     (0.0 if k == 0 else k / HALF_PI**3), 0.0, zm, epsabs=0.0, epsrel=1e-13, limit=200)

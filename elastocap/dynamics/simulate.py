@@ -125,7 +125,7 @@ def simulate(E, B, *, k=0.0, contact="sharp", delta=None, film_amplitude=None, t
     problem = ElastocapillaryProblem(E, B, k=k, n_intervals=N, regime="I", film=film)
     rows, prof, events = [], [], []
 
-    if not 0.0 < zm0 * B < 1.0:
+    if not 0.0 < zm0 or zm0 * B >= 1.0:
         return _result("initialisation_failed", f"zm0 = {zm0!r} is not below the rigid height 1/B = {1.0 / B!r}",
                        [], [], [], params)
     T0 = time_to_reach(zm0, E, B, k)
