@@ -16,6 +16,15 @@ def case_run(wildcards):
     return canonical(resolve_case(config["dynamics"]["cases"][wildcards.case], config["dynamics"]["solver"]))
 
 
+def statics_solver():
+    keys = ("allow_tensile", "collocation", "agreement")
+    return canonical({k: config["statics"][k] for k in keys} | {"code": STATICS_CODE})
+
+
+def case_files(cases, name):
+    return [f"results/dynamics/{case}/{name}" for case in cases]
+
+
 def figure_files(stem):
     return expand("results/figures/{stem}.{ext}", stem=stem, ext=FORMATS)
 

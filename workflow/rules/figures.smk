@@ -56,10 +56,6 @@ rule figure_fig2_regime_map_other_convention:
         "../scripts/figure_fig2_regime_map.py"
 
 
-def case_files(cases, name):
-    return [f"results/dynamics/{case}/{name}" for case in cases]
-
-
 FIG4_CASES = config["figures"]["fig4_cases"]
 FIG6_CASE = config["figures"]["fig6_case"]
 

@@ -1,11 +1,6 @@
 STATICS_CHUNKS = range(config["statics"]["chunks"])
 
 
-def statics_solver():
-    keys = ("allow_tensile", "collocation", "agreement")
-    return canonical({k: config["statics"][k] for k in keys} | {"code": STATICS_CODE})
-
-
 rule statics_grid:
     output:
         "results/statics/grid.parquet",
