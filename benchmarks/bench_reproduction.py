@@ -26,18 +26,14 @@ import time
 from collections import defaultdict
 from pathlib import Path
 
+from elastocap import io
+
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
 
 def copy_workflow(dest: Path) -> Path:
-    for name in ("Snakefile", "config", "workflow"):
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, dest / name)
-    return dest
+    return io.copy_workflow(ROOT, dest)
 
 
 STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")

@@ -4,6 +4,8 @@ from pathlib import Path
 
 import pytest
 
+from elastocap import io
+
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
 
@@ -19,15 +21,7 @@ def snakemake_cmd(*args):
 
 def copy_workflow(dest: Path) -> Path:
     """A runnable copy of the workflow (Snakefile, config, workflow/) in `dest`."""
-    import shutil
-
-    for name in ("Snakefile", "config", "workflow"):
-        src = ROOT / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, dest / name)
-    return dest
+    return io.copy_workflow(ROOT, dest)
 
 
 def subprocess_env():
