@@ -19,7 +19,7 @@ reproduce: $(STAMP)
 	$(BIN)/snakemake -j$(JOBS)
 
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q --durations=15
 
 smoke: $(STAMP)
 	$(BIN)/snakemake -j$(JOBS) --configfile config/smoke.yaml
