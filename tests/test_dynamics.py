@@ -185,3 +185,15 @@ def test_newton_matrix_is_well_conditioned(zm0, h):
     J = (Ry + (1.0 / h) * (Rg @ problem.g_jacobian(0.0, y))).toarray()
     J /= np.abs(J).max(axis=1)[:, None]
     assert np.linalg.cond(J) < 1e9
+
+
+def test_interior_contact_is_an_event_at_the_contact_gap():
+    """E = 300, B = 5: the sheets close above open tips; the run stops there with its own status."""
+    from elastocap.dynamics.contact import INTERIOR_CONTACT_GAP
+
+    run = simulate(300.0, 5.0, k=0.0, t_end=5.0, n_nodes=80)
+    assert run.status == "interior_contact" and not run.success
+    last = run.trajectory.iloc[-1]
+    assert last["status"] == "interior_contact" and last["h_tip"] > INTERIOR_CONTACT_GAP
+    assert abs(last["h_min"] - INTERIOR_CONTACT_GAP) < 1e-9
+    assert list(run.events["kind"]) == ["interior_contact"]

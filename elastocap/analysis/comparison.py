@@ -104,6 +104,9 @@ def _final_regime(measures, case):
         return math.nan, f"case {case!r} not in the measures table"
     r = row.iloc[0]
     note = f"case {case}: run status {r.get('run_status', '')}; static branches at its (E, B): {r.get('static_regimes', '')}"
+    force = r.get("tip_force_end", math.nan)
+    if isinstance(force, (int, float)) and force < 0:
+        note += f"; final tip force {force:.3g} (tensile: held by the sealed liquid, inadmissible in the statics)"
     return str(r.get("final_regime", "")), note
 
 
@@ -155,8 +158,13 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                           if tp is not None and not tp.reason else (math.nan, "no T' measured"))
     zp = m["zm_prime_over_lec"].dropna() if "zm_prime_over_lec" in m else pd.Series(dtype=float)
     out["fig5_zm_prime"] = (float(zp.median()) if len(zp) else math.nan, f"median over {len(zp)} runs")
-    out["fig5_max_E"] = (float(settled["E"].max()) if len(settled) else math.nan,
-                         f"largest E among {len(m)} runs with status 'equilibrium' (E up to {m['E'].max():.4g} run)")
+    if len(settled):
+        top = settled.loc[settled["E"].idxmax()]
+        how = f"{top.get('contact', 'sharp')} model, case {top.get('case', '')}"
+        out["fig5_max_E"] = (float(top["E"]), f"largest E among the {len(settled)} of {len(m)} runs with status "
+                                               f"'equilibrium' ({how}; E up to {m['E'].max():.4g} run)")
+    else:
+        out["fig5_max_E"] = (math.nan, f"none of {len(m)} runs reached an equilibrium")
     for key, col in (("fig6_early_exponent", "fit_early_exponent"), ("fig6_early_prefactor", "fit_early_prefactor"),
                      ("fig6_wedge_exponent", "fit_wedge_exponent"), ("fig6_wedge_prefactor", "fit_wedge_prefactor"),
                      ("fig6_late_exponent", "fit_late_exponent"), ("fig6_late_prefactor", "fit_late_prefactor"),

@@ -12,8 +12,8 @@ import math
 import numpy as np
 import pandas as pd
 
-COLUMNS = ["case", "E", "B", "k", "delta", "run_status", "t_contact", "tau_wait", "t_star", "zm_end", "h_tip_end",
-           "final_regime", "sharp_case", "sharp_run_status", "sharp_t_contact", "sharp_t_star", "sharp_zm_end",
+COLUMNS = ["case", "E", "B", "k", "delta", "run_status", "t_contact", "tau_wait", "tau_wait_reason", "t_star",
+           "zm_end", "h_tip_end", "zm_film_static", "h_tip_film_static", "final_regime", "sharp_case", "sharp_run_status", "sharp_t_contact", "sharp_t_star", "sharp_zm_end",
            "sharp_final_regime"]
 
 
@@ -25,12 +25,13 @@ def film_study(measures: pd.DataFrame) -> pd.DataFrame:
     sharp = measures[measures["contact"] != "film"]
     rows = []
     for _, r in film.iterrows():
-        twin = sharp[np.isclose(sharp["E"], r["E"], rtol=1e-12) & np.isclose(sharp["B"], r["B"], rtol=1e-12)
-                     & np.isclose(sharp["k"], r["k"], rtol=1e-12)]
+        same = [np.isclose(sharp[c], r[c], rtol=1e-12, atol=0) for c in ("E", "B", "k")]
+        twin = sharp[same[0] & same[1] & same[2]]
         t = twin.iloc[0] if len(twin) else None
         rows.append({
             **{c: r.get(c, math.nan) for c in ("case", "E", "B", "k", "delta", "run_status", "t_contact",
-                                               "tau_wait", "t_star", "zm_end", "h_tip_end", "final_regime")},
+                                               "tau_wait", "tau_wait_reason", "t_star", "zm_end", "h_tip_end",
+                                               "zm_film_static", "h_tip_film_static", "final_regime")},
             "sharp_case": t["case"] if t is not None else "",
             "sharp_run_status": t["run_status"] if t is not None else "no sharp run with these (E, B, k)",
             **{f"sharp_{c}": (t[c] if t is not None else math.nan)

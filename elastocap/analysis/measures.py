@@ -372,7 +372,7 @@ def _below_intervals(T, n, level):
 
 
 def tau_wait(trajectory, *, plateau_exponent=0.05, settled_exponent=1e-3, contact_gap=None,
-             smoothing=0.0, use_speed=True):
+             smoothing=0.0, use_speed=True, run_status=""):
     """tau_wait / tau_ve: the time the meniscus spends on plateaux after the sheets first touch (paper §5).
 
     Definition: with n(T) = d ln Zm / d ln T, a plateau is a maximal interval after the first contact
@@ -380,8 +380,9 @@ def tau_wait(trajectory, *, plateau_exponent=0.05, settled_exponent=1e-3, contac
     ended by a re-acceleration (n rises back to ``plateau_exponent`` before the run ends). tau_wait is the
     total length of the plateaux. The last slow interval, which reaches the end of the run, is the final
     approach to equilibrium and is not counted -- provided the run has settled (final n at most
-    ``settled_exponent``); if it has not, the run may have stopped inside a plateau and tau_wait is NaN,
-    with the lower bound (the closed plateaux) in details. Without contact tau_wait = 0 (noted).
+    ``settled_exponent``) and, when ``run_status`` is given, the solver says it reached an equilibrium;
+    if not, the run may have stopped inside a plateau and tau_wait is NaN, with the lower bound (the closed
+    plateaux and the open one) in details. Without contact tau_wait = 0 (noted).
     """
     contact = t_contact(trajectory, contact_gap=contact_gap)
     if not contact.ok:
@@ -397,10 +398,16 @@ def tau_wait(trajectory, *, plateau_exponent=0.05, settled_exponent=1e-3, contac
     plateaux = [(a, b) for a, b, closed in intervals if closed]
     total = float(sum(b - a for a, b in plateaux))
     details = dict(n_plateaux=len(plateaux), plateaux=plateaux, t_contact=contact.value)
+    open_end = [b - a for a, b, closed in intervals if not closed]
+    bound = total + (open_end[-1] if open_end else 0.0)
+    if run_status not in ("", "equilibrium"):
+        return Measure(math.nan, f"the run ended with status {run_status!r}, not at an equilibrium: it may "
+                       f"have stopped inside a plateau; lower bound {bound:.6g}",
+                       details=dict(details, lower_bound=bound))
     if not abs(n[-1]) <= settled_exponent:
         return Measure(math.nan, f"run not settled (final local exponent {n[-1]:.3g} > "
                        f"{settled_exponent:g}): it may have stopped inside a plateau; lower bound "
-                       f"{total:.6g}", details=dict(details, lower_bound=total))
+                       f"{bound:.6g}", details=dict(details, lower_bound=bound))
     return Measure(total, details=details)
 
 
@@ -485,7 +492,7 @@ def summarise(trajectory, params, config=None):
     _put(row, "t_contact", tc)
     approach = closest_approach(trajectory)
     row["h_tip_min"], row["T_h_tip_min"] = approach.value, approach.details.get("T", math.nan)
-    tw = tau_wait(trajectory, plateau_exponent=cfg["plateau_exponent"],
+    tw = tau_wait(trajectory, run_status=row["run_status"], plateau_exponent=cfg["plateau_exponent"],
                   settled_exponent=cfg["settled_exponent"], contact_gap=cfg["contact_gap"],
                   smoothing=cfg["exponent_smoothing"])
     _put(row, "tau_wait", tw)

@@ -6,7 +6,8 @@ Sharp model transitions (each one an event located in time by the stepper):
 * II -> I   when the tip contact force ``H'''(0)`` would turn tensile (crosses 0 downwards);
 * II -> III when the tip slope ``H'(0)`` reaches 0 (the sheets start to coalesce, ``Zc = 0``);
 * III -> II when the contact length ``Zc`` returns to 0;
-* any regime stops with status "interior_contact" when the gap closes at a node above the lower end
+* any regime stops with status "interior_contact" when the gap falls to ``INTERIOR_CONTACT_GAP`` at a node
+  above the lower end
   while the end is open (the sheets touch at an interior point: a contact topology outside I/II/III, which
   the film model covers);
 * III stops with a failure status if the edge force ``H'''(Zc^+)`` turns tensile (peeling at a
@@ -35,6 +36,9 @@ from elastocap.dynamics.problem import ElastocapillaryProblem, IH, ITH, IV
 from elastocap.dynamics.stepper import Event
 
 FILL_LEVEL = 1.0 - 1e-4
+INTERIOR_CONTACT_GAP = 1e-4
+"""A gap this small above open tips counts as an interior contact: the approach there is singular in time
+(the step size collapses below 1e-14 before H reaches 0 at E = 300, B = 5)."""
 
 
 def film_parameters(E, delta, amplitude):
@@ -58,13 +62,14 @@ def regime_events(problem: ElastocapillaryProblem, reopen=True):
     fill = (Event(lambda t, y: FILL_LEVEL - y[problem.izm], direction=-1, name="filled", tol=1e-12), "filled")
     if problem.film is not None:
         return [fill]
-    interior = (Event(lambda t, y: float(np.min(y[IH + 5: problem.izm: 5])), direction=-1,
-                      name="interior_contact", tol=1e-13), "interior_contact")
+    interior = (Event(lambda t, y: float(np.min(y[IH + 5: problem.izm: 5])) - INTERIOR_CONTACT_GAP,
+                      direction=-1, name="interior_contact", tol=1e-13), "interior_contact")
     if problem.regime == "I":
         return [(Event(lambda t, y: y[IH], direction=-1, name="I->II", tol=1e-13), "II"), interior, fill]
     if problem.regime == "II":
         opening = [(Event(lambda t, y: y[IV], direction=-1, name="II->I", tol=1e-11), "I")] if reopen else []
-        return opening + [(Event(lambda t, y: y[ITH], direction=-1, name="II->III", tol=1e-13), "III"), fill]
+        return opening + [(Event(lambda t, y: y[ITH], direction=-1, name="II->III", tol=1e-13), "III"),
+                          interior, fill]
     return [(Event(lambda t, y: y[problem.izc], direction=-1, name="III->II", tol=1e-13), "II"),
             (Event(lambda t, y: y[IV], direction=-1, name="III:tensile_edge", tol=1e-11), "tensile_edge"),
             interior, fill]

@@ -188,7 +188,9 @@ class ElastocapillaryProblem(DAEProblem):
             return False
         if self.film is not None:
             return bool(np.all(H > 0))
-        return bool(np.all(H[1:] > 0))
+        # sharp model: a gap closing above the lower end is the event "interior_contact", located on
+        # accepted steps, so a non-positive H there must not be rejected here
+        return True
 
     def _assemble(self, y, gdot, jac):
         N, n = self.N, self.n_nodes

@@ -11,7 +11,7 @@ import math
 
 import pandas as pd
 
-from elastocap.dynamics.simulate import simulate
+from elastocap.dynamics.simulate import SUCCESS, simulate
 from elastocap.params import tanner_constant
 
 TOUCH_EVENTS = ("I->II", "interior_contact")
@@ -24,6 +24,8 @@ def touches(E, B, k, *, t_end, n_nodes, rtol):
     ev = run.events
     hit = ev[ev["kind"].isin(TOUCH_EVENTS)] if len(ev) else ev
     touched = bool(len(hit)) or run.status == "interior_contact"
+    if not len(tr):
+        return False, math.nan, math.nan, run.status
     if touched and len(hit):
         T_mark = float(hit["T"].iloc[0])
     else:
@@ -42,10 +44,14 @@ def contact_threshold(B, aspect, *, tanner_gamma, E_lo, E_hi, rel_tol=0.01, t_en
     """
     rows = []
 
+    failed = []
+
     def run(E):
         k = tanner_constant(E, aspect, tanner_gamma)
         touched, h_min, T_mark, status = touches(E, B, k, t_end=t_end, n_nodes=n_nodes, rtol=rtol)
         rows.append(dict(E=E, B=B, k=k, touched=touched, h_tip_min=h_min, T_mark=T_mark, run_status=status))
+        if not touched and status not in SUCCESS:
+            failed.append(f"E = {E:.6g}: {status}")
         return touched
 
     summary = dict(B=B, aspect=aspect, tanner_gamma=tanner_gamma, E_below=math.nan, E_above=math.nan,
@@ -63,5 +69,8 @@ def contact_threshold(B, aspect, *, tanner_gamma, E_lo, E_hi, rel_tol=0.01, t_en
             else:
                 lo = mid
         summary.update(E_below=lo, E_above=hi, E_threshold=math.sqrt(lo * hi))
+    if failed:
+        summary.update(status="run_failed", reason="runs that stopped before touching or settling: "
+                       + "; ".join(failed))
     table = pd.DataFrame(rows, columns=["E", "B", "k", "touched", "h_tip_min", "T_mark", "run_status"])
     return summary, table.sort_values("E", kind="stable").reset_index(drop=True)

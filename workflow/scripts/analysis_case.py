@@ -3,7 +3,9 @@ import pandas as pd
 
 from _common import setup_log
 from elastocap.analysis.measures import matching_equilibrium, rigid_curve, summarise
+from elastocap.dynamics.contact import INTERIOR_CONTACT_GAP
 from elastocap.io import read_json, read_table, write_json, write_table
+from elastocap.statics.collocation import solve_film_continued
 from elastocap.statics.search import equilibria_at
 
 log = setup_log(snakemake)
@@ -14,7 +16,8 @@ params = {**run, "case": snakemake.wildcards.case, "run_status": result["status"
 statics = pd.DataFrame(equilibria_at(run["E"], run["B"], allow_tensile=snakemake.params.allow_tensile))
 statics["E"], statics["B"] = run["E"], run["B"]
 zm_end = float(trajectory["zm"].iloc[-1]) if len(trajectory) else np.nan
-match = matching_equilibrium(statics, run["E"], run["B"], zm_end) if len(statics) else None
+film = run.get("contact") == "film"
+match = matching_equilibrium(statics, run["E"], run["B"], zm_end) if len(statics) and not film else None
 if match is not None and not match.reason:
     params["zm_equilibrium"] = match.value
 analysis = dict(snakemake.params.analysis)
@@ -22,12 +25,31 @@ if run.get("contact") == "film" and analysis.get("contact_gap") is None:
     analysis["contact_gap"] = analysis["film_contact_factor"] * run["delta"]
 analysis.pop("film_contact_factor", None)
 row = summarise(trajectory, params, analysis)
+if result["status"] == "interior_contact" and len(trajectory):
+    row.update(t_contact=float(trajectory["T"].iloc[-1]), t_contact_reason="",
+               t_contact_note=f"interior contact (gap {INTERIOR_CONTACT_GAP:g} above open tips)")
+    if np.isfinite(float(run.get("tau_ve", np.nan))):
+        row["t_contact_s"] = row["t_contact"] * float(run["tau_ve"])
+film_static = {"zm_film_static": np.nan, "h_tip_film_static": np.nan,
+               "film_static_reason": "" if film else "sharp run"}
+if film and result["status"] == "equilibrium":
+    static = solve_film_continued(run["E"], run["B"], run["delta"],
+                                  run["film_amplitude"] if run.get("film_amplitude") else run["E"])
+    if static.status[0] == "ok":
+        film_static.update(zm_film_static=float(static.zm[0]), h_tip_film_static=float(static.h_tip[0]))
+    else:
+        film_static["film_static_reason"] = f"film statics: {static.status[0]}"
+elif film:
+    film_static["film_static_reason"] = f"run status {result['status']}: not at an equilibrium"
+row.update(film_static)
+row["tip_force_end"] = float(trajectory["tip_force"].iloc[-1]) if len(trajectory) else np.nan
 row.update(contact=run.get("contact", "sharp"), delta=run.get("delta") if run.get("contact") == "film" else np.nan,
            h_tip_end=float(trajectory["h_tip"].iloc[-1]) if len(trajectory) else np.nan,
            run_status=result["status"], run_message=result["message"],
            static_regimes="+".join(statics["regime"]) if len(statics) else "none",
            zm_equilibrium=params.get("zm_equilibrium", np.nan),
-           equilibrium_regime=match.details.get("regime", "") if match is not None else "",
+           equilibrium_regime=(match.details.get("regime", "") if match is not None
+                               else "film: see zm_film_static" if film else ""),
            dzm_to_equilibrium=abs(zm_end - params["zm_equilibrium"]) if "zm_equilibrium" in params else np.nan)
 write_json(row, snakemake.output.measures)
 T = trajectory["T"].to_numpy(float)
