@@ -72,7 +72,7 @@ REASONS = {
     "fig6_contact": "E for l = 25 mm, h0 = 0.18 mm is just below the computed contact threshold at B = 2",
     "fig6_touch": "E for l = 25 mm, h0 = 0.18 mm is just below the computed contact threshold at B = 2",
     "fig4b_final": "no contact below the threshold, so the run settles in I, the only static branch there",
-    "fig4c_final": "the sharp run seals in II and creeps; the static map has only II at this (E, B)",
+    "fig4c_final": "the sharp run seals in II (the static map has only II here) and cannot coalesce from the tip",
 }
 
 
