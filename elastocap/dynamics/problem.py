@@ -247,7 +247,7 @@ class ElastocapillaryProblem(DAEProblem):
             add(rT, self.col(i0, IM), -h)
             add(rT, self.col(i0, IV), -h**2 / 2)
             add(rH, self.col(i1, IH), 1.0)
-            add(rH, self.col(i0, IH), -1.0 + (0.0 if self.film is None else 0.0))
+            add(rH, self.col(i0, IH), -1.0)
             add(rH, self.col(i0, ITH), -h)
             add(rH, self.col(i0, IM), -h**2 / 2)
             add(rH, self.col(i0, IV), -h**3 / 6)
