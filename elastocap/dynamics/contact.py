@@ -90,9 +90,3 @@ def switch_state(old: ElastocapillaryProblem, new: ElastocapillaryProblem, y):
     if new.regime == "I" and old.regime == "II":
         out[IV] = 0.0
     return out
-
-
-def film_contact_time(trajectory, delta):
-    """First T at which the tip gap falls to the film thickness (NaN if never)."""
-    hit = trajectory.index[trajectory["h_tip"] <= delta]
-    return float(trajectory.loc[hit[0], "T"]) if len(hit) else float("nan")

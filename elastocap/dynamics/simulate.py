@@ -21,8 +21,8 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from elastocap.model import early_profile
-from elastocap.rigid import dynamic_angle, meniscus_speed, time_to_reach
+from elastocap.model import early_profile, tanner_angle
+from elastocap.rigid import meniscus_speed, time_to_reach
 from elastocap.dynamics.contact import (film_parameters, regime_events, switch_state, tip_force)
 from elastocap.dynamics.problem import IH, IP, IV, ITH, ElastocapillaryProblem
 from elastocap.dynamics.stepper import integrate
@@ -52,7 +52,8 @@ class SimulationResult:
 
 def rigid_speed(zm, E, B, k):
     """Rigid-sheet meniscus speed and contact angle at height Zm (``elastocap.rigid``, paper eq. 4.2)."""
-    return meniscus_speed(zm, E, B, k), dynamic_angle(zm, E, B, k)
+    speed = meniscus_speed(zm, E, B, k)
+    return speed, float(tanner_angle(speed, k))
 
 
 def early_state(problem: ElastocapillaryProblem, zm0):
