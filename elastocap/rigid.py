@@ -163,3 +163,51 @@ def early_prefactor(tau):
         zeta, _ = gravity_free_rise(theta)
         alpha[i] = zeta / math.sqrt(2.0 * t)
     return alpha
+
+
+def _gravity_free_speed(zeta):
+    """dzeta/dtau = theta^3 of the gravity-free rise at height zeta >= 0: the root theta in (0, pi/2] of
+    zeta theta^3 = cos(theta), which increases strictly in theta from -1 at 0 to zeta (pi/2)^3 at pi/2.
+    Below zeta = 1 the root is found for eps = pi/2 - theta (cos(theta) = sin(eps)), so that it stays
+    accurate where eps ~ zeta (pi/2)^3 is far below the rounding of pi/2."""
+    tol = dict(xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
+    if zeta <= 0.0:
+        return HALF_PI**3
+    if zeta < 1.0:
+        eps = brentq(lambda e: zeta * (HALF_PI - e) ** 3 - math.sin(e), 0.0, HALF_PI, **tol)
+        return (HALF_PI - eps) ** 3
+    return brentq(lambda th: zeta * th**3 - math.cos(th), 0.0, HALF_PI, **tol) ** 3
+
+
+def early_prefactor_ode(tau, rtol=1e-12):
+    """alpha(tau) of Zm = alpha sqrt(2 E T), tau = T / (k^2 E), from the gravity-free, bending-free rise
+    integrated as an ODE (paper eqs. 3.4 and 4.2 with B = 0; the collapse of Fig. 5), independent of the
+    closed form of ``gravity_free_rise`` / ``early_prefactor``.
+
+    The ODE is zeta dzeta/dtau = cos(theta), theta^3 = dzeta/dtau (module docstring), i.e.
+    dzeta/dtau = v(zeta) with v the root of zeta v = cos(v^(1/3)). It is integrated with solve_ivp (DOP853,
+    relative tolerance ``rtol``) in ln zeta against ln tau, starting at tau_0 = 1e-12 min(tau, 1) from
+    the tau -> 0 asymptotics zeta = v0 tau (1 - (3/2)(pi/2)^2 v0 tau), v0 = (pi/2)^3 (the meniscus at the
+    capped speed, theta = pi/2; the second term comes from v = v0 (1 - 3 (pi/2)^2 zeta) near zeta = 0).
+    Then alpha = zeta / sqrt(2 tau). No fitted constant enters.
+    """
+    tau = np.asarray(tau, dtype=float)
+    flat = tau.ravel()
+    if np.any(~np.isfinite(flat)) or np.any(flat <= 0):
+        raise ValueError("tau must be finite and positive")
+    v0 = HALF_PI**3
+    order = np.argsort(flat, kind="stable")
+    s_eval = np.log(flat[order])
+    tau0 = 1e-12 * min(float(flat.min()), 1.0)
+    zeta0 = v0 * tau0 * (1.0 - 1.5 * HALF_PI**2 * v0 * tau0)
+
+    def rhs(s, y):
+        return [math.exp(s - y[0]) * _gravity_free_speed(math.exp(y[0]))]
+
+    sol = solve_ivp(rhs, (math.log(tau0), max(s_eval[-1], math.log(tau0))), [math.log(zeta0)],
+                    method="DOP853", t_eval=s_eval, rtol=rtol, atol=rtol * 1e-2)
+    if sol.status != 0:
+        raise RuntimeError(f"early_prefactor_ode integration failed: {sol.message}")
+    alpha = np.empty_like(flat)
+    alpha[order] = np.exp(sol.y[0] - 0.5 * (math.log(2.0) + s_eval))
+    return alpha.reshape(tau.shape)
