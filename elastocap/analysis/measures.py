@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 from scipy.optimize import minimize_scalar
+from scipy.special import stdtrit
 
 from elastocap.rigid import rigid_rise
 
@@ -309,16 +310,26 @@ def crossover_time(first, second):
                             / (first.exponent - second.exponent)))
 
 
-def fit_scaling(x, y, exponent):
+def fit_scaling(x, y, exponent, *, confidence=0.95):
     """Prefactor c of y = c x^exponent (e.g. T' = c E^(-3/2), paper Fig. 5 inset): the geometric mean of
-    y x^(-exponent) over the finite positive pairs, with their log standard deviation in details."""
+    y x^(-exponent) over the finite positive pairs, with their log standard deviation in details.
+
+    details['ci'] is the ``confidence`` interval of c from Student's t on the logs, r = ln(y x^-exponent):
+    exp(mean(r) -+ t_{n-1} s / sqrt(n)) with s the sample standard deviation (ddof = 1); (nan, nan) for a
+    single pair. It treats the pairs as independent scatter about one law.
+    """
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
     if not ok.any():
-        return _fail("no finite positive (x, y) pair")
+        return _fail("no finite positive (x, y) pair", ci=(math.nan, math.nan), n_points=0)
     r = np.log(y[ok]) - exponent * np.log(x[ok])
-    return Measure(math.exp(r.mean()), details=dict(n_points=int(ok.sum()), log_std=float(r.std())))
+    ci = (math.nan, math.nan)
+    if r.size > 1:
+        half = stdtrit(r.size - 1, 0.5 + 0.5 * confidence) * r.std(ddof=1) / math.sqrt(r.size)
+        ci = (math.exp(r.mean() - half), math.exp(r.mean() + half))
+    return Measure(math.exp(r.mean()), details=dict(n_points=int(ok.sum()), log_std=float(r.std()), ci=ci,
+                                                    confidence=confidence))
 
 
 def t_contact(trajectory, *, contact_gap=None):

@@ -1,0 +1,84 @@
+"""The cross-over time T' with its sensitivity to the departure threshold (paper §2.3 and Fig. 5 inset).
+
+T' is the first T at which Zm leaves the rigid-sheet rise with the same Tanner law (``measures.t_prime``);
+the paper does not state by how much. ``t_prime_thresholds`` gives T' of one run at several thresholds
+(with zm / l_ec there: l_ec / l = E^(-1/4), so zm / l_ec = Zm E^(1/4); the paper's "zm ~ 0.5 l_ec"), and
+``t_prime_prefactor`` fits c in T' = c E^(-3/2) over many runs at each threshold, with a confidence
+interval (``measures.fit_scaling``: geometric mean of T' E^(3/2), Student's t interval on the logs).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from elastocap.rigid import rigid_rise
+from elastocap.analysis.measures import Measure, _trajectory_arrays, fit_scaling, t_prime
+
+DEPARTURES = (0.01, 0.05, 0.10)
+
+THRESHOLD_COLUMNS = ["case", "E", "departure", "T_prime", "direction", "zm", "zm_over_lec", "T_prime_E32",
+                     "reason"]
+PREFACTOR_COLUMNS = ["departure", "prefactor", "ci_low", "ci_high", "confidence", "n_runs", "log_std",
+                     "zm_over_lec", "zm_over_lec_ci_low", "zm_over_lec_ci_high", "reason"]
+
+
+def t_prime_thresholds(trajectory, params, departures=DEPARTURES, *, t_min=0.0):
+    """T' of one run at each relative departure in ``departures`` (paper Fig. 5 inset), as a table with
+    ``THRESHOLD_COLUMNS``: T_prime (NaN with the reason when the run never departs by that much), whether
+    the run departs above or below the rigid rise, Zm and zm / l_ec = Zm E^(1/4) at T', and T' E^(3/2)
+    (the paper's prefactor 0.25 for one run).
+
+    The rigid rise (``rigid.rigid_rise`` with the run's E, B, k, from its first state as in
+    ``measures.t_prime``) is computed once and passed to ``t_prime`` for every threshold.
+    """
+    E, B, k = float(params["E"]), float(params["B"]), float(params.get("k", 0.0))
+    idx, T, zm, _ = _trajectory_arrays(trajectory)
+    rigid_zm, failure = None, ""
+    if T.size >= 2 and not (B > 0 and zm[0] >= 1.0 / B):
+        rigid_zm = np.full(len(trajectory), math.nan)
+        try:
+            rigid_zm[idx] = rigid_rise(E, B, k, T - T[0], zm0=max(float(zm[0]), 0.0))
+        except (ValueError, RuntimeError) as exc:
+            failure = f"rigid-sheet prediction failed: {exc}"
+    rows = []
+    for departure in departures:
+        m = (Measure(math.nan, failure) if failure else
+             t_prime(trajectory, params, departure=departure, rigid_zm=rigid_zm, t_min=t_min))
+        z = m.details.get("zm", math.nan)
+        rows.append(dict(case=params.get("case", ""), E=E, departure=float(departure), T_prime=m.value,
+                         direction=m.details.get("direction", ""), zm=z, zm_over_lec=z * E**0.25,
+                         T_prime_E32=m.value * E**1.5, reason=m.reason))
+    return pd.DataFrame(rows, columns=THRESHOLD_COLUMNS)
+
+
+def t_prime_prefactor(thresholds, *, confidence=0.95):
+    """c in T' = c E^(-3/2) (paper Fig. 5 inset, paper value 0.25) at each departure threshold, over the
+    runs of ``thresholds`` (concatenated ``t_prime_thresholds`` tables; rows with NaN T' are left out and
+    counted in the reason).
+
+    Method: c is the geometric mean of T' E^(3/2); its ``confidence`` interval is Student's t on
+    ln(T' E^(3/2)) with n - 1 degrees of freedom (``measures.fit_scaling``). The same is given for
+    zm / l_ec at T' (paper: about 0.5). Returns a table with ``PREFACTOR_COLUMNS``, one row a threshold.
+    """
+    rows = []
+    for departure, group in thresholds.groupby("departure", sort=True):
+        c = fit_scaling(group["E"], group["T_prime"], -1.5, confidence=confidence)
+        z = fit_scaling(group["E"], group["zm_over_lec"], 0.0, confidence=confidence)
+        missing = int((~np.isfinite(group["T_prime"].to_numpy(float))).sum())
+        reason = c.reason
+        if c.ok and c.details["n_points"] < 2:
+            reason = "one run: no interval"
+        if missing:
+            reason = "; ".join(r for r in (reason, f"{missing} runs without T' left out") if r)
+        rows.append(dict(departure=float(departure), prefactor=c.value, ci_low=c.details["ci"][0],
+                         ci_high=c.details["ci"][1], confidence=confidence, n_runs=c.details["n_points"],
+                         log_std=c.details.get("log_std", math.nan), zm_over_lec=z.value,
+                         zm_over_lec_ci_low=z.details["ci"][0], zm_over_lec_ci_high=z.details["ci"][1],
+                         reason=reason))
+    return pd.DataFrame(rows, columns=PREFACTOR_COLUMNS)
+
+
+__all__ = ["DEPARTURES", "THRESHOLD_COLUMNS", "PREFACTOR_COLUMNS", "t_prime_thresholds", "t_prime_prefactor"]
