@@ -196,8 +196,8 @@ def early_prefactor_ode(tau, rtol=1e-12):
     if np.any(~np.isfinite(flat)) or np.any(flat <= 0):
         raise ValueError("tau must be finite and positive")
     v0 = HALF_PI**3
-    order = np.argsort(flat, kind="stable")
-    s_eval = np.log(flat[order])
+    unique, inverse = np.unique(flat, return_inverse=True)
+    s_eval = np.log(unique)
     tau0 = 1e-12 * min(float(flat.min()), 1.0)
     zeta0 = v0 * tau0 * (1.0 - 1.5 * HALF_PI**2 * v0 * tau0)
 
@@ -208,6 +208,5 @@ def early_prefactor_ode(tau, rtol=1e-12):
                     method="DOP853", t_eval=s_eval, rtol=rtol, atol=rtol * 1e-2)
     if sol.status != 0:
         raise RuntimeError(f"early_prefactor_ode integration failed: {sol.message}")
-    alpha = np.empty_like(flat)
-    alpha[order] = np.exp(sol.y[0] - 0.5 * (math.log(2.0) + s_eval))
-    return alpha.reshape(tau.shape)
+    alpha = np.exp(sol.y[0] - 0.5 * (math.log(2.0) + s_eval))
+    return alpha[inverse].reshape(tau.shape)

@@ -21,7 +21,7 @@ def test_ode_matches_the_exact_parametric_solution():
 
 
 def test_ode_keeps_the_shape_and_order_of_its_argument():
-    tau = np.array([[4.0, 1.0], [0.5, 2.0]])
+    tau = np.array([[4.0, 1.0], [0.5, 4.0]])          # unsorted, with a repeated value
     alpha = rigid.early_prefactor_ode(tau)
     assert alpha.shape == tau.shape
     np.testing.assert_allclose(alpha.ravel(), [rigid.early_prefactor_ode(t) for t in tau.ravel()], rtol=1e-10)

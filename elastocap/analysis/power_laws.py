@@ -90,8 +90,9 @@ class Plateau:
 
 
 def exponent_samples(trajectory):
-    """(T, n) with n = T dZm/dT / Zm from the speed column dzm_dT, at the rows where it is finite and
-    T, Zm > 0 (sorted by T, repeated times dropped). Empty arrays when there is no dzm_dT column."""
+    """(T, n) with n = T dZm/dT / Zm, the local exponent of the paper's Fig. 6 power laws, from the speed
+    column dzm_dT at the rows where it is finite and T, Zm > 0 (sorted by T, repeated times dropped; rows
+    with source = "analytic" included). Empty arrays when there is no dzm_dT column."""
     if "dzm_dT" not in trajectory.columns:
         return np.zeros(0), np.zeros(0)
     speed = trajectory["dzm_dT"].to_numpy(dtype=float)
@@ -124,8 +125,8 @@ def _longest_flat_run(x, n, lo, hi, tol):
 
 
 def flat_runs(T, n, *, tol=TOL, min_decades=MIN_DECADES):
-    """Index pairs (i, j) of the plateaus of n(T) (samples sorted by T): the greedy partition of the module
-    docstring, in T order."""
+    """Index pairs (i, j) of the plateaus of n(T) (samples sorted by T), the stretches of the paper's Fig. 6
+    on which Zm follows one power law: the greedy partition of the module docstring, in T order."""
     T = np.asarray(T, dtype=float)
     n = np.asarray(n, dtype=float)
     x = np.log(T)
