@@ -179,6 +179,23 @@ def _gravity_free_speed(zeta):
     return brentq(lambda th: zeta * th**3 - math.cos(th), 0.0, HALF_PI, **tol) ** 3
 
 
+def _collapse_ode(tau_min, tau_max, rtol, t_eval=None, events=None):
+    """solve_ivp of the gravity-free rise in (ln tau, ln zeta) from tau_0 = 1e-12 min(tau_min, 1) to
+    tau_max (``early_prefactor_ode``)."""
+    v0 = HALF_PI**3
+    tau0 = 1e-12 * min(tau_min, 1.0)
+    zeta0 = v0 * tau0 * (1.0 - 1.5 * HALF_PI**2 * v0 * tau0)
+
+    def rhs(s, y):
+        return [math.exp(s - y[0]) * _gravity_free_speed(math.exp(y[0]))]
+
+    sol = solve_ivp(rhs, (math.log(tau0), max(math.log(tau_max), math.log(tau0))), [math.log(zeta0)],
+                    method="DOP853", t_eval=t_eval, events=events, rtol=rtol, atol=rtol * 1e-2)
+    if sol.status < 0:
+        raise RuntimeError(f"gravity-free rise integration failed: {sol.message}")
+    return sol
+
+
 def early_prefactor_ode(tau, rtol=1e-12):
     """alpha(tau) of Zm = alpha sqrt(2 E T), tau = T / (k^2 E), from the gravity-free, bending-free rise
     integrated as an ODE (paper eqs. 3.4 and 4.2 with B = 0; the collapse of Fig. 5), independent of the
@@ -195,18 +212,25 @@ def early_prefactor_ode(tau, rtol=1e-12):
     flat = tau.ravel()
     if np.any(~np.isfinite(flat)) or np.any(flat <= 0):
         raise ValueError("tau must be finite and positive")
-    v0 = HALF_PI**3
     unique, inverse = np.unique(flat, return_inverse=True)
     s_eval = np.log(unique)
-    tau0 = 1e-12 * min(float(flat.min()), 1.0)
-    zeta0 = v0 * tau0 * (1.0 - 1.5 * HALF_PI**2 * v0 * tau0)
-
-    def rhs(s, y):
-        return [math.exp(s - y[0]) * _gravity_free_speed(math.exp(y[0]))]
-
-    sol = solve_ivp(rhs, (math.log(tau0), max(s_eval[-1], math.log(tau0))), [math.log(zeta0)],
-                    method="DOP853", t_eval=s_eval, rtol=rtol, atol=rtol * 1e-2)
-    if sol.status != 0:
-        raise RuntimeError(f"early_prefactor_ode integration failed: {sol.message}")
+    sol = _collapse_ode(float(unique[0]), float(unique[-1]), rtol, t_eval=s_eval)
     alpha = np.exp(sol.y[0] - 0.5 * (math.log(2.0) + s_eval))
     return alpha[inverse].reshape(tau.shape)
+
+
+def early_prefactor_time(alpha, rtol=1e-12):
+    """The tau = T / (k^2 E) at which alpha(tau) of ``early_prefactor_ode`` equals ``alpha`` (paper §4:
+    "alpha = 0.65"; Fig. 5): alpha rises strictly from 0 to 1, and the crossing is the terminal event
+    ln zeta - (ln 2 + ln tau) / 2 = ln alpha of the same integration, searched up to tau = 1e12."""
+    if not 0.0 < alpha < 1.0:
+        raise ValueError(f"alpha must lie in (0, 1), got {alpha!r}")
+
+    def reached(s, y):
+        return y[0] - 0.5 * (math.log(2.0) + s) - math.log(alpha)
+    reached.terminal = True
+    reached.direction = 1
+    sol = _collapse_ode(1e-12, 1e12, rtol, events=reached)
+    if not sol.t_events[0].size:
+        raise ValueError(f"alpha = {alpha!r} is not reached for tau <= 1e12")
+    return math.exp(float(sol.t_events[0][0]))

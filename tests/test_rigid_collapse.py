@@ -59,15 +59,15 @@ def table(T, zm, source="solver"):
     return pd.DataFrame({"T": T, "zm": zm, "dzm_dT": np.nan, "regime": "I", "source": source})
 
 
-def test_t_at_alpha_is_where_the_closed_form_gives_that_alpha():
+def test_early_prefactor_time_is_where_the_closed_form_gives_that_alpha():
     def alpha_of_theta(th):
         zeta, tau = rigid.gravity_free_rise(th)
         return zeta / math.sqrt(2 * tau)
     theta = brentq(lambda th: alpha_of_theta(th) - 0.65, 0.05, 1.5, xtol=1e-15)
-    assert collapse.t_at_alpha(0.65) == pytest.approx(float(rigid.gravity_free_rise(theta)[1]), rel=1e-9)
-    assert round(collapse.t_at_alpha(0.65), 4) == 0.3731      # the issue quotes 0.373
+    assert rigid.early_prefactor_time(0.65) == pytest.approx(float(rigid.gravity_free_rise(theta)[1]), rel=1e-9)
+    assert round(rigid.early_prefactor_time(0.65), 4) == 0.3731      # the issue quotes 0.373
     with pytest.raises(ValueError):
-        collapse.t_at_alpha(1.0)
+        rigid.early_prefactor_time(1.0)
 
 
 def test_departure_by_bending_from_a_manufactured_run():

@@ -5,7 +5,8 @@ Zm / sqrt(2 E T) = alpha(t') with t' = T / (k^2 E) (``rigid.early_prefactor_ode`
 docstring): the paper's "alpha = 0.65" (Figs. 5, 6) is one value of this function, not a constant. A run
 leaves the curve because of gravity (the rigid rise with gravity, paper eq. 4.2, leaves it; measure B Zm)
 or bending (the run leaves the rigid rise; measure E Zm, the scale of the tip deflection 1 - H(0) ~ E Zm / 6
-of paper eq. 4.1). With k = 0 the collapse is alpha = 1 (Zm = sqrt(2 E T)) and t' is infinite.
+of paper eq. 4.1). With k = 0 the collapse is alpha = 1 (Zm = sqrt(2 E T)) and t' is infinite. The t' at
+which alpha takes a given value (0.65: t' = 0.3731) is ``rigid.early_prefactor_time``.
 """
 
 from __future__ import annotations
@@ -13,8 +14,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
-
 from elastocap.rigid import early_prefactor_ode, rigid_rise
 from elastocap.analysis.measures import Measure, _fail, _first_crossing, _trajectory_arrays
 
@@ -34,22 +33,6 @@ def collapse_alpha(T, E, k):
     if k == 0:
         return np.ones(T.shape)
     return early_prefactor_ode(collapse_time(T, E, k))
-
-
-def t_at_alpha(alpha=0.65):
-    """The t' = T / (k^2 E) at which alpha(t') = ``alpha`` (paper §4: "alpha = 0.65"), on the ODE solution.
-
-    alpha increases strictly from 0 (t' -> 0) to 1 (t' -> infinity); the root is bracketed on a grid of
-    t' in [1e-12, 1e12] (8 points a decade) and found by brentq in ln t' to 1e-13.
-    """
-    if not 0.0 < alpha < 1.0:
-        raise ValueError(f"alpha must lie in (0, 1), got {alpha!r}")
-    grid = np.linspace(math.log(1e-12), math.log(1e12), 193)
-    above = np.flatnonzero(early_prefactor_ode(np.exp(grid)) >= alpha)
-    if above.size == 0 or above[0] == 0:
-        raise ValueError(f"alpha = {alpha!r} is not reached for t' in [1e-12, 1e12]")
-    f = lambda s: float(early_prefactor_ode(math.exp(s))) - alpha
-    return math.exp(brentq(f, grid[above[0] - 1], grid[above[0]], xtol=1e-13, rtol=1e-15))
 
 
 def departure_from_collapse(trajectory, E, B, k, tol=0.05):
@@ -92,4 +75,4 @@ def departure_from_collapse(trajectory, E, B, k, tol=0.05):
         bending=bending, cause=cause))
 
 
-__all__ = ["collapse_time", "collapse_alpha", "t_at_alpha", "departure_from_collapse"]
+__all__ = ["collapse_time", "collapse_alpha", "departure_from_collapse"]
