@@ -137,7 +137,8 @@ def test_a_sweep_without_plateau_reports_the_range_in_each_stage_band():
     assert table["exponent"].isna().all() and table["prefactor"].isna().all()
     ratio = math.exp(math.log(1e4) / 800)        # one sample spacing
     # bands: n nearer the stage's exponent than 1, 1/2, 1/3, 1/13, 0; late's band is cut by the run's end
-    for stage, hi, lo in (("early", 0.75, 5 / 12), ("wedge", 5 / 12, (1 / 3 + 1 / 13) / 2), ("late", (1 / 3 + 1 / 13) / 2, 0.2)):
+    mid = (1 / 3 + 1 / 13) / 2
+    for stage, hi, lo in (("early", 0.75, 5 / 12), ("wedge", 5 / 12, mid), ("late", mid, 0.2)):
         assert T_at(hi) <= table.loc[stage, "T_from"] <= T_at(hi) * ratio
         assert T_at(lo) / ratio <= table.loc[stage, "T_to"] <= T_at(lo)
         assert "no plateau" in table.loc[stage, "reason"] and "sweeps from" in table.loc[stage, "reason"]
