@@ -10,11 +10,12 @@ statics:
 
 dynamics:
   solver:
-    n_nodes: 80
+    n_nodes: 81
     rtol: 1.0e-6
-    t_end: 100.0
+    t_end: 1.0e+9           # a safety bound: every run stops at rest (steady_tol) long before
     zm0: 1.0e-3
-    contact: sharp
+    contact: film           # the paper's experiments keep a liquid film between touching sheets
+    delta: 1.0e-2           # film thickness in units of h0 (1.8 um for h0 = 0.18 mm)
   cases:
     # Fig. 4: h0 = 0.18 mm, V100, glass sheets (Bs = 0.022 N m)
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
@@ -37,17 +38,16 @@ dynamics:
     V50_l15: {dimensional: {length: 0.015, h0: 0.00018, fluid: V50}}
     V50_l20: {dimensional: {length: 0.020, h0: 0.00018, fluid: V50}}
     V50_l30: {dimensional: {length: 0.030, h0: 0.00018, fluid: V50}}
-    # the film model (model.md section 3) at three film thicknesses, for Figs. 4(b) and 4(c)
-    fig4b_film_1e-2: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-2}
-    fig4b_film_3e-3: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 3.0e-3}
-    fig4b_film_1e-3: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-3}
-    fig4c_film_1e-2: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-2}
-    fig4c_film_3e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 3.0e-3}
-    fig4c_film_1e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 1.0e-3}
-    # a thicker film lets the liquid seep through within the run: equilibrium beyond the paper's E = 35
-    fig4c_film_5e-2: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: film, delta: 5.0e-2}
-    fig2_III_film_5e-2: {dimensionless: {E: 192.0, B: 3.9, tanner_gamma: 60.0, aspect: 0.0072}, contact: film,
-                         delta: 5.0e-2}
+    # the paper's regime-III example of Fig. 2
+    fig2_III: {dimensionless: {E: 192.0, B: 3.9, tanner_gamma: 60.0, aspect: 0.0072}}
+    # the film thickness towards the sharp limit (delta -> 0) for the touching Fig. 4(c) case, and the
+    # sharp idealisation itself for the touching cases
+    fig4c_film_3e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 3.0e-3}
+    fig4c_film_1e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 1.0e-3}
+    fig4c_film_3e-4: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 3.0e-4}
+    fig4c_sharp: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: sharp}
+    V100_l30_sharp: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}, contact: sharp}
+    fig4b_sharp: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: sharp}
 
 analysis:
   t_star_fraction: 0.99

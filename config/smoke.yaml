@@ -7,13 +7,12 @@ statics:
 
 dynamics:
   solver:
-    n_nodes: 40
+    n_nodes: 41
     rtol: 1.0e-5
-    t_end: 0.5
   contact_threshold: {B: 2.0, E_range: [5.0, 40.0], rel_tol: 0.5, t_end: 0.3, n_nodes: 21}
   cases:
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
-    rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}, t_end: 20000.0}
+    rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}}
 
 figures:
   dpi: 60

@@ -8,6 +8,7 @@ import math
 import sys
 
 from . import params
+from .dynamics.options import DEFAULTS
 
 
 class _Parser(argparse.ArgumentParser):
@@ -51,6 +52,7 @@ def integer_between(lo: int, hi: int):
 
 
 node_count = integer_between(4, 4000)
+dynamic_node_count = integer_between(8, 4000)
 step_count = integer_between(1, 10_000_000)
 
 
@@ -126,15 +128,17 @@ def _cmd_simulate(args) -> int:
         k = tanner_constant(args.E, args.aspect, args.gamma)
     else:
         return _fail(args, "argument --k: give --k, or --gamma with --aspect, or --no-tanner")
-    if args.contact == "film" and args.delta is None:
-        return _fail(args, "argument --delta: required with --contact film")
+    if args.contact == "sharp" and args.delta is not None:
+        return _fail(args, "argument --delta: only with --contact film")
     out = Path(args.out)
     if out.suffix not in (".csv", ".parquet"):
         return _fail(args, f"argument --out: must end in .csv or .parquet, got {args.out!r}")
     result = simulate(args.E, args.B, k=k, contact=args.contact, delta=args.delta, t_end=args.t_end,
-                      n_nodes=args.n_nodes, rtol=args.rtol, max_steps=args.max_steps)
+                      n_nodes=args.n_nodes, rtol=args.rtol, max_steps=args.max_steps,
+                      steady_tol=args.steady_tol)
     write_table(result.trajectory, out)
     write_table(result.profiles, out.with_name(out.stem + ".profiles" + out.suffix))
+    write_table(result.events, out.with_name(out.stem + ".events" + out.suffix))
     print(f"{result.status}: {result.message} ({len(result.trajectory)} rows -> {out})")
     return 0 if result.success else 1
 
@@ -189,12 +193,19 @@ def build_parser() -> argparse.ArgumentParser:
     tanner.add_argument("--gamma", type=nonnegative, help="Tanner's Gamma (with --aspect)")
     tanner.add_argument("--no-tanner", action="store_true", help="theta_d = 0")
     r.add_argument("--aspect", type=positive, help="h0 / l (with --gamma)")
-    r.add_argument("--contact", choices=["sharp", "film"], default="sharp", help="contact model")
-    r.add_argument("--delta", type=positive, help="film thickness (with --contact film)")
-    r.add_argument("--t-end", type=positive, default=10.0, help="end time in units of tau_ve")
-    r.add_argument("--n-nodes", type=node_count, default=80, help="grid nodes on the wet part")
-    r.add_argument("--rtol", type=positive, default=1e-6, help="local error tolerance of the BDF2 stepper")
-    r.add_argument("--max-steps", type=step_count, default=20000, help="stop (exit 1) after this many steps")
+    r.add_argument("--contact", choices=["sharp", "film"], default=DEFAULTS.contact,
+                   help=f"contact model (default {DEFAULTS.contact}: a residual film between touching sheets)")
+    r.add_argument("--delta", type=positive, help=f"film thickness in units of h0 (default {DEFAULTS.delta:g})")
+    r.add_argument("--t-end", type=positive, default=DEFAULTS.t_end,
+                   help=f"safety bound on the time, units of tau_ve (default {DEFAULTS.t_end:g}; runs stop at rest)")
+    r.add_argument("--n-nodes", type=dynamic_node_count, default=DEFAULTS.n_nodes,
+                   help=f"grid nodes on the wet part (default {DEFAULTS.n_nodes})")
+    r.add_argument("--rtol", type=positive, default=DEFAULTS.rtol,
+                   help=f"local error tolerance of the BDF2 stepper (default {DEFAULTS.rtol:g})")
+    r.add_argument("--steady-tol", type=positive, default=DEFAULTS.steady_tol,
+                   help=f"at rest when T |dZm/dT| stays below this while T doubles (default {DEFAULTS.steady_tol:g})")
+    r.add_argument("--max-steps", type=step_count, default=DEFAULTS.max_steps,
+                   help=f"stop (exit 1) after this many steps (default {DEFAULTS.max_steps})")
     r.add_argument("--out", required=True, help="trajectory file (.csv or .parquet)")
     r.set_defaults(func=_cmd_simulate, prog="elastocap simulate")
     return parser

@@ -15,6 +15,7 @@ import numpy as np
 import yaml
 
 from . import params
+from .dynamics.options import DEFAULTS
 
 MAX_GRID_POINTS = 10**8
 MAX_STATICS_E = 1.0e8
@@ -158,15 +159,20 @@ def chunk_bounds(n_points: int, chunks: int, index: int) -> tuple[int, int]:
 def resolve_case(case: dict, solver: dict) -> dict:
     """One dynamic case as the numbers a run needs: E, B, k, contact settings, and the scales if known.
 
+    Settings a case does not give come from ``solver`` (the ``dynamics.solver`` section), then from
+    ``elastocap.dynamics.options.DEFAULTS``; ``delta`` and ``film_amplitude`` are None for sharp runs.
+
     Dimensional cases go through `elastocap.params.dimensionless`; a dimensionless case has k given, or
     k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.
     """
+    contact = case.get("contact", solver.get("contact", DEFAULTS.contact))
+    film = contact == "film"
     run = {
-        "contact": case.get("contact", solver.get("contact", "sharp")),
-        "delta": case.get("delta", solver.get("delta")),
-        "film_amplitude": case.get("film_amplitude"),
-        "t_end": case.get("t_end", solver.get("t_end", 10.0)),
-        "n_nodes": case.get("n_nodes", solver.get("n_nodes", 80)),
+        "contact": contact,
+        "delta": case.get("delta", solver.get("delta", DEFAULTS.delta)) if film else None,
+        "film_amplitude": case.get("film_amplitude") if film else None,
+        "t_end": case.get("t_end", solver.get("t_end", DEFAULTS.t_end)),
+        "n_nodes": case.get("n_nodes", solver.get("n_nodes", DEFAULTS.n_nodes)),
     }
     if "dimensional" in case:
         d = dict(case["dimensional"])

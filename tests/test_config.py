@@ -125,3 +125,13 @@ def test_snakemake_refuses_bad_config(workdir, name):
     assert key in proc.stderr
     assert "Traceback" not in proc.stderr and 'File "' not in proc.stderr, proc.stderr
     assert not (workdir / "results").exists()
+
+
+def test_solver_defaults_have_one_source():
+    """dynamics.solver in the schema describes exactly SolverOptions, with the same defaults."""
+    from elastocap.dynamics.options import DEFAULTS, SolverOptions
+
+    solver = SCHEMA["properties"]["dynamics"]["properties"]["solver"]["properties"]
+    assert set(solver) == set(SolverOptions.names())
+    for name, spec in solver.items():
+        assert spec["default"] == getattr(DEFAULTS, name), name

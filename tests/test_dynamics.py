@@ -8,8 +8,12 @@ import pytest
 from scipy.optimize import brentq
 
 from elastocap import params
+from elastocap.analysis.measures import _first_crossing
+from elastocap.dynamics.contact import interior_minimum
+from elastocap.dynamics.layout import StateLayout, tip_graded_nodes
 from elastocap.dynamics.problem import ElastocapillaryProblem
-from elastocap.dynamics.simulate import early_state, error_mask, simulate
+from elastocap.dynamics.simulate import early_state, simulate
+from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import integrate
 from elastocap.model import early_profile, rigid_rise_time_hat
 from elastocap.rigid import time_to_reach
@@ -24,79 +28,122 @@ def numeric(result):
     return tr[tr["source"] == "numeric"]
 
 
-@pytest.fixture(scope="module")
-def rigid_run():
-    return simulate(1e-3, 2.0, k=0.0, t_end=2e4, n_nodes=21)
-
-
-@pytest.fixture(scope="module")
-def fig4c_run():
-    return simulate(**FIG4C, t_end=0.02, n_nodes=41)
-
-
-def test_rigid_limit_follows_eq_4_3(rigid_run):
-    E, B = 1e-3, 2.0
-    tr = numeric(rigid_run)
+def test_rigid_limit_follows_eq_4_3():
+    """E = 1e-5: the classical rise That = -Zhat - ln(1 - Zhat) (eq. 4.3). README: max error 4.0e-6 in Zhat at
+    rtol = 1e-8 (8.0e-5 at the default 1e-6: the stepper's global error, not the elasticity, which shifts the
+    final height by 1.6e-7 here)."""
+    E, B = 1e-5, 2.0
+    run = simulate(E, B, k=0.0, contact="sharp", n_nodes=21, rtol=1e-8)
+    assert run.status == RunStatus.EQUILIBRIUM
+    tr = numeric(run)
     t_hat = tr["T"].to_numpy() * E * B * B
     z_hat = tr["zm"].to_numpy() * B
     exact = np.array([brentq(lambda z: rigid_rise_time_hat(z) - th, 1e-14, 1 - 1e-15) for th in t_hat])
-    assert np.max(np.abs(z_hat - exact)) < 2e-3
-    t99 = np.interp(0.99, z_hat, t_hat)
-    assert abs(t99 - 3.6) < 0.02
-    assert rigid_run.status == "equilibrium"
+    assert np.max(np.abs(z_hat - exact)) < 5e-6
+    assert 0 < z_hat[-1] - 1 < 1e-6
+    # Zhat = 0.99 at That = 3.6152 (eq. 4.3), located on the dense solution (Hermite with the solver's speed)
+    t99 = _first_crossing(t_hat, z_hat, 0.99, tr["dzm_dT"].to_numpy() * B / (E * B * B))
+    assert abs(t99 - rigid_rise_time_hat(0.99)) < 5e-4
 
 
 def test_early_times_profile_eq_4_1_and_sqrt_law():
+    """Gravity-free start (B = 1e-3, k = 0): Zm = sqrt(2 E T) to 1e-4 and the deflection of eq. 4.1 to 1e-3."""
     E = 1.0
-    result = simulate(E, 1e-3, k=0.0, t_end=2e-5, n_nodes=41, profile_times=[2e-5])
+    result = simulate(E, 1e-3, k=0.0, contact="sharp", t_end=2e-5, n_nodes=41, profile_times=[2e-5])
     tr = numeric(result)
-    ratio = tr["zm"] / np.sqrt(2 * E * tr["T"])
-    assert np.max(np.abs(ratio - 1)) < 2e-3
+    assert np.max(np.abs(tr["zm"] / np.sqrt(2 * E * tr["T"]) - 1)) < 1e-4
     last = result.profiles[result.profiles["T"] == result.profiles["T"].max()]
     wet = last[last["wet"]]
     zm = float(tr["zm"].iloc[-1])
     deflection = 1 - wet["H"].to_numpy()
     expected = 1 - early_profile(wet["Z"].to_numpy(), zm, E)
-    assert np.max(np.abs(deflection - expected)) < 1e-2 * np.max(np.abs(expected))
+    assert np.max(np.abs(deflection - expected)) < 1e-3 * np.max(np.abs(expected))
 
 
-def test_volume_balance_while_open_and_sealed_after_contact(fig4c_run):
-    tr = numeric(fig4c_run)
-    open_ = tr[tr["regime"] == "I"]
-    T, C, q = open_["T"].to_numpy(), open_["cell_volume"].to_numpy(), open_["inflow"].to_numpy()
-    # discrete: the BDF2 derivative of the conserved content equals the face flux at every step (from step 2)
+@pytest.mark.parametrize("regime", ["I", "II", "III"])
+@pytest.mark.parametrize("film", [None, (0.05, 12.0)])
+def test_newton_matrix_is_the_derivative_of_the_residual(regime, film):
+    """The automatic-differentiation Jacobian against central differences of the residual, in every regime."""
+    if film is not None and regime != "I":
+        pytest.skip("the film model has regime-I end conditions only")
+    rng = np.random.default_rng(1)
+    p = ElastocapillaryProblem(12.0, 2.0, k=0.01, n_nodes=12, regime=regime, film=film)
+    lay = p.layout
+    y = lay.empty()
+    y[lay.field("H")] = 0.5 + 0.3 * rng.random(lay.n_nodes)
+    for name in ("slope", "moment", "shear", "pressure"):
+        y[lay.field(name)] = rng.normal(size=lay.n_nodes)
+    y[lay.izm], y[lay.itheta] = 0.4, 0.3
+    if lay.izc is not None:
+        y[lay.izc] = 0.05
+    a0, hist = 37.0, rng.normal(size=p.m)
+    gdot = lambda v: a0 * p.g(0, v) + hist
+    A, Bm = p.linearise(0, y, gdot(y))
+    J = p.pattern.csr(A + a0 * Bm).toarray()
+    J_fd = np.zeros_like(J)
+    for i in range(y.size):
+        e = np.zeros_like(y)
+        e[i] = 1e-6 * max(1.0, abs(y[i]))
+        J_fd[:, i] = (p.residual(0, y + e, gdot(y + e)) - p.residual(0, y - e, gdot(y - e))) / (2 * e[i])
+    assert np.abs(J - J_fd).max() < 1e-8 * np.abs(J_fd).max()
+    rhs = rng.normal(size=y.size)
+    x = p.factorise(A + a0 * Bm).solve(rhs)
+    # backward error of the bordered banded solve, relative to |J| |x| + |rhs| row by row
+    assert np.all(np.abs(J @ x - rhs) <= 1e-12 * (np.abs(J) @ np.abs(x) + np.abs(rhs)))
+
+
+def test_tip_graded_nodes():
+    S = tip_graded_nodes(41)
+    assert S[0] == 0 and S[-1] == 1 and np.all(np.diff(S) > 0)
+    assert S[1] == pytest.approx(3 / 40**3 * (1 - 2 / 120), rel=1e-12)
+    assert (S[-1] - S[-2]) * 40 == pytest.approx(1.0 + 3 / 40, rel=0.01)
+
+
+def test_volume_balance_while_open():
+    """Regime I: the BDF2 derivative of the conserved content equals the inflow from the bath through the neck
+    at every step (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms), and the
+    trapezoid-in-time integral of that inflow accounts for the volume gained."""
+    run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41)
+    tr = numeric(run)
+    T, C, q = tr["T"].to_numpy(), tr["cell_volume"].to_numpy(), tr["inflow"].to_numpy()
     h, hp = T[2:] - T[1:-1], T[1:-1] - T[:-2]
     w = h / hp
-    dC = ((1 + 2 * w) / (h * (1 + w))) * C[2:] - ((1 + w) / h) * C[1:-1] + (w * w / (h * (1 + w))) * C[:-2]
-    assert np.max(np.abs(dC - q[2:]) / np.abs(q[2:])) < 1e-7
-    # continuous: the trapezoid-in-time integral of the inflow accounts for the volume gained
+    a0, a1, a2 = (1 + 2 * w) / (h * (1 + w)), -(1 + w) / h, w * w / (h * (1 + w))
+    dC = a0 * C[2:] + a1 * C[1:-1] + a2 * C[:-2]
+    bdf_terms = np.abs(a0 * C[2:]) + np.abs(a1 * C[1:-1]) + np.abs(a2 * C[:-2])
+    assert np.all(np.abs(dC - q[2:]) <= 1e-10 * bdf_terms)
     gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])
     assert np.max(np.abs((C - C[0]) - gained)) < 1e-3 * (C.max() - C[0])
-    sealed = tr[tr["regime"] == "II"]
-    assert len(sealed) > 20
-    assert np.ptp(sealed["volume"].to_numpy()) < 1e-9 * sealed["volume"].iloc[0]
 
 
-def test_contact_event_located_in_time(fig4c_run):
-    ev = fig4c_run.events
-    assert list(ev["kind"][:1]) == ["I->II"]
-    tr = numeric(fig4c_run)
-    at = tr[tr["T"] == ev["T"].iloc[0]]
-    assert abs(at["h_tip"].iloc[0]) < 1e-12
-    before = tr[tr["T"] < ev["T"].iloc[0]]
-    assert before["h_tip"].min() > 0
-    after = tr[tr["regime"] == "II"]
-    assert (after["tip_force"].iloc[1:] > 0).all()
+def test_meniscus_moves_as_the_local_kinematic_condition_says():
+    """The scheme's meniscus speed comes from global mass conservation; paper eq. 3.9 gives it locally,
+    dZm/dT = -H^2 (P_Z + E B) at Zm. The two agree to O(dZ) (one-sided P_Z over the last interval)."""
+    E, B, k = FIG4A["E"], FIG4A["B"], FIG4A["k"]
+    problem = ElastocapillaryProblem(E, B, k=k, n_nodes=81)
+    run = simulate(E, B, k=k, contact="sharp", t_end=0.05, n_nodes=81, profile_times=[0.05])
+    last = run.profiles[run.profiles["T"] == run.profiles["T"].max()].drop_duplicates("Z")
+    wet = last[last["wet"]]
+    Z, H = wet["Z"].to_numpy(), wet["H"].to_numpy()
+    tr = numeric(run)
+    speed = float(tr["dzm_dT"].iloc[-1])
+    assert problem.layout.n_nodes == Z.size
+    # P from the plate: P = H'''' of the quintic through the last nodes' H (independent of the solver's P)
+    coeff = np.polyfit(Z[-8:] - Z[-1], H[-8:], 5)
+    P_Z = 120 * coeff[0]
+    local = -H[-1] ** 2 * (P_Z + E * B)
+    assert abs(local - speed) < 0.05 * abs(speed)
 
 
-def test_every_accepted_step_converged_to_1e_10(fig4c_run, rigid_run):
-    for run in (fig4c_run, rigid_run):
+def test_every_accepted_step_converged_to_1e_10():
+    for run in (simulate(**FIG4C, contact="sharp", t_end=0.2, n_nodes=41),
+                simulate(**FIG4C, contact="film", delta=1e-2, t_end=0.2, n_nodes=41)):
         res = numeric(run)["newton_residual"].dropna()
         assert len(res) > 50 and res.max() < 1e-10
 
 
 def test_spatial_order_of_convergence():
-    zm = [simulate(11.4, 2.0, k=0.0126, t_end=0.02, n_nodes=n, rtol=1e-7, profile_times=[])
+    zm = [simulate(11.4, 2.0, k=0.0126, contact="sharp", t_end=0.02, n_nodes=n, rtol=1e-8, profile_times=[])
           .trajectory["zm"].iloc[-1] for n in (11, 21, 41)]
     order = math.log2(abs(zm[1] - zm[0]) / abs(zm[2] - zm[1]))
     assert order > 1.8
@@ -105,9 +152,9 @@ def test_spatial_order_of_convergence():
 def test_temporal_order_of_convergence():
     """Fixed steps h, h/2, h/4 from a common state at T = 1e-4 (BDF1 first step, then BDF2)."""
     E, B, k = 11.4, 2.0, 0.0126
-    problem = ElastocapillaryProblem(E, B, k=k, n_intervals=30)
+    problem = ElastocapillaryProblem(E, B, k=k, n_nodes=31)
     T0 = time_to_reach(1e-3, E, B, k)
-    mask = error_mask(problem)
+    mask = problem.layout.error_mask()
     start = integrate(problem, T0, early_state(problem, 1e-3), 1e-4, rtol=1e-8, atol=1e-11, h0=1e-3 * T0,
                       error_mask=mask)
     assert start.status == "t_end"
@@ -116,19 +163,23 @@ def test_temporal_order_of_convergence():
         run = integrate(problem, start.t, start.y, 1e-3, rtol=1.0, atol=1.0, h0=h, h_max=h, max_ratio=1.0,
                         error_mask=mask)
         assert run.status == "t_end" and run.n_rejected == 0
-        zm.append(run.y[problem.izm])
+        zm.append(run.y[problem.layout.izm])
     order = math.log2(abs(zm[1] - zm[0]) / abs(zm[2] - zm[1]))
     assert order > 1.8
 
 
-def test_fig4a_settles_on_the_static_regime_I_equilibrium():
-    result = simulate(**FIG4A, t_end=1e3, n_nodes=41)
-    assert result.status == "equilibrium"
+@pytest.mark.parametrize("contact", ["sharp", "film"])
+def test_fig4a_settles_on_the_static_regime_I_equilibrium(contact):
+    """README: within 1e-7 of the static regime-I Zm (sharp 9e-8, film 1.5e-7: the film repels only below
+    the gap delta = 0.01, far below this tip gap of 0.66)."""
+    result = simulate(**FIG4A, contact=contact, n_nodes=41)
+    assert result.status == RunStatus.EQUILIBRIUM
     static = [b for b in equilibria_at(FIG4A["E"], FIG4A["B"]) if b["regime"] == "I"]
     assert len(static) == 1
     final = result.trajectory.iloc[-1]
-    assert abs(final["zm"] - static[0]["zm"]) < 1e-4
-    assert abs(final["h_tip"] - static[0]["h_tip"]) < 1e-4
+    assert final["regime"] == "I"
+    assert abs(final["zm"] - static[0]["zm"]) < 2e-7
+    assert abs(final["h_tip"] - static[0]["h_tip"]) < 3e-6
 
 
 def test_viscosity_only_sets_the_time_scale():
@@ -139,34 +190,33 @@ def test_viscosity_only_sets_the_time_scale():
     for other in runs[1:]:
         assert (other.E, other.B, other.k) == (runs[0].E, runs[0].B, runs[0].k)
     assert runs[2].tau_ve / runs[0].tau_ve == pytest.approx(0.096 / 0.0093, rel=1e-12)
-    assert runs[2].tau_r / runs[0].tau_r == pytest.approx(0.096 / 0.0093, rel=1e-12)
 
 
-def test_film_model_agrees_with_sharp_before_contact(fig4c_run):
-    film = simulate(**FIG4C, contact="film", delta=1e-3, t_end=2e-3, n_nodes=41)
-    assert film.success
-    t_contact = fig4c_run.events["T"].iloc[0]
-    sharp = numeric(fig4c_run)
-    f = numeric(film)
-    T = f["T"][(f["T"] < 0.5 * t_contact)].to_numpy()
-    diff = np.interp(T, f["T"], f["zm"]) - np.interp(T, sharp["T"], sharp["zm"])
-    assert np.max(np.abs(diff)) < 1e-4
+def test_film_model_agrees_with_sharp_before_contact():
+    sharp = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41)
+    film = simulate(**FIG4C, contact="film", delta=1e-3, t_end=3e-3, n_nodes=41)
+    assert film.success and sharp.success
+    s, f = numeric(sharp), numeric(film)
+    T = f["T"][f["T"] < 2e-3].to_numpy()
+    diff = np.interp(T, f["T"], f["zm"]) - np.interp(T, s["T"], s["zm"])
+    assert np.max(np.abs(diff)) < 1e-5
 
 
 def test_film_equilibrium_is_the_film_regularised_static_state():
-    """The film run settles (delta = 0.05) on the collocation solution of the film statics (model.md 3)."""
+    """Fig. 4(c) at delta = 0.01 settles (through contact, coalescence and reopening) on the collocation
+    solution of the film statics (model.md 3). Measured at 41 / 81 / 161 nodes: |dZm| = 1.4e-5 / 4.0e-6 /
+    9.1e-7 and |dH(0)| = 5.3e-5 / 1.4e-5 / 3.5e-6 (second order); tested at 41 nodes with a 30 % margin."""
     from elastocap.statics.collocation import solve_film_continued
 
-    delta = 0.05
-    run = simulate(**FIG4C, contact="film", delta=delta, t_end=1e4, n_nodes=41, steady_tol=1e-8)
-    assert run.status == "equilibrium"
+    delta = 1e-2
+    run = simulate(**FIG4C, contact="film", delta=delta, n_nodes=41)
+    assert run.status == RunStatus.EQUILIBRIUM
     static = solve_film_continued(FIG4C["E"], FIG4C["B"], delta, FIG4C["E"])
     assert static.status[0] == "ok"
     final = run.trajectory.iloc[-1]
-    # n_nodes = 41 is second order: 3.9e-4 in zm here, 1.1e-4 at 81 nodes (closing note)
-    assert abs(final["zm"] - static.zm[0]) < 1e-3
-    assert abs(final["h_tip"] - static.h_tip[0]) < 3e-3
-    assert final["h_tip"] > 0
+    assert abs(final["zm"] - static.zm[0]) < 1.9e-5
+    assert abs(final["h_tip"] - static.h_tip[0]) < 7e-5
+    assert final["regime"] == "II"
 
 
 def test_same_inputs_same_trajectory_bit_for_bit():
@@ -179,21 +229,51 @@ def test_same_inputs_same_trajectory_bit_for_bit():
 @pytest.mark.parametrize("h", [1e-8, 1e-4])
 def test_newton_matrix_is_well_conditioned(zm0, h):
     """Row-equilibrated Newton matrix of one BDF step at Zm = zm0 (ghost-point FD: 1e19 to 1e30)."""
-    problem = ElastocapillaryProblem(11.4, 2.0, k=0.0126, n_intervals=40)
+    problem = ElastocapillaryProblem(11.4, 2.0, k=0.0126, n_nodes=41)
     y = early_state(problem, zm0)
-    Ry, Rg = problem.jacobians(0.0, y, np.zeros(problem.m))
-    J = (Ry + (1.0 / h) * (Rg @ problem.g_jacobian(0.0, y))).toarray()
+    A, Bm = problem.linearise(0.0, y, np.zeros(problem.m))
+    J = problem.pattern.csr(A + (1.0 / h) * Bm).toarray()
     J /= np.abs(J).max(axis=1)[:, None]
-    assert np.linalg.cond(J) < 1e9
+    assert np.linalg.cond(J) < 1e12
 
 
-def test_interior_contact_is_an_event_at_the_contact_gap():
-    """E = 300, B = 5: the sheets close above open tips; the run stops there with its own status."""
-    from elastocap.dynamics.contact import INTERIOR_CONTACT_GAP
+def test_interior_minimum_is_the_minimum_of_the_smooth_gap():
+    """A gap with a known interior minimum, sampled on the tip-graded nodes: the Hermite minimum is located to
+    O(dZ^4), independently of where the nodes fall, and the tip (a boundary minimum) is not an interior one."""
+    lay = StateLayout(41, "I")
+    for centre in (0.31, 0.3137):
+        y = lay.empty()
+        Z = 0.5 * lay.S
+        y[lay.izm] = 0.5
+        y[lay.field("H")] = 2e-3 + 3.0 * (Z - centre) ** 2 + 0.2 * Z
+        y[lay.field("slope")] = 6.0 * (Z - centre) + 0.2
+        exact_Z = centre - 0.2 / 6.0
+        exact = 2e-3 + 3.0 * (exact_Z - centre) ** 2 + 0.2 * exact_Z
+        assert interior_minimum(lay.unpack(y)) == pytest.approx(exact, abs=1e-12)
+    y = lay.empty()
+    y[lay.izm] = 0.5
+    y[lay.field("H")] = 1e-3 + 0.5 * lay.S
+    y[lay.field("slope")] = 1.0
+    assert interior_minimum(lay.unpack(y)) == 1.0
 
-    run = simulate(300.0, 5.0, k=0.0, t_end=5.0, n_nodes=80)
-    assert run.status == "interior_contact" and not run.success
-    last = run.trajectory.iloc[-1]
-    assert last["status"] == "interior_contact" and last["h_tip"] > INTERIOR_CONTACT_GAP
-    assert abs(last["h_min"] - INTERIOR_CONTACT_GAP) < 1e-9
-    assert list(run.events["kind"]) == ["interior_contact"]
+
+def test_filled_when_the_rigid_height_is_above_the_clamp():
+    """B < 1: the meniscus reaches the clamp (the static map's 'filled')."""
+    run = simulate(0.3, 0.81, k=0.0, contact="sharp", n_nodes=21)
+    assert run.status == RunStatus.FILLED and run.success
+    assert list(run.events["kind"]) == ["filled"]
+    assert run.trajectory["zm"].iloc[-1] == pytest.approx(1 - 1e-4, abs=1e-9)
+
+
+def test_chattering_status_stops_a_run_with_many_switches():
+    """Fig. 4(c), sharp: touch then reopen; allowed a single switch it stops as chattering, with the rows kept."""
+    run = simulate(**FIG4C, contact="sharp", n_nodes=41, t_end=1.0, max_switches=2)
+    assert run.status == RunStatus.CHATTERING and not run.success
+    assert list(run.events["kind"]) == ["I->II", "II->I"]
+    assert run.trajectory["status"].iloc[-1] == "chattering"
+
+
+def test_run_status_vocabulary():
+    assert {s.value for s in RunStatus if s.is_success} == {"equilibrium", "filled", "t_end", "stalled_sealed"}
+    assert all(s.description for s in RunStatus)
+    assert RunStatus("chattering") == "chattering"

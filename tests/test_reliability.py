@@ -358,7 +358,7 @@ BAD_CLI = {
     "negative --k": (simulate_args(k="-0.5"), "--k"),
     "--k with --no-tanner": (simulate_args("--no-tanner"), "--no-tanner"),
     "--gamma without --aspect": (simulate_args("--gamma", "60", k=None), "--aspect"),
-    "film without --delta": (simulate_args("--contact", "film"), "--delta"),
+    "sharp with --delta": (simulate_args("--contact", "sharp", "--delta", "0.01"), "--delta"),
     "negative --delta": (simulate_args("--contact", "film", "--delta", "-1"), "--delta"),
     "unknown contact": (simulate_args("--contact", "glue"), "--contact"),
     "bad --out suffix": (simulate_args(out="run.txt"), "--out"),

@@ -97,7 +97,8 @@ def test_stiff_prothero_robinson():
 def test_dae_conserved_form():
     res = integrate(Conservative(), 0.0, np.array([1.0, 1.0]), 3.0, rtol=1e-7, atol=1e-10, h0=1e-6)
     assert res.status == "t_end"
-    assert abs(res.y[1] - np.exp(-1.5)) < 1e-12
+    # the algebraic row holds to the Newton tolerance relative to the magnitudes of its terms
+    assert abs(res.y[1] - np.exp(-1.5)) <= 1e-10 * (abs(res.y[1]) + np.exp(-1.5))
     assert abs(res.y[0] - np.exp(-1.5)) < 1e-3 * np.exp(-1.5)
 
 
@@ -114,9 +115,9 @@ def test_event_location():
 def test_callback_stop_and_residual():
     rows = []
 
-    def cb(t, y, info):
-        rows.append(info["newton_residual"])
-        return "stop" if t > 1.0 else None
+    def cb(stepper):
+        rows.append(stepper.newton_residual)
+        return "stop" if stepper.t > 1.0 else None
 
     res = integrate(Linear([[-1.0]], lambda t: 0.0), 0.0, np.array([1.0]), 5.0, rtol=1e-6, h0=1e-4, callback=cb)
     assert res.status == "stop"

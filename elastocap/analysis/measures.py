@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import minimize_scalar
+from scipy.optimize import brentq, minimize_scalar
 from scipy.special import stdtrit
 
 from elastocap.rigid import rigid_rise
@@ -77,9 +77,11 @@ def _trajectory_arrays(trajectory):
     return idx, T, zm, speed
 
 
-def _first_crossing(x, y, level):
-    """First x at which y (sampled at increasing x) reaches ``level`` from below, linearly interpolated;
-    None when it never does."""
+def _first_crossing(x, y, level, dydx=None):
+    """First x at which y (sampled at increasing x) reaches ``level`` from below; None when it never does.
+
+    Between the two samples that bracket it: the cubic Hermite interpolant when the derivative ``dydx`` is
+    given (the solver's dense solution: error O(dx^4)), else the linear one."""
     above = np.flatnonzero(y >= level)
     if above.size == 0:
         return None
@@ -87,7 +89,19 @@ def _first_crossing(x, y, level):
     if i == 0:
         return float(x[0])
     x0, x1, y0, y1 = x[i - 1], x[i], y[i - 1], y[i]
-    return float(x0 + (level - y0) * (x1 - x0) / (y1 - y0))
+    linear = float(x0 + (level - y0) * (x1 - x0) / (y1 - y0))
+    if dydx is None or not (np.isfinite(dydx[i - 1]) and np.isfinite(dydx[i])):
+        return linear
+    d = x1 - x0
+    m0, m1 = dydx[i - 1] * d, dydx[i] * d
+
+    def hermite(s):
+        return ((2 * s**3 - 3 * s**2 + 1) * y0 + (s**3 - 2 * s**2 + s) * m0 + (-2 * s**3 + 3 * s**2) * y1
+                + (s**3 - s**2) * m1 - level)
+
+    if hermite(0.0) * hermite(1.0) > 0:
+        return linear
+    return float(x0 + d * brentq(hermite, 0.0, 1.0, xtol=1e-15))
 
 
 def local_exponent(T, zm, *, dzm_dT=None, smoothing=0.0):
@@ -143,7 +157,7 @@ def t_star(trajectory, *, fraction=0.99, zm_final=None, settled_exponent=1e-3, s
     local exponent |d ln Zm/d ln T| is at most ``settled_exponent``. Linear interpolation in T between
     samples.
     """
-    _, T, zm, _ = _trajectory_arrays(trajectory)
+    _, T, zm, speed = _trajectory_arrays(trajectory)
     if T.size == 0:
         return _fail("empty trajectory")
     source = "supplied"
@@ -155,7 +169,7 @@ def t_star(trajectory, *, fraction=0.99, zm_final=None, settled_exponent=1e-3, s
         zm_final, source = float(zm[-1]), "last_row"
     if not zm_final > 0:
         return _fail(f"final zm = {zm_final!r} is not positive")
-    value = _first_crossing(T, zm, fraction * zm_final)
+    value = _first_crossing(T, zm, fraction * zm_final, speed)
     details = dict(zm_final=float(zm_final), zm_final_source=source)
     if value is None:
         return _fail(f"never reaches {100 * fraction:g} % of zm_final = {zm_final:.6g} "

@@ -1,92 +1,136 @@
-"""Regime logic of the sharp model and the parameters of the film model (model.md section 3, Table 1).
+"""Contact: the regime switches of the sharp model, and the regime labels of the film model.
 
-Sharp model transitions (each one an event located in time by the stepper):
+Sharp model (model.md section 3, Table 1). Each transition is an event located in time, after which the run
+continues in the next regime from the same state:
 
-* I -> II   when the tip gap ``H(0)`` reaches 0 (the tips touch);
-* II -> I   when the tip contact force ``H'''(0)`` would turn tensile (crosses 0 downwards);
-* II -> III when the tip slope ``H'(0)`` reaches 0 (the sheets start to coalesce, ``Zc = 0``);
-* III -> II when the contact length ``Zc`` returns to 0;
-* any regime stops with status "interior_contact" when the gap falls to ``INTERIOR_CONTACT_GAP`` at a node
-  above the lower end
-  while the end is open (the sheets touch at an interior point: a contact topology outside I/II/III, which
-  the film model covers);
-* III stops with a failure status if the edge force ``H'''(Zc^+)`` turns tensile (peeling at a
-  non-smooth edge is outside the model as stated).
+* I -> II   when the tip gap ``H(0)`` reaches 0;
+* II -> I   when the contact reaction ``H'''(0)`` (the multiplier of ``H(0) = 0``) reaches 0 from above:
+  after it the bath pressure and the flux through the tips apply again;
+* II -> III when the tip slope ``H'(0)`` reaches 0 (the sheets become tangent and start to coalesce);
+* III -> II when the coalesced length ``Zc`` returns to 0.
 
-At each switch the state is continuous: at I -> II both ``H(0) = 0`` and ``H'''(0) = 0`` hold, at II -> I
-the same, at II -> III ``H(0) = H'(0) = H''(0) = 0`` with ``Zc = 0``. The meniscus reaching the clamp
-(``Zm -> 1``) is the event "filled".
+Terminal events: the edge force ``H'''(Zc+)`` of III reaching 0 while ``Zc > 0`` (``edge_released``: a peeling
+front is outside the model), a gap closing to ``INTERIOR_CONTACT_GAP`` at an interior minimum of ``H``
+(``interior_contact``: the topology "touching above open tips" is outside I/II/III), and the meniscus at the
+clamp (``filled``).
 
-Blocked reopening: in the sharp model the mobility H^3 vanishes at touching tips, so after II -> I no
-liquid can enter to open the gap and the tips close again at once (H(0) turns negative in the first step).
-The tension is then carried by the suction of the sealed liquid near the tip: the run records the event
-"II->I blocked" and stays in II with a tensile tip force. The film model is the physically consistent
-alternative (liquid seeps through the film and the tips can separate).
+Interior minima are the minima of the cubic Hermite interpolant of (H, H') on intervals whose slope changes
+sign from - to +, the first interval (at the tip or at the contact edge) excluded: a local minimum of the
+smooth solution, located to O(dZ^4), so that the event does not depend on where the nodes fall.
 
-Film model: one formulation on ``[0, Zm]`` with the regime-I end conditions; the plate carries the liquid
-pressure plus the disjoining pressure ``Pi(H)`` of ``elastocap.model.disjoining_pressure`` with amplitude
-``E`` unless stated (the capillary pressure scale ``E / H``, with ``H ~ 1``).
+Film model: one formulation, no switching; its states get the sharp labels (``film_regime``) so that regimes,
+events and figures mean the same thing for both models.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from elastocap.dynamics.problem import ElastocapillaryProblem, IH, ITH, IV
+from elastocap.dynamics.layout import State
+from elastocap.dynamics.problem import ElastocapillaryProblem
 from elastocap.dynamics.stepper import Event
 
 FILL_LEVEL = 1.0 - 1e-4
 INTERIOR_CONTACT_GAP = 1e-4
-"""A gap this small above open tips counts as an interior contact: the approach there is singular in time
-(the step size collapses below 1e-14 before H reaches 0 at E = 300, B = 5)."""
+"""A gap this small at an interior minimum counts as an interior contact. The squeeze film there slows the
+approach without bound (the time to close a smooth minimum diverges), so a gap, not H = 0, marks it."""
+
+TRANSITIONS = {"I->II": "II", "II->I": "I", "II->III": "III", "III->II": "II"}
 
 
 def film_parameters(E, delta, amplitude):
+    """(delta, amplitude) of the film model; the amplitude defaults to E (the capillary pressure scale)."""
     if delta is None or not (delta > 0):
         raise ValueError("contact='film' needs a film thickness delta > 0")
     return float(delta), float(E if amplitude is None else amplitude)
 
 
-def tip_force(problem: ElastocapillaryProblem, y):
-    """H'''(0) in II, the edge shear H'''(Zc+) in III, 0 in I (the tips are force free)."""
-    if problem.regime == "I":
-        return 0.0
-    return float(y[5 * 0 + IV])
+def interior_minimum(state: State) -> float:
+    """Smallest interior local minimum of H (module docstring); 1.0 when there is none."""
+    H, slope, Z = state.H, state.slope, state.Z
+    i = np.flatnonzero((slope[1:-1] < 0) & (slope[2:] >= 0)) + 1
+    if i.size == 0:
+        return 1.0
+    d = Z[i + 1] - Z[i]
+    H0, H1, s0, s1 = H[i], H[i + 1], d * slope[i], d * slope[i + 1]
+    a = s0 + s1 - 2.0 * (H1 - H0)
+    b = 3.0 * (H1 - H0) - 2.0 * s0 - s1
+    # p'(x) = 3a x^2 + 2b x + s0 = 0 with p'' = 6a x + 2b > 0, on [0, 1]
+    disc = np.maximum(b * b - 3.0 * a * s0, 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = np.where(np.abs(a) > 1e-14 * (np.abs(b) + np.abs(s0)), (-b + np.sqrt(disc)) / (3.0 * a), -s0 / (2.0 * b))
+    x = np.clip(np.nan_to_num(x, nan=0.0), 0.0, 1.0)
+    p = a * x**3 + b * x**2 + s0 * x + H0
+    return float(min(p.min(), H0.min(), H1.min()))
 
 
-def regime_events(problem: ElastocapillaryProblem, reopen=True):
-    """Events that end the current regime: list of (Event, next regime or terminal status).
+def reaction(problem: ElastocapillaryProblem, y) -> float:
+    """Contact force: the tip reaction H'''(0) in II, the edge force H'''(Zc+) in III, 0 in I; for the film
+    the total disjoining force int Pi(H) dZ over the wet region (positive: pushing the sheets apart)."""
+    if problem.film is not None:
+        return float(problem.diagnostics(y, None)[3])
+    return 0.0 if problem.regime == "I" else float(y[problem.layout.index(0, "shear")])
 
-    ``reopen=False`` drops II -> I: used after a reopening was blocked (see ``simulate``).
-    """
-    fill = (Event(lambda t, y: FILL_LEVEL - y[problem.izm], direction=-1, name="filled", tol=1e-12), "filled")
+
+def regime_events(problem: ElastocapillaryProblem):
+    """Events that end the current regime: list of (Event, next regime or terminal status)."""
+    lay = problem.layout
+    fill = (Event(lambda t, y: FILL_LEVEL - y[lay.izm], direction=-1, name="filled"), "filled")
     if problem.film is not None:
         return [fill]
-    interior = (Event(lambda t, y: float(np.min(y[IH + 5: problem.izm: 5])) - INTERIOR_CONTACT_GAP,
-                      direction=-1, name="interior_contact", tol=1e-13), "interior_contact")
+    interior = (Event(lambda t, y: interior_minimum(lay.unpack(y)) - INTERIOR_CONTACT_GAP, direction=-1,
+                      name="interior_contact", tol=1e-13), "interior_contact")
+    H0, slope0, shear0 = lay.index(0, "H"), lay.index(0, "slope"), lay.index(0, "shear")
     if problem.regime == "I":
-        return [(Event(lambda t, y: y[IH], direction=-1, name="I->II", tol=1e-13), "II"), interior, fill]
-    if problem.regime == "II":
-        opening = [(Event(lambda t, y: y[IV], direction=-1, name="II->I", tol=1e-11), "I")] if reopen else []
-        return opening + [(Event(lambda t, y: y[ITH], direction=-1, name="II->III", tol=1e-13), "III"),
-                          interior, fill]
-    return [(Event(lambda t, y: y[problem.izc], direction=-1, name="III->II", tol=1e-13), "II"),
-            (Event(lambda t, y: y[IV], direction=-1, name="III:tensile_edge", tol=1e-11), "tensile_edge"),
-            interior, fill]
+        events = [(Event(lambda t, y: y[H0], direction=-1, name="I->II", tol=1e-13), "II")]
+    elif problem.regime == "II":
+        events = [(Event(lambda t, y: y[shear0], direction=-1, name="II->I", tol=1e-11), "I"),
+                  (Event(lambda t, y: y[slope0], direction=-1, name="II->III", tol=1e-13), "III")]
+    else:
+        events = [(Event(lambda t, y: y[lay.izc], direction=-1, name="III->II", tol=1e-13), "II"),
+                  (Event(lambda t, y: y[shear0], direction=-1, name="edge_released", tol=1e-11),
+                   "edge_released")]
+    return events + [interior, fill]
 
 
 def switch_state(old: ElastocapillaryProblem, new: ElastocapillaryProblem, y):
-    """Carry a state across a regime change (nodes keep their S positions; Zc appears/disappears at 0)."""
-    out = np.zeros(new.nvar)
-    out[: old.izm] = y[: old.izm]
-    out[new.izm] = y[old.izm]
-    out[new.isq] = y[old.isq]
-    if new.izc is not None:
-        out[new.izc] = y[old.izc] if old.izc is not None else 0.0
+    """Carry a state across a regime change (nodes keep their S positions; Zc appears/disappears at 0).
+
+    The quantity whose zero fired the event is set to its value exactly; the bath pressure returns with
+    II -> I. The stepper restarts with BDF1 and solves the algebraic rows in its first step.
+    """
+    lay = new.layout
+    out = old.layout.transfer(y, lay)
     if new.regime in ("II", "III"):
-        out[IH] = 0.0
+        out[lay.index(0, "H")] = 0.0
     if new.regime == "III":
-        out[ITH] = 0.0
-    if new.regime == "I" and old.regime == "II":
-        out[IV] = 0.0
+        out[lay.index(0, "slope")] = 0.0
+    if new.regime == "I":
+        out[lay.index(0, "shear")] = 0.0
+        out[lay.index(0, "pressure")] = 0.0
     return out
+
+
+def film_regime(state: State, delta: float, factor: float):
+    """Sharp-model label of a film state, and its contact length: ("I" | "II" | "III", zc).
+
+    The sheets touch where H <= factor * delta. Open tips (H(0) above that) are I. Touching tips are II when the
+    gap rises from the tip like a wedge and III when the sheets lie flat on the film over a zone [0, zc]: the
+    mean slope over the zone, (factor delta - H(0)) / zc, is then below half the slope at its edge (a wedge
+    gives a ratio of 1; a flat zone with the cubic rise of a coalesced edge gives a ratio that falls like
+    (delta / zc^3)^(1/3)). zc is where H first exceeds factor * delta (linear between nodes).
+    """
+    gap = factor * delta
+    H, Z, slope = state.H, state.Z, state.slope
+    if H[0] > gap:
+        return "I", 0.0
+    above = np.flatnonzero(H > gap)
+    if above.size == 0:
+        return "III", float(Z[-1])
+    i = int(above[0])
+    zc = float(Z[i - 1] + (gap - H[i - 1]) * (Z[i] - Z[i - 1]) / (H[i] - H[i - 1]))
+    edge_slope = float(np.interp(zc, Z, slope))
+    mean_slope = (gap - H[0]) / max(zc - float(Z[0]), 1e-300)
+    if mean_slope < 0.5 * edge_slope:
+        return "III", zc
+    return "II", 0.0

@@ -1,4 +1,4 @@
-"""Drive one dynamic run of elastocapillary rise (paper sections 3-4; model.md section 3).
+"""One dynamic run of elastocapillary rise (paper sections 3-4; model.md section 3).
 
 Start: the early-time solution (paper eq. 4.1 generalised to the discrete plate and to Tanner's law): at
 ``Zm = zm0`` the pressure is linear in Z (no flux divergence while the gap is uniform), the plate takes its
@@ -6,9 +6,13 @@ static shape under it, and the start time ``T0`` is the rigid-sheet rise time to
 angle law, ``dZm/dT = E cos(theta_d)/Zm - E B`` (paper eq. 4.2 in these units). Rows for ``T < T0`` come from
 that analytic law (column ``source = "analytic"``).
 
-Equilibrium criterion: ``|dZm/dT| < steady_tol`` at every accepted step over an interval ``[T_q, T]`` with
-``T >= 2 T_q`` (the meniscus stays quiet while time doubles). In the sealed regimes of the sharp model the
-same criterion gives the status ``stalled_sealed``: the channel receives no liquid, so a quiet meniscus there
+A ``Run`` owns the state of one integration: the current regime's problem and stepper, the rows, profiles and
+events recorded so far, and the rest test. Sharp-model regime switches are events (``contact.py``); film runs
+never switch, but their rows carry the sharp labels of ``contact.film_regime`` and its label changes are located
+as events too, so that both models report regimes, events and contact times alike.
+
+Rest: ``T |dZm/dT| < steady_tol`` at every accepted step while T doubles (``options.SolverOptions``). In the
+sealed regimes of the sharp model that is ``stalled_sealed``: no liquid can enter, so a meniscus at rest there
 is not the static equilibrium (whose volume differs) but the sharp model's stall.
 """
 
@@ -21,25 +25,30 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
+from elastocap.dynamics.contact import (FILL_LEVEL, TRANSITIONS, film_parameters, film_regime, reaction,
+                                        regime_events, switch_state)
+from elastocap.dynamics.options import DEFAULTS, SolverOptions
+from elastocap.dynamics.problem import ElastocapillaryProblem
+from elastocap.dynamics.status import RunStatus
+from elastocap.dynamics.stepper import BDF2, Event, crossed, locate_event
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
-from elastocap.dynamics.contact import (film_parameters, regime_events, switch_state, tip_force)
-from elastocap.dynamics.problem import IH, IP, IV, ITH, ElastocapillaryProblem
-from elastocap.dynamics.stepper import integrate
+
+CHATTER_SWITCHES, CHATTER_SPAN = 4, 1e-4
+"""Four regime switches within 1e-4 T of each other (close, reopen, close, reopen) stop a run as chattering: no
+regime is consistent there (a tip at zero gap with zero reaction that neither opens nor stays shut)."""
 
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
-
-
-SUCCESS = ("t_end", "equilibrium", "stalled_sealed", "filled")
-"""End states of the model: reached t_end; at rest in I or with a film; at rest while the sharp model is sealed
-(II or III: no inflow, so the meniscus waits for a volume it cannot receive); liquid at the clamp. Every other
-status is a stop the model or the solver could not get past (``interior_contact``, ``newton_failed``, ...)."""
+EVENT_COLUMNS = ["T", "kind", "zm", "zc", "h_tip", "tip_force"]
+PROFILE_COLUMNS = ["T", "Z", "H", "wet"]
 
 
 @dataclass
 class SimulationResult:
-    status: str
+    """Outcome of ``simulate``: ``status`` (a ``RunStatus``), ``success``, ``message``, the tables, counters."""
+
+    status: RunStatus
     success: bool
     message: str
     trajectory: pd.DataFrame
@@ -48,6 +57,9 @@ class SimulationResult:
     parameters: dict = field(default_factory=dict)
     n_steps: int = 0
     n_rejected: int = 0
+    n_newton: int = 0
+    n_jacobians: int = 0
+    n_factorisations: int = 0
 
 
 def rigid_speed(zm, E, B, k):
@@ -59,18 +71,18 @@ def rigid_speed(zm, E, B, k):
 def early_state(problem: ElastocapillaryProblem, zm0):
     """Consistent start at Zm = zm0: linear pressure, static plate, Laplace + Tanner with the kinematic speed."""
     E, k, G = problem.E, problem.k, problem.G
-    S = problem.S
-    y0 = problem.plate_state(zm0, np.zeros_like(S))
-    y1 = problem.plate_state(zm0, S)
-    HN0, HN1 = y0[5 * problem.N + IH], y1[5 * problem.N + IH] - y0[5 * problem.N + IH]
+    lay = problem.layout
+    iH_N = lay.index(lay.N, "H")
+    y0 = problem.plate_state(zm0, np.zeros(lay.n_nodes))
+    y1 = problem.plate_state(zm0, problem.S)
+    HN0, HN1 = y0[iH_N], y1[iH_N] - y0[iH_N]
 
     def lam_of(th):
         """Pressure gradient lam with lam H(Zm) = -E cos(th), H(Zm) = HN0 + lam HN1 (the root near -E cos/HN0)."""
         c = E * math.cos(th)
         if HN1 == 0.0:
             return -c / HN0
-        disc = HN0 * HN0 - 4.0 * HN1 * c
-        return -2.0 * c / (HN0 + math.sqrt(disc))
+        return -2.0 * c / (HN0 + math.sqrt(HN0 * HN0 - 4.0 * HN1 * c))
 
     def speed_of(th):
         lam = lam_of(th)
@@ -80,155 +92,265 @@ def early_state(problem: ElastocapillaryProblem, zm0):
         th = brentq(lambda t: t**3 - k * speed_of(t), 0.0, math.pi / 2, xtol=1e-15)
     else:
         th = 0.0
-    lam = lam_of(th)
-    y = problem.plate_state(zm0, lam * S, s=th * th)
-    return y
+    return problem.plate_state(zm0, lam_of(th) * problem.S, theta_sq=th * th)
 
 
-def _profile_rows(problem, y, T):
-    u = problem.unpack(y)
-    Zd = np.linspace(u["zm"], 1.0, 41)[1:]
-    rows = pd.DataFrame({"T": T, "Z": np.concatenate([u["Z"], Zd]),
-                         "H": np.concatenate([u["H"], problem.dry_profile(y, Zd)]),
-                         "wet": np.concatenate([np.ones(u["Z"].size, bool), np.zeros(Zd.size, bool)])})
-    if u["zc"] > 0:
-        Zcs = np.linspace(0.0, u["zc"], 11)[:-1]
-        rows = pd.concat([pd.DataFrame({"T": T, "Z": Zcs, "H": 0.0, "wet": False}), rows], ignore_index=True)
-    return rows
+def _film_events(problem: ElastocapillaryProblem, gap):
+    """Zeros at which a film state's label (``film_regime``) can change: the tip reaching or leaving the film,
+    and the zone criterion between a wedge (II) and a flat zone (III)."""
+    lay = problem.layout
+    iH0 = lay.index(0, "H")
+
+    def zone(t, y):
+        u = lay.unpack(y)
+        if u.H[0] > gap:
+            return 1.0
+        above = np.flatnonzero(u.H > gap)
+        if above.size == 0:
+            return -1.0
+        i = int(above[0])
+        zc = u.Z[i - 1] + (gap - u.H[i - 1]) * (u.Z[i] - u.Z[i - 1]) / (u.H[i] - u.H[i - 1])
+        edge = float(np.interp(zc, u.Z, u.slope))
+        mean = (gap - u.H[0]) / max(zc - u.Z[0], 1e-300)
+        return (mean - 0.5 * edge) / max(abs(mean) + abs(edge), 1e-300)
+
+    return [(Event(lambda t, y: y[iH0] - gap, direction=0.0, name="film_tip", tol=1e-13 * gap), "label"),
+            (Event(zone, direction=0.0, name="film_zone", tol=1e-12), "label")]
 
 
-def error_mask(problem):
-    """Unknowns in the local error norm: the gap at every node, Zm and Zc (the rest are algebraic)."""
-    mask = np.zeros(problem.nvar, bool)
-    mask[IH: problem.izm: 5] = True
-    mask[problem.izm] = True
-    if problem.izc is not None:
-        mask[problem.izc] = True
-    return mask
+class Run:
+    """One dynamic run from the early-time state to rest, a terminal event, or ``t_end`` (module docstring)."""
+
+    def __init__(self, E, B, k, contact, delta, film_amplitude, options: SolverOptions, profile_times=None):
+        self.E, self.B, self.k = float(E), float(B), float(k)
+        self.options = options
+        self.contact = contact
+        if contact not in ("sharp", "film"):
+            raise ValueError(f"contact must be 'sharp' or 'film', got {contact!r}")
+        self.film = film_parameters(E, delta, film_amplitude) if contact == "film" else None
+        self.film_contact_factor = options.film_contact_factor
+        self.gap = self.film_contact_factor * self.film[0] if self.film else None
+        self.parameters = {**options.as_dict(), "E": self.E, "B": self.B, "k": self.k, "contact": contact,
+                           "delta": self.film[0] if self.film else None,
+                           "film_amplitude": self.film[1] if self.film else None}
+        self.profile_times = profile_times
+        self.rows, self.profiles, self.events = [], [], []
+        self.counters = dict(n_steps=0, n_rejected=0, n_newton=0, n_jacobians=0, n_factorisations=0)
+        self.quiet_since = None
+        self.label = "I"
+        self.label_zc = 0.0
+
+    # ---- recording -----------------------------------------------------------------------------------
+    def _labels(self, problem, y):
+        if self.film is None:
+            return problem.regime, float(problem.unpack(y).zc)
+        return film_regime(problem.unpack(y), self.film[0], self.film_contact_factor)
+
+    def _record(self, problem, y, T, gdot, residual, label=None):
+        u = problem.unpack(y)
+        zmdot = float(gdot[problem.ig_zm]) if gdot is not None else rigid_speed(u.zm, self.E, self.B, self.k)[0]
+        regime, zc = label or self._labels(problem, y)
+        inflow, content, volume, film_force = problem.diagnostics(y, gdot)
+        force = float(film_force) if self.film else reaction(problem, y)
+        self.rows.append(dict(T=T, zm=u.zm, zc=zc, h_tip=float(u.H[0]), h_min=float(u.H.min()), regime=regime,
+                              tip_force=force, theta_d=u.theta_d, volume=float(volume),
+                              inflow=float(inflow) if gdot is not None else zmdot, cell_volume=float(content),
+                              dzm_dT=zmdot, newton_residual=residual, status="ok", source="numeric"))
+        return zmdot
+
+    def _profile(self, problem, y, T):
+        u = problem.unpack(y)
+        Zd = np.linspace(u.zm, 1.0, 41)[1:]
+        rows = pd.DataFrame({"T": T, "Z": np.concatenate([u.Z, Zd]),
+                             "H": np.concatenate([u.H, problem.dry_profile(y, Zd)]),
+                             "wet": np.concatenate([np.ones(u.Z.size, bool), np.zeros(Zd.size, bool)])})
+        if u.zc > 0:
+            Zcs = np.linspace(0.0, u.zc, 11)[:-1]
+            rows = pd.concat([pd.DataFrame({"T": T, "Z": Zcs, "H": 0.0, "wet": False}), rows], ignore_index=True)
+        self.profiles.append(rows)
+
+    def _event(self, kind, problem, y, T):
+        u = problem.unpack(y)
+        regime, zc = self._labels(problem, y)
+        self.events.append(dict(T=T, kind=kind, zm=u.zm, zc=zc, h_tip=float(u.H[0]), tip_force=reaction(problem, y)))
+
+    def _analytic_rows(self, zm0, T0):
+        E, B, k = self.E, self.B, self.k
+        for z in np.geomspace(zm0 * 1e-3, zm0, 31)[:-1]:
+            speed, th = rigid_speed(z, E, B, k)
+            Zs = np.linspace(0, z, 201)
+            Hs = early_profile(Zs, z, E)
+            vol = float(np.sum((Hs[1:] + Hs[:-1]) * np.diff(Zs)) / 2)
+            self.rows.append(dict(T=time_to_reach(z, E, B, k), zm=z, zc=0.0, h_tip=float(Hs[0]),
+                                  h_min=float(Hs.min()), regime="I", tip_force=0.0, theta_d=th, volume=vol,
+                                  inflow=speed, cell_volume=vol, dzm_dT=speed, newton_residual=np.nan,
+                                  status="ok", source="analytic"))
+
+    # ---- the run -------------------------------------------------------------------------------------
+    def _stepper(self, problem, t, y, h0):
+        o = self.options
+        return BDF2(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_mask=problem.layout.error_mask(),
+                    h0=h0, h_max_rel=o.h_max_rel)
+
+    def _count(self, stepper):
+        for key in self.counters:
+            self.counters[key] += getattr(stepper, key)
+
+    def execute(self) -> SimulationResult:
+        o = self.options
+        E, B, k = self.E, self.B, self.k
+        if not 0.0 < o.zm0 or o.zm0 * B >= 1.0:
+            return self._result(RunStatus.INITIALISATION_FAILED,
+                                f"zm0 = {o.zm0!r} is not below the rigid height 1/B = {1.0 / B!r}")
+        T0 = time_to_reach(o.zm0, E, B, k)
+        self._analytic_rows(o.zm0, T0)
+        problem = ElastocapillaryProblem(E, B, k=k, n_nodes=o.n_nodes, regime="I", film=self.film)
+        try:
+            y = early_state(problem, o.zm0)
+        except (ValueError, RuntimeError, ArithmeticError) as exc:
+            return self._result(RunStatus.INITIALISATION_FAILED, f"early state: {exc}")
+        self._record(problem, y, T0, None, np.nan)
+        self._profile(problem, y, T0)
+        if self.profile_times is not None:
+            pending = sorted(float(p) for p in self.profile_times if p > T0)
+        else:
+            first = math.ceil(o.profiles_per_decade * math.log10(T0))
+            last = math.floor(o.profiles_per_decade * math.log10(o.t_end))
+            pending = [10.0 ** (j / o.profiles_per_decade) for j in range(first, last + 1)]
+            pending = [p for p in pending if p > T0]
+        status, message = self._integrate(problem, y, T0, pending)
+        if status not in (RunStatus.T_END, RunStatus.EQUILIBRIUM):
+            self.rows[-1]["status"] = str(status)
+        return self._result(status, message)
+
+    def _integrate(self, problem, y, t, pending):
+        o = self.options
+        stepper = self._stepper(problem, t, y, h0=1e-3 * t)
+        events = regime_events(problem) + (_film_events(problem, self.gap) if self.film else [])
+        values = [float(e.function(t, y)) for e, _ in events]
+        armed = [abs(v) > e.tol for v, (e, _) in zip(values, events)]
+        switches = 0
+        while True:
+            if self.counters["n_steps"] + stepper.n_steps >= o.max_steps:
+                self._count(stepper)
+                return RunStatus.MAX_STEPS, f"max_steps={o.max_steps} reached at T={stepper.t:.6g}"
+            t_old = stepper.t
+            ok, message = stepper.step(o.t_end)
+            if not ok:
+                self._count(stepper)
+                return RunStatus(stepper.status), message
+            fired = None
+            new = []
+            for j, (e, _) in enumerate(events):
+                v = float(e.function(stepper.t, stepper.y))
+                new.append(v)
+                if fired is None and crossed(e, values[j], v, armed[j]):
+                    fired = j
+                if not armed[j]:
+                    armed[j] = abs(v) > e.tol
+            if fired is not None:
+                event, target = events[fired]
+                if not locate_event(stepper, event, t_old, values[fired]):
+                    self._count(stepper)
+                    return RunStatus.EVENT_LOCATION_FAILED, f"could not locate event {event.name}"
+                new = [float(e.function(stepper.t, stepper.y)) for e, _ in events]
+                armed[fired] = False
+            T, y = stepper.t, stepper.y
+            label = None
+            if fired is not None and events[fired][1] == "label":
+                label = self._film_label_across(events[fired][0].name, values[fired], problem, y)
+            values = new
+            zmdot = self._record(problem, y, T, stepper.gdot, stepper.newton_residual, label)
+            while pending and T >= pending[0]:
+                pending.pop(0)
+                self._profile(problem, y, T)
+            if self.film is not None and self.rows[-1]["regime"] != self.label:
+                kind = f"{self.label}->{self.rows[-1]['regime']}"
+                self.label = self.rows[-1]["regime"]
+                self._event(kind, problem, y, T)
+            if fired is not None:
+                event, target = events[fired]
+                if target == "label":
+                    continue
+                self._event(event.name, problem, y, T)
+                self._profile(problem, y, T)
+                if target not in TRANSITIONS.values():
+                    self._count(stepper)
+                    return RunStatus(target), f"{event.name} at T={T:.6g}"
+                switches += 1
+                recent = [e["T"] for e in self.events[-CHATTER_SWITCHES:]]
+                rapid = len(recent) == CHATTER_SWITCHES and recent[-1] - recent[0] <= CHATTER_SPAN * T
+                if switches >= o.max_switches or rapid:
+                    self._count(stepper)
+                    return RunStatus.CHATTERING, f"{switches} regime switches; last {event.name} at T={T:.6g}"
+                self._count(stepper)
+                new_problem = ElastocapillaryProblem(self.E, self.B, k=self.k, n_nodes=o.n_nodes, regime=target)
+                y = switch_state(problem, new_problem, y)
+                problem = new_problem
+                self.rows[-1]["regime"] = target
+                stepper = self._stepper(problem, T, y, h0=max(1e-8 * T, 1e-14))
+                events = regime_events(problem)
+                values = [float(e.function(T, y)) for e, _ in events]
+                armed = [abs(v) > e.tol for v, (e, _) in zip(values, events)]
+                self.quiet_since = None
+                continue
+            if T * abs(zmdot) < o.steady_tol:
+                if self.quiet_since is None:
+                    self.quiet_since = T
+                elif T >= 2.0 * self.quiet_since:
+                    self._count(stepper)
+                    self._profile(problem, y, T)
+                    if problem.sealed:
+                        return RunStatus.STALLED_SEALED, f"at rest in the sealed regime {problem.regime} at T={T:.6g}"
+                    return RunStatus.EQUILIBRIUM, f"at rest at T={T:.6g}"
+            else:
+                self.quiet_since = None
+            if T >= o.t_end * (1 - 1e-12):
+                self._count(stepper)
+                self._profile(problem, y, T)
+                return RunStatus.T_END, f"reached t_end = {o.t_end:g}"
+
+    def _film_label_across(self, name, value_before, problem, y):
+        """The film label just past a located zero of a film event (the located state may sit a rounding
+        error short of it): the side the event function crossed to decides."""
+        u = problem.unpack(y)
+        if name == "film_tip":
+            if value_before < 0:
+                return "I", 0.0
+            label, zc = film_regime(u, self.film[0], self.film_contact_factor * (1 + 1e-9))
+            return label, zc
+        label, zc = film_regime(u, self.film[0], self.film_contact_factor)
+        if label == "I":
+            return label, zc
+        return ("III", zc) if value_before > 0 else ("II", 0.0)
+
+    def _result(self, status, message) -> SimulationResult:
+        status = RunStatus(status)
+        traj = pd.DataFrame(self.rows, columns=TRAJECTORY_COLUMNS)
+        profiles = (pd.concat(self.profiles, ignore_index=True) if self.profiles
+                    else pd.DataFrame(columns=PROFILE_COLUMNS))
+        events = pd.DataFrame(self.events, columns=EVENT_COLUMNS)
+        return SimulationResult(status=status, success=status.is_success, message=message, trajectory=traj,
+                                profiles=profiles, events=events, parameters=dict(self.parameters),
+                                **self.counters)
 
 
-def simulate(E, B, *, k=0.0, contact="sharp", delta=None, film_amplitude=None, t_end=10.0, n_nodes=101,
-             rtol=1e-6, zm0=1e-3, steady_tol=1e-7, max_steps=20000, profile_times=None, max_events=40,
-             h_max_rel=0.05) -> SimulationResult:
-    """Dynamic rise from the early-time state at Zm = zm0 to equilibrium or t_end (never raises on failure).
+def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, options: SolverOptions | None = None,
+             profile_times=None, **settings) -> SimulationResult:
+    """Dynamic rise at (E, B, k) from Zm = zm0 to rest, a terminal event or ``t_end``; never raises on a failure
+    of the run (the result says why it stopped).
 
-    ``n_nodes`` nodes cover the wet region; ``rtol`` is the local error tolerance of the BDF2 stepper on the
-    gap and the meniscus position. See the module docstring for the start and the equilibrium criterion.
+    ``settings`` override ``options`` (default ``options.DEFAULTS``) by name: ``n_nodes``, ``rtol``, ``t_end``,
+    ``zm0``, ``steady_tol``, ``max_steps``, ``max_switches``, ``h_max_rel``, ``profiles_per_decade``,
+    ``film_contact_factor``. ``contact``
+    is ``"sharp"`` or ``"film"`` (default the options'); ``delta`` the film thickness (default the options').
     """
-    params = dict(E=E, B=B, k=k, contact=contact, delta=delta, film_amplitude=film_amplitude, t_end=t_end,
-                  n_nodes=n_nodes, rtol=rtol, zm0=zm0, steady_tol=steady_tol, max_steps=max_steps)
-    if contact not in ("sharp", "film"):
-        raise ValueError(f"contact must be 'sharp' or 'film', got {contact!r}")
-    film = film_parameters(E, delta, film_amplitude) if contact == "film" else None
-    if film is not None:
-        params["film_amplitude"] = film[1]
-    N = n_nodes - 1
-    problem = ElastocapillaryProblem(E, B, k=k, n_intervals=N, regime="I", film=film)
-    rows, prof, events = [], [], []
-
-    if not 0.0 < zm0 or zm0 * B >= 1.0:
-        return _result("initialisation_failed", f"zm0 = {zm0!r} is not below the rigid height 1/B = {1.0 / B!r}",
-                       [], [], [], params)
-    T0 = time_to_reach(zm0, E, B, k)
-    for z in np.geomspace(zm0 * 1e-3, zm0, 31)[:-1]:
-        speed, th = rigid_speed(z, E, B, k)
-        Zs = np.linspace(0, z, 201)
-        Hs = early_profile(Zs, z, E)
-        vol = float(np.sum((Hs[1:] + Hs[:-1]) * np.diff(Zs)) / 2)
-        rows.append(dict(T=time_to_reach(z, E, B, k), zm=z, zc=0.0, h_tip=float(Hs[0]), h_min=float(Hs.min()),
-                         regime="I", tip_force=0.0, theta_d=th, volume=vol, inflow=speed * 1.0, cell_volume=vol,
-                         dzm_dT=speed, newton_residual=np.nan, status="ok", source="analytic"))
-    try:
-        y = early_state(problem, zm0)
-    except (ValueError, RuntimeError) as exc:
-        return _result("initialisation_failed", f"early state: {exc}", rows, prof, events, params)
-
-    if profile_times is None:
-        profile_times = np.geomspace(max(T0, 1e-6), t_end, 12)
-    pending = sorted(float(p) for p in profile_times if p > T0)
-    state = {"quiet_since": None, "steps": 0, "problem": problem}
-
-    def record(t, yv, res, zmdot, zcdot=0.0):
-        p = state["problem"]
-        u = p.unpack(yv)
-        rows.append(dict(T=t, zm=u["zm"], zc=u["zc"], h_tip=float(u["H"][0]), h_min=float(u["H"].min()),
-                         regime=p.regime, tip_force=tip_force(p, yv), theta_d=u["theta_d"],
-                         volume=p.volume(yv), inflow=p.first_face_flux(yv, zmdot, zcdot),
-                         cell_volume=p.cell_content(yv), dzm_dT=zmdot, newton_residual=res,
-                         status="ok", source="numeric"))
-
-    zmdot0, _ = rigid_speed(zm0, E, B, k)
-    record(T0, y, np.nan, zmdot0)
-    prof.append(_profile_rows(problem, y, T0))
-
-    def callback(t, yv, info):
-        p = state["problem"]
-        zmdot = float(info["gdot"][p.N])
-        zcdot = float(info["gdot"][p.N + 1]) if p.izc is not None else 0.0
-        record(t, yv, info["newton_residual"], zmdot, zcdot)
-        state["steps"] += 1
-        while pending and t >= pending[0]:
-            pending.pop(0)
-            prof.append(_profile_rows(p, yv, t))
-        if abs(zmdot) < steady_tol:
-            if state["quiet_since"] is None:
-                state["quiet_since"] = t
-            elif t >= 2.0 * state["quiet_since"]:
-                return "stalled_sealed" if p.sealed else "equilibrium"
-        else:
-            state["quiet_since"] = None
-        return None
-
-    n_rej = 0
-    hist = None
-    h0 = 1e-3 * T0
-    t = T0
-    status, message = "t_end", "reached t_end"
-    while True:
-        p = state["problem"]
-        mask = error_mask(p)
-        evs = regime_events(p, reopen=state.get("reopen", True))
-        res = integrate(p, t, y, t_end, rtol=rtol, atol=1e-3 * rtol, error_mask=mask, h0=h0,
-                        max_steps=max_steps - state["steps"], events=[e for e, _ in evs], callback=callback,
-                        history=hist, h_max_rel=h_max_rel)
-        n_rej += res.n_rejected
-        t, y = res.t, res.y
-        if res.status != "event":
-            status, message = res.status, res.message
-            break
-        target = dict((e.name, nxt) for e, nxt in evs)[res.event]
-        if res.event == "I->II" and events and events[-1]["kind"] == "II->I" and \
-                state["steps"] - state.get("steps_at_switch", -10) <= 1:
-            events[-1]["kind"] = "II->I blocked"
-            state["reopen"] = False
-        else:
-            events.append(dict(T=t, kind=res.event, zm=float(y[p.izm])))
-            state["reopen"] = True
-        if target not in ("I", "II", "III"):
-            status, message = target, f"{res.event} at T={t:.6g}"
-            break
-        if len(events) >= max_events:
-            status, message = "chattering", f"{len(events)} regime switches; last {res.event} at T={t:.6g}"
-            break
-        new = ElastocapillaryProblem(E, B, k=k, n_intervals=N, regime=target, film=None)
-        y = switch_state(p, new, y)
-        state["problem"] = new
-        state["steps_at_switch"] = state["steps"]
-        rows[-1]["regime"] = target
-        hist = None
-        h0 = max(1e-8 * t, 1e-14)
-    p = state["problem"]
-    prof.append(_profile_rows(p, y, t))
-    if status not in ("t_end", "equilibrium"):
-        rows[-1]["status"] = status
-    out = _result(status, message, rows, prof, events, params)
-    out.n_steps, out.n_rejected = state["steps"], n_rej
-    return out
-
-
-def _result(status, message, rows, prof, events, params):
-    traj = pd.DataFrame(rows, columns=TRAJECTORY_COLUMNS)
-    profiles = pd.concat(prof, ignore_index=True) if prof else pd.DataFrame(columns=["T", "Z", "H", "wet"])
-    ev = pd.DataFrame(events, columns=["T", "kind", "zm"])
-    return SimulationResult(status=status, success=status in SUCCESS, message=message,
-                            trajectory=traj, profiles=profiles, events=ev, parameters=params)
+    unknown = set(settings) - set(SolverOptions.names())
+    if unknown:
+        raise TypeError(f"unknown settings: {', '.join(sorted(unknown))}")
+    opts = (options or DEFAULTS).updated(**settings)
+    contact = contact or opts.contact
+    if contact == "film" and delta is None:
+        delta = opts.delta
+    run = Run(E, B, k, contact, delta, film_amplitude, opts, profile_times=profile_times)
+    return run.execute()

@@ -1,66 +1,89 @@
-"""Adaptive variable-step BDF2 integrator for implicit DAEs in conservation form (no physics here).
+"""Adaptive variable-step BDF2 for implicit DAEs in conservation form (no physics here).
 
-The system is written as
+The system is ``R(t, y, d/dt g(y)) = 0``: ``g`` maps the ``n`` unknowns to the ``m`` conserved quantities whose
+time derivatives enter the residual; rows without ``gdot`` are algebraic constraints. ``d/dt g`` at ``t_{n+1}`` is
+the derivative of the polynomial interpolating ``g`` at the last two (BDF1) or three (BDF2) points, so every
+linear functional of ``g`` that the residual conserves is conserved exactly. Variable-step BDF2 is A-stable and
+stiffly accurate; the step ratio stays below ``1 + sqrt(2)`` for zero stability.
 
-    R(t, y, d/dt g(y)) = 0,
+Local error: ``y_{n+1}`` against the polynomial extrapolation of the past points (Milne's device), ``err = C/(K+C)
+(y_c - y_p)`` with ``C`` the error constant of the variable-step formula and ``K`` that of the extrapolation.
 
-where ``g`` maps the unknowns ``y`` (n values) to the conserved quantities (m values) whose time derivative
-enters the residual; rows of ``R`` that do not involve ``gdot`` are algebraic constraints. The time
-derivative of ``g`` at ``t_{n+1}`` is the derivative of the polynomial interpolating ``g`` at the last two
-(BDF1, backward Euler) or three (BDF2) points, so the scheme is conservative for any linear functional of
-``g`` that the residual conserves. BDF2 with variable steps is L-stable-like (A-stable, stiffly accurate) and
-second order; the step ratio is kept below 1 + sqrt(2) for zero stability.
+Newton: the matrix is ``dR/dy + a0 dR/dgdot dg/dy`` (``a0`` the BDF coefficient of ``g_{n+1}``). Its two parts are
+kept across iterations and steps (simplified Newton, as scipy's BDF and SUNDIALS do) and refreshed only when an
+iteration stalls; the matrix is refactored when ``a0`` changes. An iterate has converged when every row's
+residual is below ``newton_tol`` relative to the sum of the magnitudes of that row's terms.
 
-Local error: ``y_{n+1}`` is compared with the polynomial extrapolation of the past points (Milne's device),
-``err = C / (K + C) (y_c - y_p)``, with ``C`` the error constant of the variable-step formula and ``K`` that
-of the extrapolation (both derived from the third, resp. second, divided difference). Newton's method uses
-the exact sparse Jacobian ``R_y + a0 R_gdot g_y`` and is declared converged when every row's residual is
-below ``newton_tol`` relative to the sum of the magnitudes of that row's terms (for the time derivative, the
-magnitudes of the BDF terms a0 g_{n+1} and the history, which bound its rounding error).
+Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
+``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (A, B)`` values on ``problem.pattern``,
+``factorise(values) -> object with solve(rhs)``, ``gdot_magnitude(y, gdot, gterms)``, ``unknown_scale(y)``,
+``admissible(t, y)``.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 from scipy.optimize import brentq
 
-__all__ = ["DAEProblem", "StepperResult", "Event", "integrate", "bdf_coefficients"]
+from elastocap.dynamics.linalg import Pattern, SingularMatrix, SparseLU
+
+REUSE = 1.67
+REFRESH_RATE = 0.1
+"""A kept Newton matrix is relinearised at the next step when it contracted the residual by less than this
+factor per iteration."""
+"""A factorisation is reused while a0 stays within this factor of the a0 it was made with (SUNDIALS IDA)."""
+
+__all__ = ["DAEProblem", "BDF2", "Event", "IntegrationResult", "integrate", "bdf_coefficients"]
 
 
 class DAEProblem:
-    """Interface the stepper needs. Subclasses implement the four methods."""
+    """Defaults of the problem contract for small problems given by dense/sparse Jacobians.
 
-    def g(self, t, y):  # pragma: no cover - interface
-        raise NotImplementedError
+    Subclasses implement ``g``, ``g_jacobian`` (dg/dy), ``residual`` and ``jacobians`` -> (dR/dy, dR/dgdot).
+    """
 
-    def g_jacobian(self, t, y):  # pragma: no cover - interface
-        """Sparse (m, n) matrix dg/dy."""
-        raise NotImplementedError
+    _pattern = None
 
-    def residual(self, t, y, gdot):  # pragma: no cover - interface
-        raise NotImplementedError
+    @property
+    def pattern(self):
+        return self._pattern
 
-    def jacobians(self, t, y, gdot):  # pragma: no cover - interface
-        """(R_y sparse (n, n), R_gdot sparse (n, m))."""
-        raise NotImplementedError
+    def linearise(self, t, y, gdot):
+        Ry, Rg = self.jacobians(t, y, gdot)
+        Ry = np.asarray(Ry.todense() if hasattr(Ry, "todense") else Ry, dtype=float)
+        Rg = np.asarray(Rg.todense() if hasattr(Rg, "todense") else Rg, dtype=float)
+        gy = self.g_jacobian(t, y)
+        gy = np.asarray(gy.todense() if hasattr(gy, "todense") else gy, dtype=float)
+        n = Ry.shape[0]
+        if self._pattern is None:
+            rows, cols = np.divmod(np.arange(n * n), n)
+            self._pattern = Pattern(rows, cols, (n, n))
+        self._Rg = Rg
+        return Ry.ravel(), (Rg @ gy).ravel()
+
+    def factorise(self, values):
+        return SparseLU(self.pattern, values)
+
+    def gdot_magnitude(self, y, gdot, gterms):
+        return np.abs(self._Rg) @ gterms
+
+    def bdf_residual(self, t, y, a0, ghist):
+        g = self.g(t, y)
+        return self.residual(t, y, a0 * g + ghist), g
 
     def unknown_scale(self, y):
-        """Typical magnitude of each unknown, used to judge a residual row against round-off (default |y|)."""
         return np.abs(y)
 
     def admissible(self, t, y):
-        """False rejects a Newton iterate (e.g. a negative gap); the step is then retried smaller."""
         return True
 
 
 @dataclass
 class Event:
-    """A scalar function of (t, y) whose zero stops the integration (located to ``tol`` in t)."""
+    """A scalar function of (t, y) whose zero stops the integration (located to ``tol`` in its value)."""
 
     function: object
     direction: float = 0.0
@@ -68,35 +91,23 @@ class Event:
     tol: float = 1e-12
 
 
-@dataclass
-class StepperResult:
-    status: str
-    message: str
-    t: float
-    y: np.ndarray
-    n_steps: int
-    n_rejected: int
-    event: str | None = None
-    history: list = field(default_factory=list)
-
-
 def bdf_coefficients(h, hp=None):
-    """Coefficients (a0, a1, a2) of gdot_{n+1} = a0 g_{n+1} + a1 g_n + a2 g_{n-1} (BDF2), or BDF1 if hp is None."""
+    """(a0, a1, a2) of gdot_{n+1} = a0 g_{n+1} + a1 g_n + a2 g_{n-1} (BDF2), or BDF1 if hp is None."""
     if hp is None:
         return 1.0 / h, -1.0 / h, 0.0
     w = h / hp
     return (1.0 + 2.0 * w) / (h * (1.0 + w)), -(1.0 + w) / h, w * w / (h * (1.0 + w))
 
 
-def _extrapolate(ts, ys, t):
-    """Lagrange polynomial through the points (ts, ys) evaluated at t."""
-    out = np.zeros_like(ys[0])
+def lagrange(ts, ys, t):
+    """The polynomial through the points (ts, ys) evaluated at t."""
+    out = None
     for j, (tj, yj) in enumerate(zip(ts, ys)):
         wj = 1.0
         for i, ti in enumerate(ts):
             if i != j:
                 wj *= (t - ti) / (tj - ti)
-        out = out + wj * yj
+        out = wj * yj if out is None else out + wj * yj
     return out
 
 
@@ -111,208 +122,302 @@ def _error_factor(h, hp, hpp):
     return C / (K + C)
 
 
-class _Newton:
-    def __init__(self, problem, newton_tol, max_iter):
-        self.problem = problem
-        self.tol = newton_tol
-        self.max_iter = max_iter
-        self.last_condition = None
+class BDF2:
+    """One integration of a DAE problem, advanced by ``step()``.
 
-    def relative_residual(self, R, Ry, Rg, y, gterms):
-        scale = abs(Ry) @ self.problem.unknown_scale(y) + abs(Rg) @ gterms
-        scale = np.maximum(scale, 1e-300)
-        return float(np.max(np.abs(R) / scale))
-
-    def solve(self, t, y0, a0, ghist):
-        """Solve R(t, y, a0 g(y) + ghist) = 0 from y0. Returns (ok, y, relative residual, iterations)."""
-        p = self.problem
-        y = y0.copy()
-        rel = math.inf
-        for it in range(self.max_iter + 1):
-            gy = p.g(t, y)
-            gdot = a0 * gy + ghist
-            R = p.residual(t, y, gdot)
-            if not np.all(np.isfinite(R)):
-                return False, y, math.inf, it
-            Ry, Rg = p.jacobians(t, y, gdot)
-            rel = self.relative_residual(R, Ry, Rg, y, np.abs(a0 * gy) + np.abs(ghist))
-            if rel < self.tol:
-                self.gdot = gdot
-                return True, y, rel, it
-            if it == self.max_iter:
-                break
-            J = (Ry + a0 * (Rg @ p.g_jacobian(t, y))).tocsc()
-            try:
-                dy = spla.splu(J).solve(R)
-            except RuntimeError:
-                return False, y, rel, it
-            if not np.all(np.isfinite(dy)):
-                return False, y, rel, it
-            y = y - dy
-            if not p.admissible(t, y):
-                return False, y, rel, it
-        return False, y, rel, self.max_iter
-
-
-def integrate(problem, t0, y0, t_end, *, rtol=1e-6, atol=1e-9, error_mask=None, h0=None, h_min=1e-14,
-              h_max=math.inf, max_steps=100000, events=(), callback=None, newton_tol=1e-10,
-              max_newton=12, history=None, max_ratio=2.0, h_max_rel=math.inf):
-    """Integrate the DAE from (t0, y0) (consistent) to t_end with BDF2 and local error control.
-
-    ``error_mask`` selects the components entering the error norm (weights atol + rtol |y|, RMS norm).
-    ``h_max_rel`` caps the step at that fraction of |t| (dense log-spaced output).
-    ``history`` may pass [(t, y), ...] of earlier accepted points to continue BDF2 without a restart.
-    ``callback(t, y, info)`` is called on every accepted point; a returned string stops the run with that
-    status. Events stop the run at the located zero with status "event".
+    ``step(t_bound)`` tries steps (shrinking on rejection) until one is accepted or the step falls below
+    ``h_min``; it returns ``(True, "")`` or ``(False, message)`` and then ``status`` is ``"newton_failed"`` or
+    ``"step_too_small"``. After an accepted step: ``t``, ``y``, ``gdot``, ``newton_residual``, ``h_last``,
+    ``order``; ``dense_output()`` interpolates the last step; ``redo_last_step(t)`` replaces it by a step to an
+    earlier ``t`` (used to stop exactly at an event). Counters: ``n_steps``, ``n_rejected``, ``n_newton``
+    (iterations), ``n_jacobians`` (linearisations), ``n_factorisations``.
     """
-    y0 = np.asarray(y0, dtype=float)
-    n = y0.size
-    mask = np.ones(n, bool) if error_mask is None else np.asarray(error_mask, bool)
-    atol = np.broadcast_to(np.asarray(atol, dtype=float), (n,))
-    newton = _Newton(problem, newton_tol, max_newton)
-    pts = list(history) if history else [(t0, y0.copy())]
-    if pts[-1][0] != t0:
-        pts.append((t0, y0.copy()))
-    pts = pts[-3:]
-    h = h0 if h0 is not None else 1e-6 * max(abs(t_end - t0), 1e-300)
-    h = min(h, h_max, t_end - t0)
-    n_steps = n_rejected = 0
-    ev_values = [float(e.function(t0, y0)) for e in events]
-    ev_armed = [abs(v) > e.tol for v, e in zip(ev_values, events)]
-    record = []
 
-    def err_norm(e, y):
-        w = atol[mask] + rtol * np.abs(y[mask])
-        return float(np.sqrt(np.mean((e[mask] / w) ** 2)))
+    def __init__(self, problem, t0, y0, *, rtol=1e-6, atol=1e-9, error_mask=None, h0=None, h_min=1e-14,
+                 h_max=math.inf, h_max_rel=math.inf, newton_tol=1e-10, max_newton=12, max_ratio=2.0,
+                 history=None):
+        self.problem = problem
+        y0 = np.asarray(y0, dtype=float)
+        n = y0.size
+        self.mask = np.ones(n, bool) if error_mask is None else np.asarray(error_mask, bool)
+        self._masked = np.flatnonzero(self.mask)
+        self.atol = np.broadcast_to(np.asarray(atol, dtype=float), (n,))
+        self.rtol, self.h_min, self.h_max, self.h_max_rel = rtol, h_min, h_max, h_max_rel
+        self.newton_tol, self.max_newton, self.max_ratio = newton_tol, max_newton, max_ratio
+        pts = list(history) if history else []
+        if not pts or pts[-1][0] != t0:
+            pts.append((t0, y0.copy()))
+        self._pts = pts[-3:]
+        self._g = [problem.g(tp, yp) for tp, yp in self._pts]
+        self.h = h0 if h0 is not None else 1e-6
+        self.status = "running"
+        self.n_steps = self.n_rejected = self.n_newton = self.n_jacobians = self.n_factorisations = 0
+        self.gdot = None
+        self.newton_residual = math.nan
+        self.h_last = math.nan
+        self.order = 1
+        self._lin = None
+        self._fac = None
+        self._fac_a0 = None
+        self._refresh = False
+        self._previous = None
 
-    def take_step(hstep):
-        t, y = pts[-1]
-        tn = t + hstep
-        gs = [problem.g(tp, yp) for tp, yp in pts]
+    @property
+    def t(self):
+        return self._pts[-1][0]
+
+    @property
+    def y(self):
+        return self._pts[-1][1]
+
+    @property
+    def history(self):
+        return list(self._pts)
+
+    # ---- Newton ----------------------------------------------------------------------------------------
+    def _factor(self, a0):
+        A, B = self._lin
+        self._fac = self.problem.factorise(A + a0 * B)
+        self._fac_a0 = a0
+        self.n_factorisations += 1
+
+    def _linearise(self, t, y, gdot):
+        self._lin = self.problem.linearise(t, y, gdot)
+        self._abs_A = self.problem.pattern.csr(np.abs(self._lin[0]))
+        self.n_jacobians += 1
+
+    def _row_scale(self, y, gdot, gterms):
+        """Per row, the sum of the magnitudes of its terms: what a residual is judged against."""
+        p = self.problem
+        scale = self._abs_A @ p.unknown_scale(y) + p.gdot_magnitude(y, gdot, gterms)
+        return np.maximum(scale, 1e-300)
+
+    def _newton(self, t, y0, a0, ghist):
+        """Solve R(t, y, a0 g(y) + ghist) = 0 from y0: (ok, y, gdot, relative residual).
+
+        First with the kept factorisation while a0 is within a factor ``REUSE`` of the a0 it was made with (the
+        corrections are then scaled by 2 / (1 + a0 / a0_factor), as in SUNDIALS IDA); if that stalls, once more
+        from y0 with a matrix linearised at y0.
+        """
+        p = self.problem
+        result = (False, y0, None, math.inf)
+        reusable = (self._fac is not None and not self._refresh and 1.0 / REUSE < a0 / self._fac_a0 < REUSE)
+        self._refresh = False
+        for fresh in ((False, True) if reusable else (True,)):
+            y = y0.copy()
+            if fresh:
+                self._linearise(t, y, a0 * p.g(t, y) + ghist)
+                try:
+                    self._factor(a0)
+                except SingularMatrix:
+                    self._fac = None
+                    return False, y0, None, math.inf
+            result = self._iterate(t, y, a0, ghist, fresh, 2.0 / (1.0 + a0 / self._fac_a0))
+            if result[0]:
+                return result
+        return result
+
+    def _iterate(self, t, y, a0, ghist, fresh, damping):
+        p = self.problem
+        previous = math.inf
+        rel = math.inf
+        scale = None
+        for it in range(self.max_newton + 1):
+            R, gy = p.bdf_residual(t, y, a0, ghist)
+            gdot = a0 * gy + ghist
+            if scale is None:
+                scale = self._row_scale(y, gdot, np.abs(a0 * gy) + np.abs(ghist))
+            rel = float(np.max(np.abs(R) / scale))
+            if not rel < math.inf:
+                return False, y, gdot, math.inf
+            if rel < self.newton_tol:
+                if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
+                    self._refresh = True
+                return True, y, gdot, rel
+            if it == 0:
+                first = rel
+            slow = rel > (10.0 if fresh else 0.3) * previous
+            if it == self.max_newton or (it >= 1 and slow):
+                break
+            previous = rel
+            dy = self._fac.solve(R)
+            self.n_newton += 1
+            y = y - damping * dy
+            if not (np.isfinite(dy.sum()) and p.admissible(t, y)):
+                break
+        return False, y, gdot, rel
+
+    # ---- one step --------------------------------------------------------------------------------------
+    def _err_norm(self, e, y):
+        i = self._masked
+        r = e[i] / (self.atol[i] + self.rtol * np.abs(y[i]))
+        return math.sqrt(float(np.dot(r, r)) / i.size)
+
+    def _attempt(self, h):
+        """A step of size h from the last point: (ok, y, gdot, err, relative residual, order)."""
+        pts, gs = self._pts, self._g
+        t = pts[-1][0]
+        tn = t + h
         if len(pts) >= 2:
-            hp = t - pts[-2][0]
-            a0, a1, a2 = bdf_coefficients(hstep, hp)
+            a0, a1, a2 = bdf_coefficients(h, t - pts[-2][0])
             ghist = a1 * gs[-1] + a2 * gs[-2]
             order = 2
         else:
-            a0, a1, _ = bdf_coefficients(hstep)
+            a0, a1, _ = bdf_coefficients(h)
             ghist = a1 * gs[-1]
             order = 1
-        ts = [p[0] for p in pts]
-        ys = [p[1] for p in pts]
-        ypred = _extrapolate(ts, ys, tn) if len(pts) >= 2 else y.copy()
-        ok, ynew, rel, its = newton.solve(tn, ypred, a0, ghist)
+        ts = [q[0] for q in pts]
+        ys = [q[1] for q in pts]
+        ypred = lagrange(ts, ys, tn) if len(pts) >= 2 else ys[-1].copy()
+        ok, ynew, gdot, rel = self._newton(tn, ypred, a0, ghist)
         if not ok and len(pts) >= 2:
-            ok, ynew, rel, its = newton.solve(tn, y.copy(), a0, ghist)
+            ok, ynew, gdot, rel = self._newton(tn, ys[-1].copy(), a0, ghist)
         if not ok:
-            return False, None, None, rel, order
+            return False, None, None, math.inf, rel, order
         if len(pts) == 1:
             err = 0.0
         elif len(pts) == 2:
-            err = err_norm(_error_factor(hstep, ts[-1] - ts[-2], None) * (ynew - ypred), ynew)
+            err = self._err_norm(_error_factor(h, ts[-1] - ts[-2], None) * (ynew - ypred), ynew)
         else:
-            factor = _error_factor(hstep, ts[-1] - ts[-2], ts[-2] - ts[-3])
-            err = err_norm(factor * (ynew - ypred), ynew)
-        return True, ynew, err, (rel, newton.gdot), order
+            err = self._err_norm(_error_factor(h, ts[-1] - ts[-2], ts[-2] - ts[-3]) * (ynew - ypred), ynew)
+        return True, ynew, gdot, err, rel, order
 
-    status, message, event_name = "t_end", "reached t_end", None
-    while pts[-1][0] < t_end * (1 - 1e-15) - 1e-300:
-        if n_steps >= max_steps:
-            status, message = "max_steps", f"max_steps={max_steps} reached"
-            break
-        t, y = pts[-1]
-        h = min(h, t_end - t, h_max, max(h_max_rel * abs(t), h_min))
-        if len(pts) >= 2:
-            h = min(h, (1 + math.sqrt(2)) * 0.98 * (t - pts[-2][0]))
-        ok, ynew, err, relg, order = take_step(h)
-        rel, gdot = relg if ok else (relg, None)
-        if not ok or err > 1.0:
-            n_rejected += 1
-            h = h * (0.25 if not ok else max(0.2, 0.9 * err ** (-1.0 / (order + 1))))
-            if h < h_min * max(1.0, abs(t)):
-                status = "newton_failed" if not ok else "step_too_small"
-                message = (f"step {h:.3e} below h_min at t={t:.6g} "
-                           f"({'Newton did not converge' if not ok else 'error test failed'}; "
-                           f"last relative residual {rel:.2e})")
-                break
-            continue
-        tn = t + h
-        # event location on the accepted step
-        fired = None
-        new_vals = []
-        for j, e in enumerate(events):
-            v = float(e.function(tn, ynew))
-            new_vals.append(v)
-            v0 = ev_values[j]
-            if ev_armed[j]:
-                crossed = ((v0 > 0 >= v) if e.direction < 0 else (v0 < 0 <= v) if e.direction > 0
-                           else (v0 * v <= 0 and v0 != 0))
-            else:
-                # started on its zero (just after a switch): fires only if it moves clearly to the far side
-                crossed = (v < -e.tol) if e.direction < 0 else (v > e.tol) if e.direction > 0 else False
-                ev_armed[j] = abs(v) > e.tol and not crossed
-            if crossed and fired is None:
-                fired = j
-        if fired is not None:
-            e = events[fired]
-            loc = _locate(problem, e, pts, (tn, ynew), take_step)
-            if loc is None:
-                status, message = "event_location_failed", f"could not locate event {e.name}"
-                break
-            te, ye, (rel, gdot) = loc
-            pts.append((te, ye))
-            pts = pts[-3:]
-            n_steps += 1
-            record.append((te, rel))
-            if callback is not None:
-                callback(te, ye, {"newton_residual": rel, "h": te - t, "order": order, "gdot": gdot})
-            status, message, event_name = "event", f"event {e.name} at t={te:.10g}", e.name
-            break
-        ev_values = new_vals
-        pts.append((tn, ynew))
-        pts = pts[-3:]
-        n_steps += 1
-        record.append((tn, rel))
-        if callback is not None:
-            out = callback(tn, ynew, {"newton_residual": rel, "h": h, "order": order, "gdot": gdot})
-            if isinstance(out, str):
-                status, message = out, f"stopped by callback at t={tn:.6g}: {out}"
-                break
-        fac = 2.0 if err == 0.0 else min(max_ratio, max(0.2, 0.9 * err ** (-1.0 / (order + 1))))
-        h = h * fac
-    tl, yl = pts[-1]
-    res = StepperResult(status=status, message=message, t=tl, y=yl, n_steps=n_steps,
-                        n_rejected=n_rejected, event=event_name, history=pts)
-    return res
+    def _accept(self, tn, ynew, gdot, rel, order):
+        self._previous = (list(self._pts), list(self._g), self.h)
+        self._pts = (self._pts + [(tn, ynew)])[-3:]
+        self._g = (self._g + [self.problem.g(tn, ynew)])[-3:]
+        self.gdot, self.newton_residual, self.order = gdot, rel, order
+        self.h_last = tn - self._previous[0][-1][0]
+        self.n_steps += 1
 
+    def step(self, t_bound=math.inf):
+        """Advance by one accepted step, not beyond ``t_bound``; (ok, message)."""
+        while True:
+            t = self.t
+            h = min(self.h, t_bound - t, self.h_max, max(self.h_max_rel * abs(t), self.h_min))
+            if len(self._pts) >= 2:
+                h = min(h, (1 + math.sqrt(2)) * 0.98 * (t - self._pts[-2][0]))
+            ok, ynew, gdot, err, rel, order = self._attempt(h)
+            if ok and err <= 1.0:
+                self._accept(t + h, ynew, gdot, rel, order)
+                fac = 2.0 if err == 0.0 else min(self.max_ratio, max(0.2, 0.9 * err ** (-1.0 / (order + 1))))
+                self.h = h * fac
+                return True, ""
+            self.n_rejected += 1
+            self.h = h * (0.25 if not ok else max(0.2, 0.9 * err ** (-1.0 / (order + 1))))
+            if self.h < self.h_min * max(1.0, abs(t)):
+                self.status = "newton_failed" if not ok else "step_too_small"
+                return False, (f"step {self.h:.3e} below h_min at t={t:.6g} "
+                               f"({'Newton did not converge' if not ok else 'error test failed'}; "
+                               f"last relative residual {rel:.2e})")
 
-def _locate(problem, event, pts, new_pt, take_step):
-    """Zero of the event function: root of the interpolant, then steps to it refined by secant updates."""
-    t, y = pts[-1]
-    tn, yn = new_pt
-    ts = [p[0] for p in pts[-2:]] + [tn]
-    ys = [p[1] for p in pts[-2:]] + [yn]
-    f = lambda s: float(event.function(s, _extrapolate(ts, ys, s)))
-    fa, fb = float(event.function(t, y)), float(event.function(tn, yn))
-    try:
-        te = brentq(f, t, tn, xtol=1e-14 * max(1.0, abs(tn))) if fa * fb < 0 else tn
-    except ValueError:
-        te = tn
-    best = None
-    ta, va = t, fa
-    for _ in range(8):
-        if te <= t:
-            te = t + 1e-3 * (tn - t)
-        ok, ye, err, rel, order = take_step(te - t)
+    def dense_output(self):
+        """The interpolant of the last step (through the last two or three accepted points)."""
+        ts = [q[0] for q in self._pts]
+        ys = [q[1] for q in self._pts]
+        return lambda t: lagrange(ts, ys, t)
+
+    def redo_last_step(self, t_target):
+        """Replace the last accepted step by one from its start to ``t_target`` (not later); (ok, y)."""
+        if self._previous is None:
+            raise RuntimeError("no step to redo")
+        pts, gs, h = self._previous
+        self._pts, self._g, self.h = list(pts), list(gs), h
+        self.n_steps -= 1
+        ok, ynew, gdot, err, rel, order = self._attempt(t_target - self.t)
         if not ok:
-            return best
+            return False, None
+        self._accept(t_target, ynew, gdot, rel, order)
+        return True, ynew
+
+
+@dataclass
+class IntegrationResult:
+    status: str
+    message: str
+    t: float
+    y: np.ndarray
+    n_steps: int
+    n_rejected: int
+    event: str | None = None
+
+
+def locate_event(stepper: BDF2, event: Event, t0, v0):
+    """Stop ``stepper`` exactly at the zero of ``event`` inside its last step (which started at t0 with value
+    v0): the root of the dense output, then steps redone to it and refined by secant updates."""
+    t1 = stepper.t
+    v1 = float(event.function(t1, stepper.y))
+    dense = stepper.dense_output()
+    f = lambda s: float(event.function(s, dense(s)))
+    try:
+        te = brentq(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1))) if v0 * v1 < 0 else t1
+    except ValueError:
+        te = t1
+    ta, va = t0, v0
+    shortest = max(1e-9 * (t1 - t0), 64 * np.finfo(float).eps * max(abs(t0), 1e-300))
+    if t1 - t0 <= shortest:
+        return True
+    for _ in range(8):
+        te = min(max(te, t0 + shortest), t1)
+        ok, ye = stepper.redo_last_step(te)
+        if not ok:
+            return False
         v = float(event.function(te, ye))
-        best = (te, ye, rel)
-        if abs(v) <= event.tol or abs(te - ta) < 1e-15 * max(1.0, abs(te)):
-            return best
-        if v == va:
-            return best
-        t_next = te - v * (te - ta) / (v - va)
-        ta, va = te, v
-        te = min(max(t_next, t + 1e-9 * (tn - t)), tn)
-    return best
+        if abs(v) <= event.tol or abs(te - ta) < 1e-15 * max(1.0, abs(te)) or v == va:
+            return True
+        te, ta, va = te - v * (te - ta) / (v - va), te, v
+    return True
+
+
+def crossed(event: Event, v0, v, armed):
+    """Whether ``event`` fired between values v0 and v; an event not armed (it started on its zero) fires only
+    when it moves clearly to the far side."""
+    if armed:
+        if event.direction < 0:
+            return v0 > 0 >= v
+        if event.direction > 0:
+            return v0 < 0 <= v
+        return v0 * v <= 0 and v0 != 0
+    return (v < -event.tol) if event.direction < 0 else (v > event.tol) if event.direction > 0 else False
+
+
+def integrate(problem, t0, y0, t_end, *, events=(), callback=None, **options):
+    """Integrate from (t0, y0) (consistent) to t_end; stop at the first event or a callback's string.
+
+    ``options`` go to ``BDF2``. ``callback(stepper)`` is called on every accepted point.
+    """
+    stepper = BDF2(problem, t0, y0, **options)
+    values = [float(e.function(t0, stepper.y)) for e in events]
+    armed = [abs(v) > e.tol for v, e in zip(values, events)]
+    status, message, name = "t_end", "reached t_end", None
+    while stepper.t < t_end * (1 - 1e-15) - 1e-300:
+        t_old = stepper.t
+        ok, message = stepper.step(t_end)
+        if not ok:
+            status = stepper.status
+            break
+        fired = None
+        new = []
+        for j, e in enumerate(events):
+            v = float(e.function(stepper.t, stepper.y))
+            new.append(v)
+            if crossed(e, values[j], v, armed[j]) and fired is None:
+                fired = j
+            if not armed[j]:
+                armed[j] = abs(v) > e.tol
+        if fired is not None:
+            if not locate_event(stepper, events[fired], t_old, values[fired]):
+                status, message = "event_location_failed", f"could not locate event {events[fired].name}"
+                break
+            if callback is not None:
+                callback(stepper)
+            status, name = "event", events[fired].name
+            message = f"event {name} at t={stepper.t:.10g}"
+            break
+        values = new
+        if callback is not None:
+            out = callback(stepper)
+            if isinstance(out, str):
+                status, message = out, f"stopped by callback at t={stepper.t:.6g}: {out}"
+                break
+    return IntegrationResult(status, message, stepper.t, stepper.y, stepper.n_steps, stepper.n_rejected, name)

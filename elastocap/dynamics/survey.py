@@ -11,7 +11,8 @@ import math
 
 import pandas as pd
 
-from elastocap.dynamics.simulate import SUCCESS, simulate
+from elastocap.dynamics.simulate import simulate
+from elastocap.dynamics.status import SUCCESS
 from elastocap.params import tanner_constant
 
 TOUCH_EVENTS = ("I->II", "interior_contact")
@@ -19,7 +20,7 @@ TOUCH_EVENTS = ("I->II", "interior_contact")
 
 def touches(E, B, k, *, t_end, n_nodes, rtol):
     """(touched, min H(0) before contact or to the end, T of the first contact or of the minimum, status)."""
-    run = simulate(E, B, k=k, t_end=t_end, n_nodes=n_nodes, rtol=rtol, profile_times=[])
+    run = simulate(E, B, k=k, contact="sharp", t_end=t_end, n_nodes=n_nodes, rtol=rtol, profile_times=[])
     tr = run.trajectory
     ev = run.events
     hit = ev[ev["kind"].isin(TOUCH_EVENTS)] if len(ev) else ev

@@ -12,7 +12,7 @@ dynamics:
   solver:
     rtol: 1.0e-5
   cases:
-    rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}, t_end: 2000.0, n_nodes: 20}
+    rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}, n_nodes: 21}
 
 figures:
   dpi: 40

@@ -112,15 +112,22 @@ properties:
         type: object
         additionalProperties: false
         default: {}
+        description: numerical settings of every dynamic run (elastocap.dynamics.options.SolverOptions)
         properties:
-          n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 80}
+          n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 81}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
-          t_end: {$ref: "#/$defs/positive", default: 10.0}
+          t_end: {$ref: "#/$defs/positive", default: 1.0e+9, description: safety bound in units of tau_ve; runs stop at rest}
           zm0: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 1.0e-3}
-          steady_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 1.0e-6}
+          steady_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 1.0e-6,
+                       description: "at rest when T |dZm/dT| stays below this while T doubles"}
           max_steps: {type: integer, minimum: 1, maximum: 100000000, default: 200000}
-          contact: {type: string, enum: [sharp, film], default: sharp}
-          delta: {$ref: "#/$defs/positive", default: 3.0e-3}
+          max_switches: {type: integer, minimum: 1, maximum: 100000, default: 40}
+          h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.05}
+          profiles_per_decade: {type: integer, minimum: 1, maximum: 100, default: 4}
+          contact: {type: string, enum: [sharp, film], default: film}
+          delta: {$ref: "#/$defs/positive", default: 1.0e-2, description: film thickness in units of h0}
+          film_contact_factor: {type: number, exclusiveMinimum: 1, maximum: 100, default: 1.5,
+                                description: film states count as touching where H <= this times delta}
       contact_threshold:
         type: object
         additionalProperties: false
@@ -160,10 +167,9 @@ properties:
       final_value: {type: string, enum: [last_row, equilibrium], default: last_row,
                     description: "t*: the final zm from the run's last row or from the matching static equilibrium"}
       contact_gap: {type: [number, "null"], minimum: 0, default: null,
-                    description: film model -- the tips count as touching when H(0) is below this}
+                    description: "override: the tips count as touching when H(0) is below this (default: the
+                      regime labels of the run, dynamics.solver.film_contact_factor for film runs)"}
       t_prime_t_min: {type: number, minimum: 0, default: 0.0}
-      film_contact_factor: {type: number, exclusiveMinimum: 0, maximum: 100, default: 1.5,
-                            description: film runs count as touching when H(0) <= this times delta}
       fits:
         type: object
         default: {early: [1.0e-5, 1.0e-3], wedge: [1.0e-2, 1.0e-1], late: [0.3, 3.0]}

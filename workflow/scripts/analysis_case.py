@@ -21,9 +21,6 @@ match = matching_equilibrium(statics, run["E"], run["B"], zm_end) if len(statics
 if match is not None and not match.reason:
     params["zm_equilibrium"] = match.value
 analysis = dict(snakemake.params.analysis)
-if run.get("contact") == "film" and analysis.get("contact_gap") is None:
-    analysis["contact_gap"] = analysis["film_contact_factor"] * run["delta"]
-analysis.pop("film_contact_factor", None)
 row = summarise(trajectory, params, analysis)
 if result["status"] == "interior_contact" and len(trajectory):
     row.update(t_contact=float(trajectory["T"].iloc[-1]), t_contact_reason="",

@@ -1,0 +1,55 @@
+"""The dynamic solver's settings and their defaults: the one source read by ``simulate``, the CLI and the
+workflow (``dynamics.solver`` in the configuration schema is checked against it by a test)."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, fields, replace
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """Numerical settings of one dynamic run (units: T in tau_ve, Zm in l).
+
+    * ``n_nodes``: nodes on the wet region (tip-graded, ``layout.tip_graded_nodes``); odd counts nest when
+      halved (41, 81, 161);
+    * ``rtol``: local error tolerance of the BDF2 stepper on the gap and the meniscus position
+      (``atol = 1e-3 rtol``);
+    * ``t_end``: a safety bound; a run normally stops at rest (``steady_tol``);
+    * ``zm0``: initial meniscus height (the paper's 0.001);
+    * ``steady_tol``: at rest when T |dZm/dT| < steady_tol at every step while T doubles (Zm would move less
+      than steady_tol per e-fold of time; a slow plateau does not stop the run);
+    * ``max_steps``: step budget over the whole run;
+    * ``max_switches``: regime switches after which the run stops as ``chattering``;
+    * ``h_max_rel``: largest step as a fraction of T (dense log-spaced output);
+    * ``profiles_per_decade``: sheet profiles recorded per decade of T (and at every event and the end);
+    * ``contact``, ``delta``: the default contact model and film thickness (units of h0);
+    * ``film_contact_factor``: film states count as touching where H <= this times delta (their regime labels,
+      ``contact.film_regime``).
+    """
+
+    n_nodes: int = 81
+    rtol: float = 1e-6
+    t_end: float = 1e9
+    zm0: float = 1e-3
+    steady_tol: float = 1e-6
+    max_steps: int = 200000
+    max_switches: int = 40
+    h_max_rel: float = 0.05
+    profiles_per_decade: int = 4
+    contact: str = "film"
+    delta: float = 1e-2
+    film_contact_factor: float = 1.5
+
+    def updated(self, **changes) -> "SolverOptions":
+        """A copy with the given settings changed (None leaves a setting at its value)."""
+        return replace(self, **{k: v for k, v in changes.items() if v is not None})
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+    @classmethod
+    def names(cls):
+        return [f.name for f in fields(cls)]
+
+
+DEFAULTS = SolverOptions()

@@ -1,0 +1,58 @@
+"""The one vocabulary of how a dynamic run ends, used by the solver, the CLI, the workflow and the analysis."""
+
+from __future__ import annotations
+
+from enum import Enum
+
+
+class RunStatus(str, Enum):
+    """How a run ended. ``is_success``: an end state of the model (or the end time asked for), not a stop the
+    model or the solver could not get past."""
+
+    EQUILIBRIUM = "equilibrium"
+    FILLED = "filled"
+    T_END = "t_end"
+    STALLED_SEALED = "stalled_sealed"
+    INTERIOR_CONTACT = "interior_contact"
+    EDGE_RELEASED = "edge_released"
+    CHATTERING = "chattering"
+    MAX_STEPS = "max_steps"
+    NEWTON_FAILED = "newton_failed"
+    STEP_TOO_SMALL = "step_too_small"
+    EVENT_LOCATION_FAILED = "event_location_failed"
+    INITIALISATION_FAILED = "initialisation_failed"
+
+    @property
+    def is_success(self) -> bool:
+        return self in _SUCCESS
+
+    @property
+    def description(self) -> str:
+        return _DESCRIPTIONS[self]
+
+    def __str__(self) -> str:
+        return self.value
+
+
+_SUCCESS = {RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.T_END, RunStatus.STALLED_SEALED}
+
+_DESCRIPTIONS = {
+    RunStatus.EQUILIBRIUM: "at rest with liquid free to enter (regime I or the film model)",
+    RunStatus.FILLED: "the liquid reached the clamp",
+    RunStatus.T_END: "reached the end time asked for (not at rest)",
+    RunStatus.STALLED_SEALED: "at rest while the sharp model is sealed (II or III): no liquid can enter, so this "
+                              "is not the static equilibrium, whose volume differs",
+    RunStatus.INTERIOR_CONTACT: "the sheets closed to the contact gap above open tips: a contact topology "
+                                "outside I/II/III (the film model covers it)",
+    RunStatus.EDGE_RELEASED: "the edge force of the coalesced zone (III) reached zero with Zc > 0: the sharp "
+                             "model has no peeling front (the film model covers it)",
+    RunStatus.CHATTERING: "regime switches accumulated (close, reopen, close, ...): the sharp model is "
+                          "ill-posed here",
+    RunStatus.MAX_STEPS: "the step budget ran out",
+    RunStatus.NEWTON_FAILED: "Newton's method did not converge down to the smallest step",
+    RunStatus.STEP_TOO_SMALL: "the error test failed down to the smallest step",
+    RunStatus.EVENT_LOCATION_FAILED: "an event could not be located in time",
+    RunStatus.INITIALISATION_FAILED: "no consistent initial state",
+}
+
+SUCCESS = tuple(s.value for s in RunStatus if s.is_success)
