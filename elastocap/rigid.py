@@ -74,7 +74,8 @@ def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
     meniscus height of a dynamic run). It is integrated with solve_ivp (DOP853) in the logarithmic
     variables ln Zm against ln T, where the early law is smooth, from a start Zm_s at 1e-9 of the
     smallest length scale (1, 1/B, k E) whose time is the exact quadrature ``time_to_reach``. When B <= 1
-    the liquid reaches the clamp (Zm = 1, "filled") and Zm stays 1 afterwards.
+    the liquid reaches the clamp (Zm = 1, "filled") and Zm stays 1 afterwards; otherwise, once Zm is within
+    1e-12 of 1/B, Zm = 1/B.
     """
     T = np.asarray(T, dtype=float)
     if np.any(~np.isfinite(T)) or np.any(T < 0):
@@ -105,18 +106,22 @@ def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
             zm = math.exp(y[0])
             return [math.exp(s) * meniscus_speed(zm, E, B, k) / zm]
 
-        def reaches_clamp(s, y):
-            return y[0]
-        reaches_clamp.terminal = True
-        reaches_clamp.direction = 1
+        # the rise ends at the clamp (B <= 1) or, to 1e-12, at its height 1/B: beyond, Zm is that end value
+        # (integrating the exponential approach in ln T further only accumulates rounding)
+        zm_end = 1.0 if B <= 1 else (1.0 - 1e-12) / B
+
+        def arrives(s, y):
+            return y[0] - math.log(zm_end)
+        arrives.terminal = True
+        arrives.direction = 1
 
         s0 = math.log(t_start)
         s1 = max(s_eval[-1], s0)
         sol = solve_ivp(rhs, (s0, s1), [math.log(zm_start)], method="DOP853", t_eval=s_eval,
-                        rtol=rtol, atol=rtol * 1e-2, events=reaches_clamp if B <= 1 else None)
+                        rtol=rtol, atol=rtol * 1e-2, events=arrives)
         if sol.status < 0:
             raise RuntimeError(f"rigid_rise integration failed: {sol.message}")
-        zm_late = np.ones(s_eval.size)
+        zm_late = np.full(s_eval.size, 1.0 if B <= 1 else 1.0 / B)
         zm_late[:sol.y.shape[1]] = np.exp(sol.y[0])
         tmp = np.empty_like(zm_late)
         tmp[order] = zm_late

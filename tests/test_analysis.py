@@ -372,14 +372,31 @@ def test_film_study_pairs_each_film_run_with_its_sharp_twin():
     m = pd.DataFrame({"case": ["b", "b_f1", "b_f2", "c_f1"], "E": [11.4, 11.4, 11.4, 44.0], "B": [2.0] * 4,
                       "k": [0.0126, 0.0126, 0.0126, 0.003], "contact": ["sharp", "film", "film", "film"],
                       "delta": [np.nan, 1e-3, 1e-2, 1e-2], "run_status": ["equilibrium"] * 4,
-                      "t_contact": [np.nan, 0.2, 0.1, 0.01], "tau_wait": [np.nan] * 4, "t_star": [1.0, 2.0, 3.0, 4.0],
-                      "zm_end": [0.5, 0.51, 0.52, 0.6], "h_tip_end": [0.1, 0.001, 0.01, 0.01],
-                      "final_regime": ["I"] * 4})
-    out = film_study(m)
+                      "t_contact": [0.1, 0.2, 0.1, 0.01], "tau_wait": [np.nan] * 4, "t_star": [1.0, 2.0, 3.0, 4.0],
+                      "zm_end": [0.5, 0.51, 0.52, 0.6], "final_regime": ["I"] * 4})
+    T = np.linspace(0.0, 1.0, 101)
+    trajectories = {"b": pd.DataFrame({"T": T, "zm": T}), "b_f1": pd.DataFrame({"T": T, "zm": T + 0.01 * T**2})}
+    events = {"b_f1": pd.DataFrame({"T": [0.2, 0.3, 0.9], "kind": ["I->II", "II->III", "III->II"]})}
+    out = film_study(m, trajectories, events)
     assert list(out["case"]) == ["b_f2", "b_f1", "c_f1"]
     assert list(out["sharp_case"]) == ["b", "b", ""]
-    assert out["sharp_t_star"].iloc[0] == 1.0 and np.isnan(out["sharp_t_star"].iloc[2])
     assert "no sharp run" in out["sharp_run_status"].iloc[2]
+    f1 = out.set_index("case").loc["b_f1"]
+    assert f1["t_coalesce"] == 0.3 and f1["zone_lifetime"] == pytest.approx(0.6)
+    assert f1["dzm_half_contact"] == pytest.approx(0.01 * 0.05**2)
+    assert f1["dzm_twice_contact"] == pytest.approx(0.01 * 0.2**2)
+
+
+def test_delta_fits_recover_a_power_law():
+    from elastocap.analysis.film_study import delta_fits
+
+    delta = np.array([1e-2, 3e-3, 1e-3, 3e-4])
+    study = pd.DataFrame({"E": 44.0, "B": 2.8, "k": 0.002, "delta": delta, "tau_wait": 0.05 * delta**-3.0,
+                          "zone_lifetime": [np.nan, 1.0, 2.0, np.nan]})
+    fits = delta_fits(study).set_index("quantity")
+    assert fits.loc["tau_wait", "exponent"] == pytest.approx(-3.0, abs=1e-12)
+    assert fits.loc["tau_wait", "prefactor"] == pytest.approx(0.05, rel=1e-10)
+    assert fits.loc["zone_lifetime", "status"] == "too_few_runs"
 
 
 def test_time_to_reach_refuses_heights_the_rigid_rise_never_reaches():

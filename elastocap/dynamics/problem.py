@@ -56,10 +56,14 @@ from elastocap.model import disjoining_pressure
 
 THETA_SERIES = 1e-6
 """Below this theta_d^2, cos(theta_d) is its Taylor series (regular derivative at theta_d = 0)."""
-TANNER_LINEAR_BELOW = 1e-10
-"""Below this theta_d^2 (theta_d < 1e-5 rad) Tanner's theta_d^3 = k dZm/dT is continued linearly in theta_d^2
-(C1). theta_d^3 has a vanishing derivative at 0, so Newton's method for a meniscus coming to rest converged only
-linearly there; the continuation changes cos(theta_d), hence the Laplace pressure, by less than 1e-10."""
+TANNER_LINEAR_BELOW = 1e-6
+"""Below this theta_d^2 (theta_d < 1e-3 rad) Tanner's theta_d^3 = k dZm/dT is continued linearly in theta_d^2
+(C1). theta_d^3 has a vanishing derivative at 0, so Newton's method for a meniscus coming to rest converged
+only linearly; the continuation changes cos(theta_d), hence the Laplace pressure, by less than 5e-7."""
+RECEDING_WIDTH = 1e-7
+"""cos(theta_d) uses theta_d^2 = w log(1 + exp(s / w)) with this w (s the unknown theta_sq): 0 for a receding
+meniscus (s < 0, theta_d = 0), s once s >> w, and smooth between. At rest s swings about 0 with the meniscus
+speed; an abrupt switch there made Newton cycle (the Laplace residual flipped sign at every iteration)."""
 
 
 def _row_order(N, regime):
@@ -121,9 +125,11 @@ def _equations(lay: StateLayout, film: bool, y, gdot, p):
     Lc = 1.0 - zm
     R["match_H"] = H[N] - 1.0 - V[N] * Lc**3 / 3 - M[N] * Lc**2 / 2
     R["match_slope"] = sl[N] + V[N] * Lc**2 / 2 + M[N] * Lc
-    cos_theta = ca.if_else(theta_sq < 0, 1.0,
-                           ca.if_else(theta_sq < THETA_SERIES, 1 - theta_sq / 2 + theta_sq**2 / 24,
-                                      ca.cos(ca.sqrt(theta_sq))))
+    # a receding meniscus (theta_sq < 0) has theta_d = 0; the switch is smoothed over RECEDING_WIDTH
+    x = theta_sq / RECEDING_WIDTH
+    advancing = ca.if_else(x > 40, theta_sq, ca.if_else(x < -40, 0.0, RECEDING_WIDTH * ca.log1p(ca.exp(x))))
+    cos_theta = ca.if_else(advancing < THETA_SERIES, 1 - advancing / 2 + advancing**2 / 24,
+                           ca.cos(ca.sqrt(advancing)))
     R["laplace"] = P[N] + E * cos_theta / H[N]
     zmdot = gdot[N]
     zcdot = gdot[N + 1] if lay.izc is not None else 0.0

@@ -64,10 +64,14 @@ rule paper_comparison:
 
 rule film_study:
     input:
-        "results/tables/dynamics_measures.parquet",
+        measures="results/tables/dynamics_measures.parquet",
+        trajectories=case_files(CASES, "trajectory.parquet"),
+        events=case_files(CASES, "events.csv"),
     output:
-        report("results/tables/film_study.csv", caption="../report/film_study.rst", category="Dynamics"),
+        study=report("results/tables/film_study.csv", caption="../report/film_study.rst", category="Dynamics"),
+        fits="results/tables/film_delta_fits.csv",
     params:
+        cases=CASES,
         code=ANALYSIS_CODE,
     log:
         "logs/analysis/film_study.log",

@@ -41,6 +41,7 @@ def all_outputs():
                             "measures.json"])
     outputs += ["results/tables/dynamics_measures.csv", "results/tables/paper_comparison.csv",
                 "results/tables/paper_comparison.md", "results/tables/film_study.csv",
+                "results/tables/film_delta_fits.csv",
                 "results/tables/contact_threshold.csv"]
     for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
                  "regime_map_dynamics"):
