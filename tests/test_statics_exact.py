@@ -8,6 +8,7 @@ from scipy.integrate import solve_bvp
 from scipy.optimize import brentq
 
 from elastocap.statics import exact as ex
+from elastocap.statics import roots
 
 
 # ---------------------------------------------------------------- independent reference: solve_bvp
@@ -168,8 +169,8 @@ def test_bracketed_roots_match_companion_eigenvalues():
     B = 10 ** rng.uniform(0, 1, 3000)
     for table in (ex._I_EQ, ex._II_EQ):
         coefs = ex._poly_s_coefficients(table, B * E, B)
-        r1, x1 = ex.bracketed_roots_in(coefs, 0.0, 1.0)
-        r2, x2 = ex.companion_roots_in(coefs, 0.0, 1.0)
+        r1, x1 = roots.bracketed_roots_in(coefs, 0.0, 1.0)
+        r2, x2 = roots.companion_roots_in(coefs, 0.0, 1.0)
         np.testing.assert_array_equal(r1, r2)
         np.testing.assert_allclose(x1, x2, atol=1e-10)
 

@@ -34,13 +34,14 @@ load alone, R(s) = 1 - B s H(s); an equilibrium is stable when dR/ds < 0. In III
 P1 at fixed G, dc/ds = -p_s / p_c. A filled branch is stable when R(1) > 0, or R(1) = 0 and dR/ds(1-) < 0.
 
 Root finding, vectorised over the points (no Python loop over points):
-  I, II  sign changes of the polynomial on a grid of s, every cell where its derivative changes sign split
-         at the interior extremum, then bisection and Newton inside each bracket (the tests check it against
-         batched companion-matrix eigenvalues, which are slower here).
+  I, II  :func:`elastocap.statics.roots.bracketed_roots_in`: sign changes of the polynomial on a grid of s,
+         every cell where its derivative changes sign split at the interior extremum, then bisection and
+         Newton inside each bracket.
   III    P1 and P2 give the explicit map (c, s) -> (G, B) = (360/p, (1-c)^2 p/u), u = 360 s W. It is
          tabulated once on a triangle mesh of the (c, s) domain (with a margin), every point (log G, log B)
-         is located in every image triangle containing it (folds give several), and each hit is polished by
-         Newton on (P1, P2). Two roots closer than the mesh spacing near a fold can be merged or missed.
+         is located in every image triangle containing it (folds give several;
+         :func:`elastocap.statics.triangles.points_in_triangles`), and each hit is polished by Newton on
+         (P1, P2). Two roots closer than the mesh spacing near a fold can be merged or missed.
 """
 
 from __future__ import annotations
@@ -49,6 +50,9 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 from numpy.polynomial import polynomial as npoly
+
+from .roots import DEDUP_TOL, RESIDUAL_TOL, bracketed_roots_in, companion_roots_in, horner
+from .triangles import points_in_triangles
 
 # (denominator, {powers: integer numerator}); variables in the order given in the comment.
 TABLES = {
@@ -99,9 +103,6 @@ _U = _float("III_P2")[:, :, 1, 1]         # u(c, s) = 360 s W: P2 = B G u - 360 
 _P_C, _P_S = npoly.polyder(_P, axis=0), npoly.polyder(_P, axis=1)
 _U_C, _U_S = npoly.polyder(_U, axis=0), npoly.polyder(_U, axis=1)
 
-_IMAG_TOL = 1e-5
-_RESIDUAL_TOL = 1e-9   # |p(x)| relative to the sum of the magnitudes of the terms of p
-_DEDUP_TOL = 1e-8
 _S_MAX = 1.0 - 1e-9   # an equilibrium needs s < 1; a root closer to the clamp is the filled state
 
 
@@ -153,113 +154,6 @@ def _poly_s_coefficients(table, G, B):
     return np.einsum("ijk,nj,nk->ni", table, Gp, Bp)
 
 
-def _horner(coefs, x):
-    val = np.zeros_like(x)
-    der = np.zeros_like(x)
-    for k in range(coefs.shape[1] - 1, -1, -1):
-        der = der * x + val
-        val = val * x + coefs[:, k]
-    return val, der
-
-
-def _dedup(row, x):
-    order = np.lexsort((x, row))
-    row, x = row[order], x[order]
-    dup = np.zeros(len(x), dtype=bool)
-    dup[1:] = (row[1:] == row[:-1]) & (np.abs(np.diff(x)) < _DEDUP_TOL)
-    return row[~dup], x[~dup]
-
-
-def _polish(coefs, row, x, lo, hi, iterations=4):
-    c = coefs[row]
-    for _ in range(iterations):
-        val, der = _horner(c, x)
-        step = np.where(der != 0, val / np.where(der != 0, der, 1.0), 0.0)
-        x = x - step
-    val, _ = _horner(c, x)
-    ok = (np.abs(val) <= _RESIDUAL_TOL * np.abs(c).sum(axis=1)) & (x > lo) & (x < hi)
-    return row[ok], x[ok]
-
-
-def companion_roots_in(coefs, lo, hi):
-    """Real roots in (lo, hi) of each row's polynomial (ascending coefficients, nonzero leading one),
-    from batched companion-matrix eigenvalues polished by Newton. Returns (row index, root)."""
-    n, m = coefs.shape
-    deg = m - 1
-    comp = np.zeros((n, deg, deg))
-    comp[:, np.arange(1, deg), np.arange(deg - 1)] = 1.0
-    comp[:, :, -1] = -coefs[:, :-1] / coefs[:, -1:]
-    eig = np.linalg.eigvals(comp)
-    keep = ((np.abs(eig.imag) < _IMAG_TOL * (1.0 + np.abs(eig))) & (eig.real > lo - 1e-3)
-            & (eig.real < hi + 1e-3))
-    row, k = np.nonzero(keep)
-    return _dedup(*_polish(coefs, row, eig.real[row, k], lo, hi, iterations=12))
-
-
-def bracketed_roots_in(coefs, lo, hi, n_grid=100, chunk=16384):
-    """Real roots in (lo, hi) of each row's polynomial by sign changes on a grid, then bisection and
-    Newton kept inside the bracket.
-
-    Two roots inside one grid cell are caught by splitting every cell where p' changes sign at its
-    interior extremum (Newton on p'); only a cell holding two extrema of p can hide a pair of roots.
-    Returns (row index, root).
-    """
-    n, m = coefs.shape
-    grid = np.linspace(lo, hi, n_grid)
-    V = grid[:, None] ** np.arange(m)
-    dcoefs = coefs[:, 1:] * np.arange(1, m)
-    Vd = V[:, : m - 1]
-    rows, left, right = [], [], []
-    for start in range(0, n, chunk):
-        sl = slice(start, min(n, start + chunk))
-        pos = (coefs[sl] @ V.T) >= 0
-        dpos = (dcoefs[sl] @ Vd.T) >= 0
-        flip = pos[:, 1:] != pos[:, :-1]
-        dflip = dpos[:, 1:] != dpos[:, :-1]
-        r, k = np.nonzero(flip & ~dflip)
-        rows.append(r + start), left.append(grid[k]), right.append(grid[k + 1])
-        r, k = np.nonzero(dflip)
-        a, b = grid[k], grid[k + 1]
-        x = 0.5 * (a + b)
-        dct = np.ascontiguousarray(dcoefs[sl][r].T)
-        for _ in range(6):
-            d1, d2 = _horner_t(dct, x)
-            x = np.clip(x - np.where(d2 != 0, d1 / np.where(d2 != 0, d2, 1.0), 0.0), a, b)
-        fx, _ = _horner_t(np.ascontiguousarray(coefs[sl][r].T), x)
-        px = fx >= 0
-        first = pos[r, k] != px
-        second = px != pos[r, k + 1]
-        rows += [r[first] + start, r[second] + start]
-        left += [a[first], x[second]]
-        right += [x[first], b[second]]
-    row, a, b = np.concatenate(rows), np.concatenate(left), np.concatenate(right)
-    ct = np.ascontiguousarray(coefs[row].T)
-    fa, _ = _horner_t(ct, a)
-    pa = fa >= 0
-    for _ in range(12):
-        mid = 0.5 * (a + b)
-        fm, _ = _horner_t(ct, mid)
-        same = (fm >= 0) == pa
-        a = np.where(same, mid, a)
-        b = np.where(same, b, mid)
-    x = 0.5 * (a + b)
-    for _ in range(5):
-        val, der = _horner_t(ct, x)
-        x = np.clip(x - np.where(der != 0, val / np.where(der != 0, der, 1.0), 0.0), a, b)
-    val, _ = _horner_t(ct, x)
-    ok = (np.abs(val) <= _RESIDUAL_TOL * np.abs(ct).sum(axis=0)) & (x > lo) & (x < hi)
-    return _dedup(row[ok], x[ok])
-
-
-def _horner_t(ct, x):
-    val = np.zeros_like(x)
-    der = np.zeros_like(x)
-    for k in range(ct.shape[0] - 1, -1, -1):
-        der = der * x + val
-        val = val * x + ct[k]
-    return val, der
-
-
 # ----------------------------------------------------------------------------- shapes in closed form
 
 def _wet_local(regime, G, s, c=None):
@@ -296,10 +190,7 @@ def edge_force(G, c, s):
 def _eval_local(coefs, X, order=0):
     for _ in range(order):
         coefs = coefs[..., 1:] * np.arange(1, coefs.shape[-1])
-    val = np.zeros(np.broadcast(coefs[..., 0], X).shape)
-    for k in range(coefs.shape[-1] - 1, -1, -1):
-        val = val * X + coefs[..., k]
-    return val
+    return horner(np.moveaxis(coefs, -1, 0), X)[0]
 
 
 def _dry_positive(h, m, q, s):
@@ -340,7 +231,7 @@ def _regime_I_II(regime, E, B, allow_tensile):
         ok &= slope >= 0
         if not allow_tensile:
             ok &= tip_force >= 0
-    _, der = _horner(coefs[point], s)
+    _, der = horner(coefs[point].T, s)
     dR = -der
     return _make(point[ok], E, B, regime, s[ok], np.zeros(ok.sum()), h_tip[ok], tip_force[ok],
                  slope[ok], dR[ok], dR[ok] < 0, np.abs(1.0 - Bp * s * h)[ok], regime)
@@ -400,57 +291,6 @@ def _image(c, s):
     return x, y
 
 
-def _locate(tri_xy, qx, qy, chunk=40000):
-    """All (triangle, query) pairs with the query inside the (possibly folded) image triangle."""
-    n = len(qx)
-    x0, x1, y0, y1 = qx.min(), qx.max(), qy.min(), qy.max()
-    nbx = nby = max(1, int(np.sqrt(n / 4.0)))
-    hx = max(x1 - x0, 1e-12) / nbx
-    hy = max(y1 - y0, 1e-12) / nby
-    bx = np.minimum(((qx - x0) / hx).astype(np.int64), nbx - 1)
-    by = np.minimum(((qy - y0) / hy).astype(np.int64), nby - 1)
-    cell_of_q = bx * nby + by
-    order = np.argsort(cell_of_q, kind="stable")
-    counts = np.bincount(cell_of_q, minlength=nbx * nby)
-    starts = np.concatenate([[0], np.cumsum(counts)[:-1]])
-
-    txmin, txmax = tri_xy[:, :, 0].min(1), tri_xy[:, :, 0].max(1)
-    tymin, tymax = tri_xy[:, :, 1].min(1), tri_xy[:, :, 1].max(1)
-    live = np.nonzero((txmax >= x0) & (txmin <= x1) & (tymax >= y0) & (tymin <= y1))[0]
-    out_t, out_q = [], []
-    for lo in range(0, len(live), chunk):
-        tri = live[lo:lo + chunk]
-        ix0 = np.clip(np.floor((txmin[tri] - x0) / hx), 0, nbx - 1).astype(np.int64)
-        ix1 = np.clip(np.floor((txmax[tri] - x0) / hx), 0, nbx - 1).astype(np.int64)
-        iy0 = np.clip(np.floor((tymin[tri] - y0) / hy), 0, nby - 1).astype(np.int64)
-        iy1 = np.clip(np.floor((tymax[tri] - y0) / hy), 0, nby - 1).astype(np.int64)
-        ny = iy1 - iy0 + 1
-        ncell = (ix1 - ix0 + 1) * ny
-        rep = np.repeat(np.arange(len(tri)), ncell)
-        local = np.arange(len(rep)) - np.repeat(np.cumsum(ncell) - ncell, ncell)
-        cell = (ix0[rep] + local // ny[rep]) * nby + iy0[rep] + local % ny[rep]
-        cnt = counts[cell]
-        rep2 = np.repeat(rep, cnt)
-        local2 = np.arange(len(rep2)) - np.repeat(np.cumsum(cnt) - cnt, cnt)
-        q = order[np.repeat(starts[cell], cnt) + local2]
-        t = tri[rep2]
-        v = tri_xy[t]
-        e1, e2 = v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]
-        det = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0]
-        rx, ry = qx[q] - v[:, 0, 0], qy[q] - v[:, 0, 1]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            l1 = (rx * e2[:, 1] - ry * e2[:, 0]) / det
-            l2 = (e1[:, 0] * ry - e1[:, 1] * rx) / det
-        tol = 1e-9
-        with np.errstate(invalid="ignore"):
-            inside = (det != 0) & (l1 >= -tol) & (l2 >= -tol) & (l1 + l2 <= 1 + tol)
-        out_t.append(t[inside])
-        out_q.append(q[inside])
-    if not out_t:
-        return np.empty(0, np.int64), np.empty(0, np.int64)
-    return np.concatenate(out_t), np.concatenate(out_q)
-
-
 def _newton_III(G, B, c, s, iterations=30):
     """Newton on (P1, P2)/360 in (c, s); returns polished (c, s) and the residual of each equation
     relative to the sum of the magnitudes of its terms (the scale of its rounding error)."""
@@ -497,16 +337,16 @@ def _regime_III_candidates(E, B, mesh_size=(200, 200)):
     tri_xy = np.stack([x[tris], y[tris]], axis=-1)
     good = np.all(np.isfinite(tri_xy), axis=(1, 2))
     tris, tri_xy = tris[good], tri_xy[good]
-    t, q = _locate(tri_xy, np.log(G), np.log(B))
+    t, q = points_in_triangles(tri_xy, np.log(G), np.log(B))
     c0 = nc[tris[t]].mean(1)
     s0 = ns[tris[t]].mean(1)
     c, s, res = _newton_III(G[q], B[q], c0, s0)
-    ok = (res < _RESIDUAL_TOL) & (c > 0) & (c < s) & (s < _S_MAX)
+    ok = (res < RESIDUAL_TOL) & (c > 0) & (c < s) & (s < _S_MAX)
     q, c, s = q[ok], c[ok], s[ok]
     order = np.lexsort((s, c, q))
     q, c, s = q[order], c[order], s[order]
     dup = np.zeros(len(q), dtype=bool)
-    dup[1:] = (q[1:] == q[:-1]) & (np.abs(np.diff(c)) + np.abs(np.diff(s)) < _DEDUP_TOL)
+    dup[1:] = (q[1:] == q[:-1]) & (np.abs(np.diff(c)) + np.abs(np.diff(s)) < DEDUP_TOL)
     return q[~dup], c[~dup], s[~dup]
 
 
@@ -543,7 +383,7 @@ def _filled(E, B, allow_tensile):
                 ok &= wet[:, 3] >= 0
             h_tip, force, slope = 0 * one, 6.0 * wet[:, 3], wet[:, 1]
         table = _I_EQ if regime == "I" else _II_EQ
-        _, der = _horner(_poly_s_coefficients(table, G, B[sel]), one)
+        _, der = horner(_poly_s_coefficients(table, G, B[sel]).T, one)
         dR = -der
         stable = (r > 0) | ((r == 0) & (dR < 0))
         parts.append(_make(sel[ok], E, B, "filled", one[ok], 0 * one[ok], h_tip[ok], force[ok], slope[ok],
@@ -649,7 +489,7 @@ def shape_at(regime, E, B, s, *, allow_tensile=False) -> QuasiStaticShape:
         wet, _ = _wet_local(regime, G, s_arr)
         _, (h, dh, m, q) = _at_meniscus(regime, G, s_arr)
         table = _I_EQ if regime == "I" else _II_EQ
-        val, der = _horner(_poly_s_coefficients(table, np.array([G]), np.array([float(B)])), s_arr)
+        val, der = horner(_poly_s_coefficients(table, np.array([G]), np.array([float(B)])).T, s_arr)
         dR = -der
         ok = _dry_positive(h, m, q, s_arr)
         if regime == "I":
