@@ -1,12 +1,12 @@
 """Chebyshev collocation of the static free-boundary problem (model.md sections 2 and 3), solved with CasADi.
 
-Sharp statics (paper Table 1 with a hydrostatic liquid): wet region a < Z < s with H'''' = -G Z (G = B E),
-a = 0 in regimes I and II and a = Zc in regime III; dry region s < Z <= 1 with H'''' = 0 and the clamp
-H(1) = 1, H'(1) = 0; H, H', H'', H''' continuous at the meniscus Z = s; Laplace at the meniscus
-p(s) = -E/H(s) with p = -G Z, i.e. B s H(s) = 1. Lower end: I  H''(0) = H'''(0) = 0;  II  H(0) = H''(0) = 0;
+Sharp statics (paper Table 1 with a hydrostatic liquid): wet region a < Z < zm with H'''' = -G Z (G = B E),
+a = 0 in regimes I and II and a = Zc in regime III; dry region zm < Z <= 1 with H'''' = 0 and the clamp
+H(1) = 1, H'(1) = 0; H, H', H'', H''' continuous at the meniscus Z = zm; Laplace at the meniscus
+p(zm) = -E/H(zm) with p = -G Z, i.e. B zm H(zm) = 1. Lower end: I  H''(0) = H'''(0) = 0;  II  H(0) = H''(0) = 0;
 III  H = H' = H'' = 0 at Zc (Zc unknown; the contact zone 0 <= Z <= Zc is flat).
 
-Film-regularised statics ("film"): one wet region 0 < Z < s with the regime-I end conditions and the plate
+Film-regularised statics ("film"): one wet region 0 < Z < zm with the regime-I end conditions and the plate
 load H'''' = -G Z + Pi(H), Pi the repulsive disjoining pressure of :func:`elastocap.model.disjoining_pressure`;
 dry region, clamp, continuity and Laplace as above. Nonlinear in H.
 
@@ -14,7 +14,7 @@ Discretisation (integral, or Greengard, form of Chebyshev collocation): each reg
 On the wet region the unknowns are q_j = d^4H/dx^4 at n Chebyshev-Lobatto nodes and the four Taylor
 constants c_k = d^kH/dx^k at the lower end; H is the Taylor cubic plus the fourfold integral of the degree
 n-1 interpolant of q, and the plate equation is collocated at all n nodes. On the dry region H'''' = 0 holds
-exactly, so H is the cubic of its four Taylor constants d_k at the meniscus. With s (and Zc) this gives
+exactly, so H is the cubic of its four Taylor constants d_k at the meniscus. With zm (and Zc) this gives
 n + 9 (n + 10) unknowns and as many equations. Integration matrices are O(1) where the differentiation
 matrices of the row-replacement form grow like n^8 (measured: that form lost 1e-9 in zm at n = 24 and 6e-7
 at n = 48 on a problem whose exact solution it represents). The sharp load is linear in Z, so any n >= 2
@@ -22,8 +22,8 @@ reproduces the sharp solution (a quintic) up to rounding.
 
 The nonlinear system is solved by ``casadi.rootfinder`` with the ``fast_newton`` plugin (plain Newton on the
 AD Jacobian; measured 13 us per regime-I branch against 34-70 us for the ``newton`` plugin with the qr or
-csparse linear solvers), batched with ``Function.map(..., "thread", threads)``; the sharp kinds get their
-initial shape from an expanded-QR solve of the linear problem at the guessed s inside the same call. CasADi's Newton stops on a small step whatever the residual, so the
+csparse linear solvers), batched with ``Function.map(..., "thread", threads)``; the sharp regimes get their
+initial shape from an expanded-QR solve of the linear problem at the guessed zm inside the same call. CasADi's Newton stops on a small step whatever the residual, so the
 scaled residual is recomputed here and decides ``converged``; a failed point gets a status string and is
 never an exception.
 """
@@ -39,7 +39,7 @@ import numpy as np
 from elastocap.discretization import chebyshev as cheb
 from elastocap.model import REGIMES, disjoining_pressure
 
-KINDS = REGIMES + ("film",)
+REGIMES_AND_FILM = REGIMES + ("film",)
 DEFAULT_NODES = 4
 DEFAULT_FILM_NODES = 64
 MAX_ITER = 50
@@ -50,21 +50,23 @@ _CHECK_POINTS = 17
 
 @dataclass(frozen=True)
 class CollocationResult:
-    """Per-branch results of a batch solve; every field is an array with one entry (row) per branch.
+    """Per-branch results of a batch solve of one regime ("I", "II", "III", or "film"); every field but
+    regime and n_nodes is an array with one entry (row) per branch. This is the solver's output (status,
+    iterations, the collocated unknowns); the static branch record is :class:`elastocap.statics.branch.Branches`.
 
-    zm: meniscus height s; zc: top of the coalesced zone (regime III; 0 otherwise); h_tip, slope_tip: H and
+    zm: meniscus height; zc: top of the coalesced zone (regime III; 0 otherwise); h_tip, slope_tip: H and
     H' at the lower end of the wet region (Z = 0, or Z = Zc^+ in III); tip_force: H''' there (II: tip
     contact force; III: edge force, the jump of H''' at Zc; I and film: the computed H'''(0), zero by the
     end condition); h_min: min of H at 17 Lobatto points of the wet region (the lower end excluded in II and
     III; for the film also at the nodes; a check of the gap, not a proof of positivity); residual: max
     abs of the scaled collocation residual (plate rows relative to the size of their terms); converged:
-    residual <= tol, finite, 0 < Zc < s < 1, and for the film H > 0 at the wet nodes; status: "ok" or the
+    residual <= tol, finite, 0 < Zc < zm < 1, and for the film H > 0 at the wet nodes; status: "ok" or the
     reason ("residual", "max_iter", "nonfinite", "out_of_domain", "nonpositive_gap"); iterations: Newton
     iterations where CasADi reports them (failures are re-solved singly to get them), else -1.
     q_wet, c_wet, c_dry: the collocated solution (see :class:`_Problem`), for :func:`profile`.
     """
 
-    kind: str
+    regime: str
     n_nodes: int
     E: np.ndarray
     B: np.ndarray
@@ -90,28 +92,28 @@ class CollocationResult:
     def unknowns(self) -> np.ndarray:
         """The solution as solver unknowns, one column per branch (for continuation)."""
         rows = [self.q_wet.T, self.c_wet.T, self.c_dry.T, self.zm[None, :]]
-        if self.kind == "III":
+        if self.regime == "III":
             rows.append(self.zc[None, :])
         return np.vstack(rows)
 
 
 class _Problem:
-    """The CasADi functions of one (kind, n): residual, rootfinder, linear initial guess, outputs.
+    """The CasADi functions of one (regime, n): residual, rootfinder, linear initial guess, outputs.
 
-    Unknowns u = [q (n), c (4), d (4), s, (Zc)]: q_j = d^4H/dx^4 at the wet nodes (x the mapped variable,
-    Z = a + hw (x + 1), hw = (s - a)/2), c_k = d^kH/dx^k at the wet lower end, d_k = d^kH/dy^k at the
-    meniscus on the dry side (Z = s + hd (y + 1), hd = (1 - s)/2). Equations, in order: the plate equation
-    at the n wet nodes, the lower-end conditions, continuity of H..H''' at s, the clamp, Laplace.
+    Unknowns u = [q (n), c (4), d (4), zm, (Zc)]: q_j = d^4H/dx^4 at the wet nodes (x the mapped variable,
+    Z = a + hw (x + 1), hw = (zm - a)/2), c_k = d^kH/dx^k at the wet lower end, d_k = d^kH/dy^k at the
+    meniscus on the dry side (Z = zm + hd (y + 1), hd = (1 - zm)/2). Equations, in order: the plate equation
+    at the n wet nodes, the lower-end conditions, continuity of H..H''' at zm, the clamp, Laplace.
     """
 
-    def __init__(self, kind: str, n: int):
-        if kind not in KINDS:
-            raise ValueError(f"unknown regime {kind!r}; expected one of {KINDS}")
+    def __init__(self, regime: str, n: int):
+        if regime not in REGIMES_AND_FILM:
+            raise ValueError(f"unknown regime {regime!r}; expected one of {REGIMES_AND_FILM}")
         if n < 2:
             raise ValueError(f"need n_nodes >= 2 (the sharp load is linear in Z), got {n}")
-        self.kind, self.n = kind, n
-        self.n_unknowns = n + 9 + (1 if kind == "III" else 0)
-        self.n_params = 4 if kind == "film" else 2
+        self.regime, self.n = regime, n
+        self.n_unknowns = n + 9 + (1 if regime == "III" else 0)
+        self.n_params = 4 if regime == "film" else 2
         self.x = cheb.lobatto_nodes(n)
         points = np.append(self.x, 1.0)
         self.K = [ca.DM(cheb.integration_matrix(n, 4 - m, points)) for m in range(4)]
@@ -128,14 +130,14 @@ class _Problem:
             "rf", "fast_newton", self.residual,
             {"error_on_fail": False, "max_iter": MAX_ITER, "abstol": 1e-15, "abstolStep": 1e-15})
 
-        # Linear sub-problem at fixed s (and Zc): the sharp equations without the Laplace row (and, in III,
+        # Linear sub-problem at fixed zm (and Zc): the sharp equations without the Laplace row (and, in III,
         # without H''(Zc) = 0, which with Laplace then fixes Zc).
-        linear_kind = "I" if kind == "film" else kind
+        linear_regime = "I" if regime == "film" else regime
         n_lin = n + 8
         v = ca.SX.sym("v", n_lin)
-        geom = ca.SX.sym("geom", 2 if linear_kind == "III" else 1)
-        r_full = self._equations(ca.vertcat(v, geom), p[:2], kind=linear_kind)[0]
-        keep = [i for i in range(r_full.shape[0] - 1) if not (linear_kind == "III" and i == n + 2)]
+        geom = ca.SX.sym("geom", 2 if linear_regime == "III" else 1)
+        r_full = self._equations(ca.vertcat(v, geom), p[:2], regime=linear_regime)[0]
+        keep = [i for i in range(r_full.shape[0] - 1) if not (linear_regime == "III" and i == n + 2)]
         r_lin = r_full[keep]
         A = ca.jacobian(r_lin, v)
         b = -ca.substitute(r_lin, v, ca.DM.zeros(n_lin))
@@ -147,10 +149,10 @@ class _Problem:
         u0_mx = ca.MX.sym("u0", self.n_unknowns)
         p_mx = ca.MX.sym("p", self.n_params)
         g_mx = ca.MX.sym("geom", geom.shape[0])
-        self.linear_solve = _problem("I", n).linear_solve if kind == "film" else self._linear_solve_sx
+        self.linear_solve = _problem("I", n).linear_solve if regime == "film" else self._linear_solve_sx
         u_mx = self.rootfinder(u0_mx, p_mx)
         self.solve_u0 = ca.Function("solve_u0", [u0_mx, p_mx], [u_mx] + list(self.post(u_mx, p_mx)))
-        if kind != "film":
+        if regime != "film":
             start = ca.vertcat(self.linear_solve(g_mx, p_mx[:2]), g_mx)
             u_mx = self.rootfinder(start, p_mx)
             self.solve_geom = ca.Function("solve_geom", [g_mx, p_mx],
@@ -166,37 +168,37 @@ class _Problem:
             out.append(taylor + ca.mtimes(self.K[m], q))
         return out
 
-    def _equations(self, u, p, kind=None):
-        kind = self.kind if kind is None else kind
+    def _equations(self, u, p, regime=None):
+        regime = self.regime if regime is None else regime
         n = self.n
-        q, c, d, s = u[:n], u[n:n + 4], u[n + 4:n + 8], u[n + 8]
-        zc = u[n + 9] if kind == "III" else 0.0
+        q, c, d, zm = u[:n], u[n:n + 4], u[n + 4:n + 8], u[n + 8]
+        zc = u[n + 9] if regime == "III" else 0.0
         E, B = p[0], p[1]
         G = B * E
-        hw, hd = (s - zc) / 2, (1 - s) / 2
+        hw, hd = (zm - zc) / 2, (1 - zm) / 2
         W = self.wet_derivatives(q, c)
         Hw = W[0][:n]
         Zw = zc + hw * ca.DM(self.x + 1)
         # Pi depends on H only through delta/H, so Pi(H; delta, A) = Pi(1; delta/H, A).
-        film = disjoining_pressure(1.0, p[2] / Hw, p[3]) if kind == "film" else ca.DM.zeros(n)
+        film = disjoining_pressure(1.0, p[2] / Hw, p[3]) if regime == "film" else ca.DM.zeros(n)
         plate = q - hw**4 * (-G * Zw + film)
-        if kind in ("I", "film"):
+        if regime in ("I", "film"):
             lower = [c[2], c[3]]
-        elif kind == "II":
+        elif regime == "II":
             lower = [c[0], c[2]]
         else:
             lower = [c[0], c[1], c[2]]
         matching = [(W[m][n] * hd**m - d[m] * hw**m) / (hw**m + hd**m) for m in range(4)]
         clamp = [d[0] + 2 * d[1] + 2 * d[2] + 4 * d[3] / 3 - 1, d[1] + 2 * d[2] + 2 * d[3]]
-        laplace = B * s * W[0][n] - 1
+        laplace = B * zm * W[0][n] - 1
         rest = ca.vertcat(*lower, *matching, *clamp, laplace)
         residual = ca.vertcat(plate / (1 + G * hw**4), rest)
         report = ca.vertcat(plate / (1 + hw**4 * (G + ca.fabs(film))), rest)
-        first = 1 if kind in ("II", "III") else 0
+        first = 1 if regime in ("II", "III") else 0
         h_check = ca.mtimes(self.check_taylor[first:, :], c) + ca.mtimes(self.check_K[first:, :], q)
-        if kind == "film":
+        if regime == "film":
             h_check = ca.vertcat(h_check, Hw)
-        outputs = [s, zc, c[0], c[1] / hw, c[3] / hw**3, ca.mmin(h_check)]
+        outputs = [zm, zc, c[0], c[1] / hw, c[3] / hw**3, ca.mmin(h_check)]
         return residual, report, outputs
 
     def mapped(self, name: str, threads: int, size: int):
@@ -210,10 +212,10 @@ class _Problem:
 _CACHE: dict[tuple[str, int], _Problem] = {}
 
 
-def _problem(kind: str, n: int) -> _Problem:
-    key = (kind, int(n))
+def _problem(regime: str, n: int) -> _Problem:
+    key = (regime, int(n))
     if key not in _CACHE:
-        _CACHE[key] = _Problem(kind, int(n))
+        _CACHE[key] = _Problem(regime, int(n))
     return _CACHE[key]
 
 
@@ -260,15 +262,15 @@ def _column_by_column(prob: _Problem, name: str, *columns):
     return out, failed
 
 
-def linear_guess(kind: str, s, zc, E, B, *, n_nodes: int = DEFAULT_NODES, threads: int = 1) -> np.ndarray:
-    """Unknowns [q, c, d] (rows) of the regime's linear problem with the meniscus held at s (and Zc).
+def linear_guess(regime: str, zm, zc, E, B, *, n_nodes: int = DEFAULT_NODES, threads: int = 1) -> np.ndarray:
+    """Unknowns [q, c, d] (rows) of the regime's linear problem with the meniscus held at zm (and Zc).
 
     The sheet shape under the hydrostatic load without the Laplace condition (the "held meniscus" of
-    model.md section 2); for the film kind the regime-I shape. Shape (n + 8, n_branches).
+    model.md section 2); for the film the regime-I shape. Shape (n + 8, n_branches).
     """
-    prob = _problem(kind, n_nodes)
-    s, zc, E, B = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float)) for v in (s, zc, E, B)))
-    geom = np.vstack([s, zc]) if kind == "III" else s[None, :]
+    prob = _problem(regime, n_nodes)
+    zm, zc, E, B = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float)) for v in (zm, zc, E, B)))
+    geom = np.vstack([zm, zc]) if regime == "III" else zm[None, :]
     return _chunked(prob, "linear_solve", threads, geom, np.vstack([E, B]))[0][0]
 
 
@@ -276,13 +278,13 @@ def _status(prob: _Problem, u0, params, u, res, zm, zc, h_tip, h_min, tol, skip)
     m = u.shape[1]
     finite = np.all(np.isfinite(u), axis=0) & np.isfinite(res)
     in_domain = (zm > 0) & (zm < 1)
-    if prob.kind == "III":
+    if prob.regime == "III":
         in_domain &= (zc > 0) & (zc < zm)
     status = np.full(m, "ok", dtype=object)
     status[~finite] = "nonfinite"
     status[finite & ~(res <= tol)] = "residual"
     status[(status == "ok") & ~in_domain] = "out_of_domain"
-    if prob.kind == "film":
+    if prob.regime == "film":
         status[(status == "ok") & ~(np.minimum(h_min, h_tip) > 0)] = "nonpositive_gap"
     iterations = np.full(m, -1, dtype=int)
     for i in np.flatnonzero((status != "ok") & ~skip)[:_MAX_RERUNS]:
@@ -303,15 +305,15 @@ def _status(prob: _Problem, u0, params, u, res, zm, zc, h_tip, h_min, tol, skip)
 
 def _solve(prob: _Problem, start: np.ndarray, params: np.ndarray, threads: int, tol: float,
            from_geometry: bool = False) -> dict:
-    """Newton on each column (a full initial u, or for the sharp kinds just s (and Zc), completed by the
+    """Newton on each column (a full initial u, or for the sharp regimes just zm (and Zc), completed by the
     linear shape); the solution, its outputs and a status per column."""
     name = "solve_geom" if from_geometry else "solve_u0"
     invalid = ~np.all(np.isfinite(start), axis=0) | ~np.all(np.isfinite(params), axis=0)
     if from_geometry:
-        s = start[0]
-        invalid |= ~((s > 0) & (s < 1))
-        if prob.kind == "III":
-            invalid |= ~((start[1] >= 0) & (start[1] < s))
+        zm = start[0]
+        invalid |= ~((zm > 0) & (zm < 1))
+        if prob.regime == "III":
+            invalid |= ~((start[1] >= 0) & (start[1] < zm))
     failed_eval = np.zeros(invalid.size, dtype=bool)
     if np.all(invalid):
         f = getattr(prob, name)
@@ -348,7 +350,7 @@ def polish(regime, E, B, zm, zc, *, n_nodes: int = DEFAULT_NODES, threads: int =
     """Solve the sharp static problem of one regime for each branch, from the guesses (zm, zc).
 
     The initial unknowns are the regime's linear shape with the meniscus held at the guessed zm (and Zc)
-    (:func:`linear_guess`); Newton then moves the shape, s (and Zc) together. ``zc`` is used in regime III
+    (:func:`linear_guess`); Newton then moves the shape, zm (and Zc) together. ``zc`` is used in regime III
     only. E, B, zm, zc broadcast to 1-D arrays, one entry per branch.
     """
     if regime not in REGIMES:
@@ -359,7 +361,7 @@ def polish(regime, E, B, zm, zc, *, n_nodes: int = DEFAULT_NODES, threads: int =
     out = _solve(prob, geom, np.vstack([E, B]), threads, tol, from_geometry=True)
     if regime != "III":
         out["zc"] = np.zeros_like(zm)
-    return CollocationResult(kind=regime, n_nodes=prob.n, E=E, B=B, **out)
+    return CollocationResult(regime=regime, n_nodes=prob.n, E=E, B=B, **out)
 
 
 def _film_start(E, B, delta, zm_guess, n, threads):
@@ -380,7 +382,7 @@ def _film_start(E, B, delta, zm_guess, n, threads):
 def solve_film(E, B, delta, amplitude, zm_guess, *, n_nodes: int = DEFAULT_FILM_NODES, threads: int = 2,
                tol: float = 1e-11, initial: CollocationResult | None = None,
                delta_path=None) -> CollocationResult:
-    """Film-regularised statics (model.md section 3): H'''' = -G Z + Pi(H) on 0 < Z < s, regime-I ends.
+    """Film-regularised statics (model.md section 3): H'''' = -G Z + Pi(H) on 0 < Z < zm, regime-I ends.
 
     ``amplitude`` is the prefactor A of Pi (the project's default is A = E; pass it explicitly). Initial
     guess: ``initial`` (a previous film result with the same n_nodes and batch, for continuation), else the
@@ -392,7 +394,7 @@ def solve_film(E, B, delta, amplitude, zm_guess, *, n_nodes: int = DEFAULT_FILM_
     prob = _problem("film", n_nodes)
     steps = [] if delta_path is None else [float(d) for d in delta_path]
     if initial is not None:
-        if initial.n_nodes != prob.n or len(initial) != E.shape[0] or initial.kind != "film":
+        if initial.n_nodes != prob.n or len(initial) != E.shape[0] or initial.regime != "film":
             raise ValueError("initial must be a film result with the same n_nodes and batch size")
         u0 = initial.unknowns()
     else:
@@ -402,14 +404,14 @@ def solve_film(E, B, delta, amplitude, zm_guess, *, n_nodes: int = DEFAULT_FILM_
         out = _solve(prob, u0, np.vstack([E, B, np.full_like(delta, d), amplitude]), threads, tol)
         u0 = np.vstack([out["q_wet"].T, out["c_wet"].T, out["c_dry"].T, out["zm"]])
     out = _solve(prob, u0, np.vstack([E, B, delta, amplitude]), threads, tol)
-    return CollocationResult(kind="film", n_nodes=prob.n, E=E, B=B, delta=delta, amplitude=amplitude, **out)
+    return CollocationResult(regime="film", n_nodes=prob.n, E=E, B=B, delta=delta, amplitude=amplitude, **out)
 
 
 def profile(result: CollocationResult, Z, branch: int | None = None) -> np.ndarray:
     """H at heights Z (0 <= Z <= 1) from the collocated solution (the integral form evaluated at Z).
 
-    Wet region [a, s] (a = Zc in regime III, where H = 0 on the contact zone 0 <= Z <= Zc): Taylor cubic plus
-    the fourfold integral of the barycentric interpolant of q; dry region (s, 1]: the cubic. Returns shape
+    Wet region [a, zm] (a = Zc in regime III, where H = 0 on the contact zone 0 <= Z <= Zc): Taylor cubic plus
+    the fourfold integral of the barycentric interpolant of q; dry region (zm, 1]: the cubic. Returns shape
     (n_branches, len(Z)), or (len(Z),) when ``branch`` is given.
     """
     Z = np.atleast_1d(np.asarray(Z, dtype=float))
@@ -417,14 +419,14 @@ def profile(result: CollocationResult, Z, branch: int | None = None) -> np.ndarr
     n = result.n_nodes
     out = np.zeros((idx.size, Z.size))
     for row, i in enumerate(idx):
-        s = result.zm[i]
-        a = result.zc[i] if result.kind == "III" else 0.0
-        wet = (Z >= a) & (Z <= s)
-        dry = Z > s
-        x = cheb.map_from_interval(Z[wet], a, s)
+        zm = result.zm[i]
+        a = result.zc[i] if result.regime == "III" else 0.0
+        wet = (Z >= a) & (Z <= zm)
+        dry = Z > zm
+        x = cheb.map_from_interval(Z[wet], a, zm)
         taylor = sum(result.c_wet[i, k] * (x + 1) ** k / math.factorial(k) for k in range(4))
         out[row, wet] = taylor + cheb.integration_matrix(n, 4, x) @ result.q_wet[i]
-        y = cheb.map_from_interval(Z[dry], s, 1.0)
+        y = cheb.map_from_interval(Z[dry], zm, 1.0)
         out[row, dry] = sum(result.c_dry[i, k] * (y + 1) ** k / math.factorial(k) for k in range(4))
     return out[0] if branch is not None else out
 

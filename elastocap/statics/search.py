@@ -21,12 +21,12 @@ def _admissible(res: collocation.CollocationResult, allow_tensile: bool) -> np.n
     H = collocation.profile(res, Z)
     ok = np.asarray(res.converged, dtype=bool).copy()
     for i in range(len(res)):
-        lower = res.zc[i] if res.kind == "III" else 0.0
-        open_part = Z > lower if res.kind in ("II", "III") else Z >= 0
+        lower = res.zc[i] if res.regime == "III" else 0.0
+        open_part = Z > lower if res.regime in ("II", "III") else Z >= 0
         ok[i] &= bool(np.all(H[i][open_part] > 0))
-    if res.kind == "II":
+    if res.regime == "II":
         ok &= res.slope_tip >= 0
-    if res.kind in ("II", "III") and not allow_tensile:
+    if res.regime in ("II", "III") and not allow_tensile:
         ok &= res.tip_force >= 0
     return ok
 
