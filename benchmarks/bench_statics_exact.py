@@ -61,7 +61,7 @@ def time_baseline(E, B, n_sample=20, seed=0):
 def main():
     E, B = grid()
     branches, t_exact, peak = time_enumeration(E, B)
-    m = exact.map_from_branches(len(E), branches)
+    m = branches.per_point(len(E))
     print(f"exact enumeration: {len(E)} points, {len(branches)} branches, {t_exact:.2f} s "
           f"({1e3 * t_exact / len(E):.4f} ms/point, all regimes), peak traced memory {peak / 2**20:.0f} MiB")
     print(f"  points with I {m['has_I'].sum()}, II {m['has_II'].sum()}, III {m['has_III'].sum()}, "

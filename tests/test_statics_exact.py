@@ -167,8 +167,8 @@ def test_bracketed_roots_match_companion_eigenvalues():
     rng = np.random.default_rng(1)
     E = 10 ** rng.uniform(-1, 3, 3000)
     B = 10 ** rng.uniform(0, 1, 3000)
-    for table in (ex._I_EQ, ex._II_EQ):
-        coefs = ex._poly_s_coefficients(table, B * E, B)
+    for regime in ("I", "II"):
+        coefs = ex._equilibrium_coefficients(regime, B * E, B)
         r1, x1 = roots.bracketed_roots_in(coefs, 0.0, 1.0)
         r2, x2 = roots.companion_roots_in(coefs, 0.0, 1.0)
         np.testing.assert_array_equal(r1, r2)
@@ -216,7 +216,7 @@ def test_map_from_branches_and_tensile_convention():
     E = np.array([1e-3, 12.45, 43.9, 192.0, 1.0])
     B = np.array([2.0, 8.38, 2.8, 3.9, 0.5])
     br = ex.enumerate_equilibria(E, B)
-    m = ex.map_from_branches(len(E), br)
+    m = br.per_point(len(E))
     np.testing.assert_array_equal(m["has_I"], [True, True, False, False, False])
     np.testing.assert_array_equal(m["has_II"], [False, True, True, False, False])
     np.testing.assert_array_equal(m["has_III"], [False, False, False, True, False])
@@ -244,5 +244,5 @@ def test_stable_minus_unstable_count_is_one_everywhere():
     rng = np.random.default_rng(3)
     E = 10 ** rng.uniform(-1, 4, 20000)
     B = 10 ** rng.uniform(0, 2, 20000)
-    m = ex.map_from_branches(len(E), ex.enumerate_equilibria(E, B))
+    m = ex.enumerate_equilibria(E, B).per_point(len(E))
     np.testing.assert_array_equal(2 * m["n_stable"] - m["n_branches"], 1)

@@ -14,24 +14,13 @@ import pandas as pd
 
 from ..model import FILLED, REGIMES
 from . import collocation, exact
+from .branch import EQUILIBRIA_COLUMNS, RECORD_COLUMNS, Branches, combinations, per_point
 
-BRANCH_COLUMNS = ["point", "E", "B", "regime", "zm", "zc", "h_tip", "stable", "tip_force", "slope_tip",
-                  "dR_ds", "residual", "residual_collocation", "dzm", "dzc", "method", "status"]
 MAP_COLUMNS = ["point", "E", "B", "has_I", "has_II", "has_III", "n_branches", "n_stable", "filled",
                "combination", "n_unverified", "status"]
-ORDER = {"I": 0, "II": 1, "III": 2, FILLED: 3}
 
 
-def combinations(local, regime, n) -> np.ndarray:
-    """Per point, its branches' regimes joined by '+' in the order I, II, III, filled ("none" if none):
-    "I+II" is I/II coexistence, "II+II" two regime-II branches."""
-    labels = [[] for _ in range(n)]
-    for i, r in sorted(zip(local.tolist(), regime.tolist()), key=lambda t: (t[0], ORDER[t[1]])):
-        labels[i].append(r)
-    return np.array(["+".join(l) if l else "none" for l in labels], dtype=object)
-
-
-def verify(branches: exact.Branches, *, n_nodes=collocation.DEFAULT_NODES, tol=1e-11, threads=1,
+def verify(branches: Branches, *, n_nodes=collocation.DEFAULT_NODES, tol=1e-11, threads=1,
            zm_tol=1e-10, zc_tol=1e-9) -> pd.DataFrame:
     """One row per branch: the exact values, the collocation residual and |dzm|, |dzc|, and a status."""
     n = len(branches)
@@ -53,9 +42,7 @@ def verify(branches: exact.Branches, *, n_nodes=collocation.DEFAULT_NODES, tol=1
         disagree = ~failed & ~((dzm[idx] < zm_tol) & (dzc[idx] < zc_tol))
         status[idx[failed]] = ["collocation_failed:" + s for s in np.asarray(res.status)[failed]]
         status[idx[disagree]] = "disagree"
-    frame = pd.DataFrame({name: getattr(branches, name) for name in
-                          ("point", "E", "B", "regime", "zm", "zc", "h_tip", "stable", "tip_force",
-                           "slope_tip", "dR_ds", "residual")})
+    frame = pd.DataFrame({name: getattr(branches, name) for name in RECORD_COLUMNS})
     frame["regime"] = frame["regime"].astype(str)
     frame["stable"] = frame["stable"].astype(bool)
     frame["residual_collocation"] = residual_colloc
@@ -63,7 +50,7 @@ def verify(branches: exact.Branches, *, n_nodes=collocation.DEFAULT_NODES, tol=1
     frame["dzc"] = dzc
     frame["method"] = method
     frame["status"] = status
-    return frame[BRANCH_COLUMNS]
+    return frame[list(EQUILIBRIA_COLUMNS)]
 
 
 def regime_map(point, E, B, equilibria: pd.DataFrame) -> pd.DataFrame:
@@ -71,14 +58,11 @@ def regime_map(point, E, B, equilibria: pd.DataFrame) -> pd.DataFrame:
     n = len(E)
     local = equilibria["point"].to_numpy() - point[0]
     regime = equilibria["regime"].to_numpy()
-    flags = {key: np.bincount(local[regime == r], minlength=n) > 0
-             for key, r in (("has_I", "I"), ("has_II", "II"), ("has_III", "III"), ("filled", FILLED))}
+    counts = per_point(n, local, regime, equilibria["stable"].to_numpy())
     unverified = np.bincount(local[equilibria["status"].to_numpy() != "ok"], minlength=n)
-    n_branches = np.bincount(local, minlength=n)
-    status = np.where(unverified > 0, "unverified", np.where(n_branches == 0, "no_equilibrium", "ok"))
+    status = np.where(unverified > 0, "unverified", np.where(counts["n_branches"] == 0, "no_equilibrium", "ok"))
     return pd.DataFrame({
-        "point": point, "E": E, "B": B, **flags,
-        "n_branches": n_branches, "n_stable": np.bincount(local[equilibria["stable"].to_numpy()], minlength=n),
+        "point": point, "E": E, "B": B, **counts,
         "combination": combinations(local, regime, n), "n_unverified": unverified, "status": status,
     })[MAP_COLUMNS]
 
