@@ -1,4 +1,6 @@
-"""Chebyshev-Gauss-Lobatto collocation on an interval (Trefethen, Spectral Methods in MATLAB, ch. 6, 12).
+"""Chebyshev-Gauss-Lobatto points, barycentric interpolation and repeated-integration matrices on [-1, 1]
+(Trefethen, Spectral Methods in MATLAB, ch. 6; Berrut & Trefethen 2004; Greengard 1991), for the integral
+form of the collocation in :mod:`elastocap.statics.collocation`.
 
 Nodes are returned in ascending order, x_j = -cos(pi j / (n-1)), j = 0..n-1, on [-1, 1], so that index 0
 is the left end of the mapped interval. ``n`` is always the number of nodes (polynomial degree n-1).
@@ -35,81 +37,9 @@ def barycentric_weights(n: int) -> np.ndarray:
     return w
 
 
-def differentiation_matrix(n: int) -> np.ndarray:
-    """First-derivative matrix D on the ascending Lobatto points: (D f)(x_i) = f'(x_i) for deg f <= n-1.
-
-    Off-diagonal entries from the barycentric formula D_ij = (w_j/w_i)/(x_i - x_j); the diagonal by the
-    negative-sum trick (rows annihilate constants), which keeps rounding errors small.
-    """
-    n = _check_n(n)
-    x = lobatto_nodes(n)
-    w = barycentric_weights(n)
-    dx = x[:, None] - x[None, :]
-    np.fill_diagonal(dx, 1.0)
-    D = (w[None, :] / w[:, None]) / dx
-    np.fill_diagonal(D, 0.0)
-    np.fill_diagonal(D, -D.sum(axis=1))
-    return D
-
-
-def differentiation_matrices(n: int, max_order: int) -> list[np.ndarray]:
-    """[I, D, D^2, ..., D^max_order] on the Lobatto points of [-1, 1]."""
-    D = differentiation_matrix(n)
-    out = [np.eye(n)]
-    for _ in range(int(max_order)):
-        out.append(out[-1] @ D)
-    return out
-
-
-def clenshaw_curtis_weights(n: int) -> np.ndarray:
-    """Clenshaw-Curtis weights w with sum_j w_j f(x_j) = int_{-1}^{1} f dx exactly for deg f <= n-1.
-
-    Explicit cosine-sum form (Trefethen, Spectral Methods in MATLAB, clencurt.m), in ascending node order
-    (the weights are symmetric so the order does not matter).
-    """
-    n = _check_n(n)
-    N = n - 1
-    theta = np.pi * np.arange(n) / N
-    w = np.zeros(n)
-    v = np.ones(N - 1)
-    interior = slice(1, N)
-    if N % 2 == 0:
-        w[0] = w[N] = 1.0 / (N**2 - 1)
-        for k in range(1, N // 2):
-            v -= 2.0 * np.cos(2 * k * theta[interior]) / (4 * k**2 - 1)
-        v -= np.cos(N * theta[interior]) / (N**2 - 1)
-    else:
-        w[0] = w[N] = 1.0 / N**2
-        for k in range(1, (N - 1) // 2 + 1):
-            v -= 2.0 * np.cos(2 * k * theta[interior]) / (4 * k**2 - 1)
-    w[interior] = 2.0 * v / N
-    return w
-
-
-def map_to_interval(x, a, b):
-    """Affine map of x in [-1, 1] to [a, b]: a + (b - a)(x + 1)/2."""
-    return a + (b - a) * (np.asarray(x, dtype=float) + 1.0) / 2.0
-
-
 def map_from_interval(z, a, b):
-    """Inverse of :func:`map_to_interval`: 2 (z - a)/(b - a) - 1."""
+    """The affine map of z in [a, b] to [-1, 1]: 2 (z - a)/(b - a) - 1."""
     return 2.0 * (np.asarray(z, dtype=float) - a) / (b - a) - 1.0
-
-
-def interval_nodes(n: int, a: float, b: float) -> np.ndarray:
-    """The n Lobatto points mapped to [a, b]."""
-    return map_to_interval(lobatto_nodes(n), a, b)
-
-
-def interval_differentiation_matrices(n: int, max_order: int, a: float, b: float) -> list[np.ndarray]:
-    """[I, D, ..., D^max_order] for d/dz on the Lobatto points of [a, b] (chain rule: (2/(b-a))^k D^k)."""
-    scale = 2.0 / (b - a)
-    return [scale**k * M for k, M in enumerate(differentiation_matrices(n, max_order))]
-
-
-def interval_quadrature_weights(n: int, a: float, b: float) -> np.ndarray:
-    """Clenshaw-Curtis weights for int_a^b f dz on the mapped Lobatto points."""
-    return 0.5 * (b - a) * clenshaw_curtis_weights(n)
 
 
 def barycentric_interpolate(values, x, n: int | None = None) -> np.ndarray:
