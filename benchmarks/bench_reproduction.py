@@ -2,7 +2,7 @@
 
 Run: .venv/bin/python benchmarks/bench_reproduction.py [--quick] [--jobs J] [--keep]
 
-The copy holds what tests/conftest.py ``copy_workflow`` copies (Snakefile, config/, workflow/; no results,
+The copy holds what tests/workflow_copy.py ``copy_workflow`` copies (Snakefile, config/, workflow/; no results,
 no .snakemake, no profiles), so every job runs. Default: the default config (config/config.yaml, the full
 reproduction; this takes a long time). --quick: ``--configfile config/smoke.yaml`` (the CI smoke run).
 Printed: wall time, the CPU time of all child processes (user + sys), the number of jobs and of result
@@ -26,15 +26,11 @@ import time
 from collections import defaultdict
 from pathlib import Path
 
-from elastocap import io
-
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
+sys.path.insert(0, str(ROOT / "tests"))
 
-
-def copy_workflow(dest: Path) -> Path:
-    return io.copy_workflow(ROOT, dest)
-
+from workflow_copy import copy_workflow  # noqa: E402
 
 STAMP = re.compile(r"^\[(\w{3} \w{3} +\d+ \d\d:\d\d:\d\d \d{4})\]$")
 START = re.compile(r"^(?:local)?rule (\w+):$")

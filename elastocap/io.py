@@ -72,20 +72,3 @@ def read_json(path):
 
 def write_text(text: str, path) -> None:
     _atomic(path, lambda tmp: Path(tmp).write_text(text))
-
-
-WORKFLOW_PARTS = ("Snakefile", "config", "workflow")
-
-
-def copy_workflow(root, dest, parts=WORKFLOW_PARTS) -> Path:
-    """A runnable copy of the Snakemake workflow under ``root`` (Snakefile, config/, workflow/) in ``dest``."""
-    import shutil
-
-    root, dest = Path(root), Path(dest)
-    for name in parts:
-        src = root / name
-        if src.is_dir():
-            shutil.copytree(src, dest / name, ignore=shutil.ignore_patterns("__pycache__"))
-        else:
-            shutil.copy2(src, dest / name)
-    return dest

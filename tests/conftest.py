@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from elastocap import io
+from workflow_copy import copy_workflow  # noqa: F401  (re-exported for the tests)
 
 ROOT = Path(__file__).resolve().parents[1]
 BIN = Path(sys.executable).parent
@@ -17,11 +17,6 @@ def root():
 
 def snakemake_cmd(*args):
     return [str(BIN / "snakemake"), *args]
-
-
-def copy_workflow(dest: Path) -> Path:
-    """A runnable copy of the workflow (Snakefile, config, workflow/) in `dest`."""
-    return io.copy_workflow(ROOT, dest)
 
 
 def subprocess_env():
