@@ -1,14 +1,18 @@
 """Exact static equilibria (elastocap.statics.exact) against things it did not produce: the sympy
 re-derivation, the rigid-sheet closed form, scipy's collocation BVP solver on the full wet + dry problem,
-a companion-matrix root finder, hand closed forms of the filled state, and finite differences of R(s)."""
+CasADi collocation started from a sweep of guesses, a companion-matrix root finder, hand closed forms of
+the filled state, R(s) = 1 - B s H(s) solved directly with the meniscus held, and finite differences of R."""
+
+import math
 
 import numpy as np
 import pytest
 from scipy.integrate import solve_bvp
-from scipy.optimize import brentq
+from scipy.optimize import brentq, newton
 
 from elastocap.statics import exact as ex
-from elastocap.statics import roots
+from elastocap.statics import roots, search
+from elastocap.statics.branch import Branches
 
 
 # ---------------------------------------------------------------- independent reference: solve_bvp
@@ -106,16 +110,72 @@ def test_every_branch_solves_the_full_bvp(E, B):
         assert br.residual[k] < 1e-10
 
 
-@pytest.mark.parametrize("E,B,regimes,stable", [
-    (12.45, 8.38, ["I", "I", "II"], [True, False, True]),
-    (47.0, 20.0, ["II", "II", "III"], [True, False, True]),
-    (40.0, 50.0, ["I", "I", "II", "II", "III"], [True, False, True, False, True]),
-])
-def test_all_branches_at_coexistence_points_are_kept(E, B, regimes, stable):
+# ---------------------------------------------------------------- a second method, and R(s) directly
+
+def held_meniscus_R(regime, E, B, zm, zc=0.0):
+    """R = 1 - B zm H(zm) with the meniscus held at zm (no Laplace condition), and the contact edge zc.
+
+    The shape under the hydrostatic load, solved here from the conditions of model.md section 2 (no Table 1
+    formula, no polynomial of exact.py): wet H = sum_k w_k (Z - z0)^k / k! - G Z^5/120 with z0 = 0 (I, II)
+    or zc (III), dry H = sum_k d_k (Z - 1)^k / k!; the regime's lower-end conditions, continuity of H to
+    H''' at zm and the clamp d0 = 1, d1 = 0 are linear in (w, d). In III the ninth condition H''(zc) = 0
+    fixes zc, found by the secant method from the given zc.
+    """
+    G = B * E
+
+    def wet_row(Z, z0, j):  # d^j/dZ^j of the wet basis and of the particular part, at Z
+        return ([(Z - z0) ** (k - j) / math.factorial(k - j) if k >= j else 0.0 for k in range(4)],
+                -G * math.factorial(5) / math.factorial(5 - j) * Z ** (5 - j) / 120)
+
+    def solve(z0, lower):
+        A, b = [], []
+        for j in lower:  # H^(j)(z0) = 0
+            row, part = wet_row(z0, z0, j)
+            A.append(row + [0.0] * 4)
+            b.append(-part)
+        for j in range(4):  # H^(j) continuous at zm
+            row, part = wet_row(zm, z0, j)
+            dry = [(zm - 1.0) ** (k - j) / math.factorial(k - j) if k >= j else 0.0 for k in range(4)]
+            A.append(row + [-v for v in dry])
+            b.append(-part)
+        A += [[0.0] * 4 + [1.0, 0.0, 0.0, 0.0], [0.0] * 4 + [0.0, 1.0, 0.0, 0.0]]
+        b += [1.0, 0.0]
+        w = np.linalg.solve(np.array(A), np.array(b))
+        return w, lambda Z, j=0: float(np.dot(wet_row(Z, z0, j)[0], w[:4]) + wet_row(Z, z0, j)[1])
+
+    if regime == "III":
+        zc = newton(lambda c: solve(c, [0, 1])[1](c, 2), zc, tol=1e-15, maxiter=100)
+        _, H = solve(zc, [0, 1])
+    else:
+        _, H = solve(0.0, {"I": [2, 3], "II": [0, 2]}[regime])
+    return 1.0 - B * zm * H(zm), zc
+
+
+# The paper's examples, and points with several branches found on the grid (I+I+II, II+II+III, I+I+II+II+III)
+SWEEP_POINTS = [(7.2, 1.7), (12.0, 1.9), (192.0, 3.9), (43.9, 2.8), (0.5, 1.3), (12.74275, 10.0),
+                (12.45, 8.38), (47.0, 20.0), (40.0, 50.0)]
+
+
+@pytest.mark.parametrize("E,B", SWEEP_POINTS)
+def test_branches_are_what_collocation_finds_alone_and_stable_where_R_falls(E, B):
+    """The enumeration's branches are the ones collocation finds alone, by Newton from a sweep of guesses
+    (not from the exact roots), and a branch is stable exactly when R = 1 - B zm H(zm), computed directly
+    with the meniscus held at zm - h and zm + h, goes from + to -."""
     br = _branches_at(E, B)
-    assert list(br.regime) == regimes
-    assert list(br.stable) == stable
-    assert len(np.unique(np.round(br.zm, 6))) == len(regimes)
+    sweep = search.collocation_branches(E, B, n_guess=24)
+    assert list(br.regime) == list(sweep.regime)
+    # the agreement tolerances of the map (config statics.agreement), which the grid holds to
+    np.testing.assert_allclose(br.zm, sweep.zm, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(br.zc, sweep.zc, rtol=0, atol=1e-9)
+    h = 1e-6  # far below the spacing of the roots here (> 1e-2), far above rounding (|dR/ds| h > 1e-7)
+    for k in range(len(br)):
+        regime, zm, zc = str(br.regime[k]), br.zm[k], br.zc[k]
+        R0, zc0 = held_meniscus_R(regime, E, B, zm, zc)
+        assert abs(R0) < 1e-12 and abs(zc0 - zc) < 1e-12  # the held shape at zm is the equilibrium
+        below, _ = held_meniscus_R(regime, E, B, zm - h, zc)
+        above, _ = held_meniscus_R(regime, E, B, zm + h, zc)
+        assert below * above < 0, (regime, zm)
+        assert bool(br.stable[k]) == (below > 0 > above), (regime, zm)
 
 
 # ---------------------------------------------------------------- I / II boundary
@@ -210,24 +270,47 @@ def test_dR_ds_matches_finite_difference_of_quasi_static_shape(E, B):
         np.testing.assert_allclose(shape.dR_ds[j], br.dR_ds[k], rtol=1e-9)
 
 
-# ---------------------------------------------------------------- map and conventions
+# ---------------------------------------------------------------- per-point counts and conventions
 
-def test_map_from_branches_and_tensile_convention():
-    E = np.array([1e-3, 12.45, 43.9, 192.0, 1.0])
-    B = np.array([2.0, 8.38, 2.8, 3.9, 0.5])
-    br = ex.enumerate_equilibria(E, B)
-    m = br.per_point(len(E))
-    np.testing.assert_array_equal(m["has_I"], [True, True, False, False, False])
-    np.testing.assert_array_equal(m["has_II"], [False, True, True, False, False])
-    np.testing.assert_array_equal(m["has_III"], [False, False, False, True, False])
-    np.testing.assert_array_equal(m["filled"], [False, False, False, False, True])
-    np.testing.assert_array_equal(m["n_branches"], [1, 3, 1, 1, 1])
-    np.testing.assert_array_equal(m["n_stable"], [1, 2, 1, 1, 1])
-    tensile = ex.enumerate_equilibria(E, B, allow_tensile=True)
-    assert np.any(tensile.tip_force[tensile.regime == "II"] < 0)
+def test_per_point_counts_of_a_hand_built_record():
+    regime = np.array(["I", "I", "II", "II", "III", "filled", "filled"])
+    br = Branches(point=np.array([0, 0, 0, 2, 2, 3, 3]), E=np.ones(7), B=np.ones(7), regime=regime,
+                  zm=np.zeros(7), zc=np.zeros(7), h_tip=np.zeros(7), tip_force=np.zeros(7),
+                  slope_tip=np.zeros(7), dR_ds=np.zeros(7),
+                  stable=np.array([True, False, True, True, True, True, True]), residual=np.zeros(7),
+                  shape_regime=np.array(["I", "I", "II", "II", "III", "I", "II"]))
+    m = br.per_point(5)
+    np.testing.assert_array_equal(m["has_I"], [True, False, False, False, False])
+    np.testing.assert_array_equal(m["has_II"], [True, False, True, False, False])
+    np.testing.assert_array_equal(m["has_III"], [False, False, True, False, False])
+    np.testing.assert_array_equal(m["filled"], [False, False, False, True, False])
+    np.testing.assert_array_equal(m["n_branches"], [3, 0, 2, 2, 0])
+    np.testing.assert_array_equal(m["n_stable"], [2, 0, 2, 2, 0])
+    from elastocap.statics.branch import combinations
+    np.testing.assert_array_equal(combinations(br.point[::-1], regime[::-1], 5),
+                                  ["I+I+II", "none", "II+III", "filled+filled", "none"])
+
+
+def test_tensile_convention_changes_regime_II_only():
+    # a tensile edge force makes H < 0 next to Zc (module docstring), so regime III is the same under both
+    rng = np.random.default_rng(4)
+    E, B = 10 ** rng.uniform(0, 3, 3000), 10 ** rng.uniform(0, 1, 3000)
+    br, tensile = ex.enumerate_equilibria(E, B), ex.enumerate_equilibria(E, B, allow_tensile=True)
     assert np.all(br.tip_force[br.regime != "I"] >= 0)
-    # regime III is the same under both conventions (a tensile edge force makes H < 0 next to Zc)
-    np.testing.assert_array_equal(tensile.zm[tensile.regime == "III"], br.zm[br.regime == "III"])
+    assert np.any(tensile.tip_force[tensile.regime == "II"] < 0)
+    for regime in ("I", "III"):
+        np.testing.assert_array_equal(tensile.zm[tensile.regime == regime], br.zm[br.regime == regime])
+        np.testing.assert_array_equal(tensile.point[tensile.regime == regime], br.point[br.regime == regime])
+
+
+@pytest.mark.parametrize("regime,E,B,zm,zc", [("I", 7.2, 1.7, 0.6, 0.0), ("II", 12.0, 1.9, 0.55, 0.0),
+                                             ("III", 192.0, 3.9, 0.66, 0.28)])
+def test_fourth_derivative_of_the_profile_is_the_load(regime, E, B, zm, zc):
+    # the plate equation: H'''' = -G Z on the wet part, 0 on the dry part (and on the contact zone)
+    Z = np.linspace(0.0, 1.0, 101)
+    wet = (Z >= zc) & (Z <= zm)
+    np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z, order=4), np.where(wet, -B * E * Z, 0.0),
+                               rtol=1e-12, atol=1e-12)
 
 
 def test_rejects_bad_input():

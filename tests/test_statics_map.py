@@ -24,20 +24,6 @@ def test_one_row_per_point_and_zero_disagreements():
     assert set(regime_map["status"]) <= {"ok", "no_equilibrium"}
 
 
-# (E, B) points chosen to include a multi-branch one found on the grid (I+I+II at E = 12.74, B = 10).
-SEARCH_POINTS = [(7.2, 1.7), (12.0, 1.9), (192.0, 3.9), (43.9, 2.8), (0.5, 1.3), (12.74275, 10.0)]
-
-
-@pytest.mark.parametrize("E, B", SEARCH_POINTS)
-def test_exact_enumeration_equals_collocation_search(E, B):
-    """The exact branch set equals what collocation alone finds from a sweep of initial guesses."""
-    exact_rows = [r for r in search.equilibria_at(E, B) if r["regime"] != "filled"]
-    colloc_rows = search.collocation_search(E, B, n_guess=24)
-    assert [r["regime"] for r in exact_rows] == [r["regime"] for r in colloc_rows]
-    for a, b in zip(exact_rows, colloc_rows):
-        assert abs(a["zm"] - b["zm"]) < 1e-10 and abs(a["zc"] - b["zc"]) < 1e-9
-
-
 def test_multi_branch_points_are_all_kept():
     E, B = np.geomspace(5, 40, 80), np.full(80, 10.0)
     equilibria, regime_map = grid.solve_points(np.arange(80), E, B)
