@@ -1,4 +1,5 @@
-"""The regime map: exact enumeration against collocation, one row per point, failures kept, the CLI."""
+"""The regime map: exact enumeration against collocation and against an independent exact root count, one
+row per point, failures kept, the CLI."""
 
 import json
 import subprocess
@@ -7,6 +8,7 @@ import sys
 import numpy as np
 import pytest
 
+import independent_statics as independent
 from conftest import subprocess_env
 from elastocap.statics import edge, exact, grid, search
 
@@ -24,12 +26,88 @@ def test_one_row_per_point_and_zero_disagreements():
     assert set(regime_map["status"]) <= {"ok", "no_equilibrium"}
 
 
+# ---------------------------------------------------------------- completeness, against an independent count
+
+# Tolerances of the comparison: the map's own agreement tolerance for zm (config statics.agreement); the
+# largest difference observed on these points is 5e-12 in zm and zc.
+ROOT_TOL = 1e-10
+
+
+def _random_points(n, seed):
+    rng = np.random.default_rng(seed)
+    return np.exp(rng.uniform(np.log(0.1), np.log(1000), n)), np.exp(rng.uniform(0, np.log(10), n))
+
+
+def _near(folds, offsets):
+    """Points at relative distances ``offsets`` in E on both sides of each fold (E, B)."""
+    return [(e * (1 + sign * dl), b) for e, b in folds for dl in offsets for sign in (-1, 1)]
+
+
+@pytest.fixture(scope="module")
+def count_points():
+    """200 random points of the Fig. 2 domain, and points next to folds where two roots merge: of I and II
+    (E within 1e-4 and 1e-8 of the fold, the roots then 1e-2 to 1e-4 apart) and of III (E within 1e-2; the
+    III folds lie at B > 600, outside the Fig. 2 domain, and the map (zc, zm) -> (G, B) has none inside
+    it). With the independent enumeration at each."""
+    E, B = _random_points(200, 12)
+    folds = (independent.fold_points_I_II("I", np.linspace(0.05, 0.95, 19))
+             + independent.fold_points_I_II("II", np.linspace(0.05, 0.95, 19)))
+    near = _near(folds, (1e-4, 1e-8)) + _near(independent.fold_points_III(np.geomspace(1e-3, 0.03, 5)), (1e-2,))
+    E = np.concatenate([E, [p[0] for p in near]])
+    B = np.concatenate([B, [p[1] for p in near]])
+    return E, B, [independent.equilibria(e, b) for e, b in zip(E, B)]
+
+
+def test_enumeration_has_every_root_of_an_independent_exact_count(count_points):
+    """Not started from the exact roots: sympy isolates every real root in (0, 1) of each regime's
+    polynomial (of the resultant in III) in exact arithmetic, however close two roots are."""
+    E, B, expected = count_points
+    assert sum(len(r) for r in expected) > len(E)  # many points have several branches
+    assert sum(len(r) >= 3 for r in expected[200:]) > 20  # the near-fold points have their root pairs
+    assert independent.mismatches(E, B, exact.enumerate_equilibria(E, B), expected, zm_tol=ROOT_TOL,
+                                  zc_tol=ROOT_TOL) == []
+
+
+def test_the_count_check_detects_a_dropped_root_an_extra_one_and_a_wrong_stability(count_points):
+    E, B, expected = count_points
+    pick = [i for i in range(200, len(E)) if len(expected[i]) >= 3][:3]
+    E, B, expected = E[pick], B[pick], [expected[i] for i in pick]
+    br = exact.enumerate_equilibria(E, B)
+    assert independent.mismatches(E, B, br, expected, zm_tol=ROOT_TOL, zc_tol=ROOT_TOL) == []
+    k = np.flatnonzero(br.point == 1)[1]  # one root of a close pair near a fold
+    dropped = br.take(np.delete(np.arange(len(br)), k))
+    assert len(independent.mismatches(E, B, dropped, expected)) == 1
+    extra = br.concatenate([br, br.take([k])]).sorted()
+    assert len(independent.mismatches(E, B, extra, expected)) == 1
+    moved = br.take(np.arange(len(br)))
+    moved.zm = moved.zm + np.where(np.arange(len(br)) == k, 1e-9, 0.0)
+    assert len(independent.mismatches(E, B, moved, expected, zm_tol=ROOT_TOL)) == 1
+    flipped = br.take(np.arange(len(br)))
+    flipped.stable = flipped.stable ^ (np.arange(len(br)) == k)
+    assert len(independent.mismatches(E, B, flipped, expected)) == 1
+
+
+@pytest.mark.xfail(strict=True, reason="known: two regime III roots closer than the triangle mesh near a fold "
+                   "(within 1e-4 in E of the folds at B > 600) are merged or missed (exact.py docstring)")
+def test_enumeration_resolves_regime_III_root_pairs_next_to_a_fold():
+    folds = independent.fold_points_III(np.geomspace(1e-3, 0.03, 3))
+    E = np.array([e * (1 + 1e-4) for e, _ in folds])
+    B = np.array([b for _, b in folds])
+    expected = [independent.equilibria(e, b) for e, b in zip(E, B)]
+    assert all(sum(r["regime"] == "III" for r in ref) == 2 for ref in expected)
+    assert independent.mismatches(E, B, exact.enumerate_equilibria(E, B), expected) == []
+
+
 def test_multi_branch_points_are_all_kept():
-    E, B = np.geomspace(5, 40, 80), np.full(80, 10.0)
-    equilibria, regime_map = grid.solve_points(np.arange(80), E, B)
-    assert (regime_map["n_branches"] >= 2).any()
-    multi = regime_map[regime_map["n_branches"] >= 2]
-    assert (multi["status"] == "ok").all()
+    # across the I+I+II band at B = 10 (E = 11.3 to 13.5): every branch of the independent count is a
+    # verified map row
+    E, B = np.geomspace(10, 16, 40), np.full(40, 10.0)
+    equilibria, regime_map = grid.solve_points(np.arange(40), E, B)
+    expected = [independent.equilibria(e, b) for e, b in zip(E, B)]
+    assert sum(len(r) == 3 for r in expected) >= 10
+    np.testing.assert_array_equal(regime_map["n_branches"], [len(r) for r in expected])
+    assert list(regime_map["combination"]) == ["+".join(b["regime"] for b in r) for r in expected]
+    assert (equilibria["status"] == "ok").all() and (regime_map["status"] == "ok").all()
 
 
 def test_failed_verification_is_recorded_not_dropped():
