@@ -23,15 +23,28 @@ def test_params_json_matches_library():
 
 
 def test_params_table():
+    from elastocap import params
+
     proc = cli("params", "--length", "0.022", "--h0", "0.00018", "--viscosity", "0.1", "--density", "960",
                "--surface-tension", "0.021")
-    assert proc.returncode == 0 and "tau_ve" in proc.stdout
+    assert proc.returncode == 0, proc.stderr
+    table = {line.split()[0]: float(line.split()[1]) for line in proc.stdout.splitlines()}
+    lib = params.dimensionless(0.022, 0.00018, 0.022, 0.1, 960, 0.021, 60)
+    assert list(table) == ["E", "B", "G", "k", "l_cg", "l_ec", "l_eg", "tau_r", "tau_ve"]
+    for name, value in table.items():  # printed to 6 significant digits
+        assert value == pytest.approx(getattr(lib, name), rel=1e-5), name
 
 
-@pytest.mark.parametrize("command", [None, "params"])
-def test_help(command):
+@pytest.mark.parametrize("command, listed", [
+    (None, ["params", "equilibria", "simulate"]),
+    ("params", ["--length", "--h0", "--stiffness", "--fluid", "--tanner-gamma", "--json"]),
+    ("equilibria", ["--E", "--B", "--json", "--collocation-only", "--allow-tensile", "--n-nodes"]),
+])
+def test_help_lists_the_commands_and_options(command, listed):
     proc = cli(*([command] if command else []), "--help")
-    assert proc.returncode == 0 and "usage" in proc.stdout
+    assert proc.returncode == 0 and proc.stdout.startswith("usage")
+    for name in listed:
+        assert name in proc.stdout, name
 
 
 @pytest.mark.parametrize("args, name", [

@@ -178,16 +178,19 @@ def test_newton_divergence_inside_batch_is_reported():
     assert r.zm[0] == r.zm[2]
 
 
-def test_newton_failure_inside_batch_is_reported():
-    # a far guess: Newton either fails (status given) or lands on a genuine root (then residual is tiny)
+def test_far_guesses_fail_visibly_or_land_on_a_true_root():
+    # far guesses (near the clamp, near the bath): each is either reported as failed or has converged to a
+    # root of the hand closed form (today all four converge to the one regime-I root at (5, 2))
     zm = np.array([0.55, 0.999999, 0.02, 0.6])
     r = col.polish("I", np.full(4, 5.0), 2.0, zm, 0.0)
     assert r.converged[0] and r.converged[3]
-    for i in (1, 2):
-        assert r.status[i] in {"ok", "residual", "max_iter", "nonfinite", "out_of_domain", "evaluation_error"}
+    for i in range(4):
         assert r.converged[i] == (r.status[i] == "ok")
         if r.converged[i]:
-            assert r.residual[i] <= 1e-11
+            s = regime_one_closed_form(5.0, 2.0, r.zm[i])[0]
+            assert r.residual[i] <= 1e-11 and abs(r.zm[i] - s) < 1e-12
+        else:
+            assert r.status[i] in {"residual", "max_iter", "nonfinite", "out_of_domain", "evaluation_error"}
 
 
 # ---------------------------------------------------------------- (3) film: spectral convergence

@@ -1,5 +1,5 @@
 """The regime map: exact enumeration against collocation and against an independent exact root count, one
-row per point, failures kept, the CLI."""
+row per point, failures kept, the closed form at small E, the CLI."""
 
 import json
 import subprocess
@@ -110,6 +110,34 @@ def test_multi_branch_points_are_all_kept():
     assert (equilibria["status"] == "ok").all() and (regime_map["status"] == "ok").all()
 
 
+# ---------------------------------------------------------------- conventions
+
+@pytest.mark.parametrize("allow_tensile", [False, True])
+def test_map_at_small_E_is_the_closed_form(allow_tensile):
+    """Rigid limit, E = 1e-8 (G = B E <= 1e-7). At G = 0 the I shape is H = 1, so zm = 1/B; the II shape is
+    the pinned-clamped cubic H = (3Z - Z^3)/2 whatever zm, with H'''(0) = -3 (tensile), so Laplace
+    B zm H(zm) = 1 gives zm^2 = (3 - sqrt(9 - 8/B))/2, in (0, 1) for B > 1; both have dR/dzm < 0. For
+    B <= 1 neither root is below 1 and the sheets fill (I; with tensile tips also II: H'(0) = 3/2 > 0).
+    Tolerances: the O(G) corrections, |dzm/dG| < 0.006 in I and < 0.15 in II, |dH'''(0)/dG| < 1.1."""
+    B = np.array([0.5, 0.95, 1.0, 1.2, 2.0, 5.0, 10.0])
+    E = np.full(B.size, 1e-8)
+    equilibria, regime_map = grid.solve_points(np.arange(B.size), E, B, allow_tensile=allow_tensile)
+    above = B > 1
+    if allow_tensile:
+        combos = np.where(above, "I+II", "filled+filled")
+    else:
+        combos = np.where(above, "I", "filled")
+    assert list(regime_map["combination"]) == list(combos)
+    assert (regime_map["n_stable"] == regime_map["n_branches"]).all() and (regime_map["status"] == "ok").all()
+    I, II = equilibria[equilibria["regime"] == "I"], equilibria[equilibria["regime"] == "II"]
+    np.testing.assert_allclose(I["zm"], 1 / B[above], rtol=0, atol=1e-9)
+    if allow_tensile:
+        np.testing.assert_allclose(II["zm"], np.sqrt((3 - np.sqrt(9 - 8 / B[above])) / 2), rtol=0, atol=2e-8)
+        np.testing.assert_allclose(II["tip_force"], -3.0, rtol=0, atol=2e-7)
+    filled = equilibria[equilibria["regime"] == "filled"]
+    assert (filled["zm"] == 1.0).all() and len(filled) == (2 if allow_tensile else 1) * (~above).sum()
+
+
 def test_failed_verification_is_recorded_not_dropped():
     br = exact.enumerate_equilibria(np.array([7.2, 192.0]), np.array([1.7, 3.9]))
     br.zm = br.zm + 1e-3
@@ -132,22 +160,51 @@ def cli(*args):
                           text=True, env=subprocess_env(), timeout=300)
 
 
-def test_cli_json_contract():
+# The JSON contract of `elastocap equilibria --json` (README): these keys, in this order.
+JSON_KEYS = ["regime", "zm", "zc", "h_tip", "tip_force", "slope_tip", "stable", "residual", "method", "status"]
+
+
+@pytest.fixture(scope="module")
+def json_III():
+    """The paper's regime III example (192, 3.9), by the default (exact + collocation) path."""
     proc = cli("--E", "192", "--B", "3.9", "--json")
     assert proc.returncode == 0, proc.stderr
+    return json.loads(proc.stdout)
+
+
+def test_cli_json_contract(json_III):
+    assert [list(row) for row in json_III] == [JSON_KEYS]
+    row = json_III[0]
+    assert row["regime"] == "III" and row["method"] == "exact+collocation" and row["status"] == "ok"
+    assert 0 < row["zc"] < row["zm"] < 1 and row["tip_force"] > 0 and row["stable"] is True
+    assert row["h_tip"] == 0 and row["slope_tip"] == 0
+
+
+def test_cli_collocation_only_on_a_regime_III_point(json_III):
+    # collocation alone, from a sweep of guesses, finds the same branch as the exact path
+    proc = cli("--E", "192", "--B", "3.9", "--json", "--collocation-only")
+    assert proc.returncode == 0, proc.stderr
     rows = json.loads(proc.stdout)
-    assert rows and {"regime", "zm", "zc", "h_tip", "stable", "tip_force", "method"} <= set(rows[0])
-    assert rows[0]["regime"] in {"I", "II", "III", "filled"}
-    for row in rows:
-        if row["regime"] in ("I", "II"):
-            assert row["zc"] == 0
-        if row["regime"] in ("II", "III"):
-            assert row["h_tip"] == 0
+    assert [list(row) for row in rows] == [JSON_KEYS]
+    row, ref = rows[0], json_III[0]
+    assert row["regime"] == "III" and row["method"] == "collocation" and row["status"] == "ok"
+    assert row["stable"] is None  # collocation alone does not judge stability
+    # the map's agreement tolerances (config statics.agreement)
+    assert abs(row["zm"] - ref["zm"]) < 1e-10 and abs(row["zc"] - ref["zc"]) < 1e-9
+    assert row["tip_force"] == pytest.approx(ref["tip_force"], rel=1e-8)
 
 
 def test_cli_table_and_empty_list():
-    proc = cli("--E", "7.2", "--B", "1.7")
-    assert proc.returncode == 0 and "regime" in proc.stdout
+    proc = cli("--E", "7.2", "--B", "1.7")  # the paper's regime I example
+    assert proc.returncode == 0, proc.stderr
+    header, *rows = proc.stdout.splitlines()
+    assert header.split() == ["regime", "zm", "zc", "h_tip", "tip_force", "stable", "method"]
+    assert [r.split()[0] for r in rows] == ["I"]
+    # B < 1: the sheets fill, and that state is no free-meniscus solution, so collocation alone finds none
+    proc = cli("--E", "1", "--B", "0.5", "--collocation-only")
+    assert proc.returncode == 0 and proc.stdout.strip() == "no admissible equilibrium at E = 1, B = 0.5"
+    proc = cli("--E", "1", "--B", "0.5", "--json")
+    assert [row["regime"] for row in json.loads(proc.stdout)] == ["filled"]
 
 
 @pytest.mark.parametrize("args, name", [(["--E", "-1", "--B", "2"], "--E"), (["--E", "nan", "--B", "2"], "--E"),
