@@ -32,6 +32,7 @@ def demo_regime_map():
         rows.append(dict(E=e, B=b, has_I="I" in branches, has_II="II" in branches,
                          has_III="III" in branches, n_branches=len(branches),
                          n_stable=len(branches), filled="filled" in branches,
+                         combination="+".join(branches) if branches else "none",
                          status="unverified" if (e > 500 and b > 9) else ("ok" if branches else "no_equilibrium")))
     return pd.DataFrame(rows), pd.DataFrame(eq)
 
@@ -77,9 +78,9 @@ def test_fig2_regime_map_with_coexistence_and_dynamic_finals(tmp_path):
     finals = pd.DataFrame({"E": [5.0, 12.0, 200.0], "B": [2.0, 2.0, 3.0], "final_regime": ["I", "II", "III"]})
     cap = figures.fig2_regime_map(rmap, tmp_path / "fig2", equilibria=eq, dynamic_finals=finals)
     assert_written(tmp_path / "fig2")
-    assert "I/II" in cap and "II×2" in cap and "3 dynamic runs" in cap and "E = 10, 30, 100" in cap
+    assert "I+II" in cap and "II+II" in cap and "3 dynamic runs" in cap and "E = 10, 30, 100" in cap
     cap_map_only = figures.fig2_regime_map(rmap, tmp_path / "fig2m", formats=("png",))
-    assert "I/II" in cap_map_only
+    assert "I+II" in cap_map_only
     assert_written(tmp_path / "fig2m", ("png",))
 
 
@@ -88,10 +89,10 @@ def test_regime_labels_count_branches():
     labels = figures.regime_labels(rmap, eq)
     from_map = figures.regime_labels(rmap)
     counts = eq.groupby(["E", "B"]).size().reindex(list(zip(rmap["E"], rmap["B"])), fill_value=0).to_numpy()
-    n_regimes = np.array([0 if lab == "none" else len(lab.split("/")) for lab in labels])
-    doubles = np.array([lab.count("×2") for lab in labels])
-    np.testing.assert_array_equal(n_regimes + doubles, counts)
-    assert set(from_map[labels.str.contains("×2")].str[-1]) == {"+"}
+    n_named = np.array([0 if lab == "none" else len(lab.split("+")) for lab in labels])
+    np.testing.assert_array_equal(n_named, counts)
+    assert labels.str.contains(r"II\+II").any()  # a regime with two branches
+    assert (labels == from_map).all()  # the map's own combination column, the same labels
     assert (labels[rmap["n_branches"] == 0] == "none").all()
     stable = figures.regime_labels(rmap, eq, stable_only=True)
     assert (stable != labels).any()
@@ -185,7 +186,7 @@ def test_save_rejects_unknown_format(tmp_path):
 
 
 def test_regime_colours_distinct():
-    labels = ["I", "II", "III", "filled", "I/II", "II×2", "II/III", "I/II+", "none"]
+    labels = ["I", "II", "III", "filled", "I+II", "II+II", "II+III", "I+I+II", "I+II+II", "none"]
     colours = {style.regime_colour(lab) for lab in labels}
     assert len(colours) == len(labels)
 

@@ -24,13 +24,13 @@ from matplotlib.patches import Patch
 from matplotlib.ticker import NullFormatter
 
 from elastocap.analysis import measures as ms
-from elastocap.model import FILLED, REGIMES
 from elastocap.plotting import style
 from elastocap.plotting.style import math as sym
+from elastocap.statics.branch import REGIME_ORDER, combination
 
 PAPER_EXAMPLES = ((7.2, 1.7, "I"), (12.0, 1.9, "II"), (192.0, 3.9, "III"))
 PAPER_BOUNDARIES = (10.0, 30.0, 100.0)
-CATEGORY_ORDER = REGIMES + (FILLED,)
+CATEGORY_ORDER = REGIME_ORDER
 FLUID_MARKERS = {"V100": "D", "V50": "*", "V10": "+"}
 FLUID_ORDER = ("V10", "V50", "V100")
 
@@ -49,45 +49,31 @@ def _marker(regime):
     return style.REGIME_MARKERS.get(regime, "v")
 
 
-def _category(counts, extra=0):
-    names = [name if counts.get(name, 0) == 1 else f"{name}×{counts[name]}"
-             for name in CATEGORY_ORDER if counts.get(name, 0) > 0]
-    if not names:
-        return "none"
-    return "/".join(names) + ("+" if extra > 0 else "")
-
-
 def regime_labels(regime_map, equilibria=None, stable_only=False):
-    """The category of each regime-map row: its admissible equilibria as 'I', 'I/II', 'II×2', 'filled', ...
+    """The category of each regime-map row: the combination of its admissible equilibria, 'I', 'I+II',
+    'II+II', 'filled', ... (the labels of regime_map.parquet's ``combination``; 'none' for no branch).
 
-    With ``equilibria`` (one row per branch, matched on E and B) the branches are counted per regime,
-    optionally the stable ones only; from the map alone, the has_* / filled flags name the regimes and a
-    trailing '+' marks n_branches exceeding their number (a second branch of one of them). Points with no
-    branch are 'none'.
+    With ``equilibria`` (one row per branch, matched on point, or on E and B) the branches are taken from
+    it, optionally the stable ones only; from the map alone, its ``combination`` column.
     """
-    if equilibria is not None:
-        eq = equilibria[equilibria["stable"].astype(bool)] if stable_only else equilibria
-        key = ["point"] if "point" in eq.columns and "point" in regime_map.columns else ["E", "B"]
-        per_point = {}
-        for (*where, regime), n in eq.groupby(key + ["regime"]).size().items():
-            per_point.setdefault(tuple(where), {})[regime] = int(n)
-        points = zip(*(regime_map[c] for c in key))
-        return pd.Series([_category(per_point.get(tuple(p), {})) for p in points], index=regime_map.index)
-    flags = {name: regime_map[f"has_{name}"].astype(bool).to_numpy() for name in REGIMES}
-    flags[FILLED] = (regime_map["filled"].astype(bool).to_numpy() if "filled" in regime_map.columns
-                     else np.zeros(len(regime_map), bool))
-    n_named = sum(f.astype(int) for f in flags.values())
-    n_branches = (regime_map["n_branches"].to_numpy(int) if "n_branches" in regime_map.columns else n_named)
-    labels = [_category(dict(zip(CATEGORY_ORDER, map(int, row[:-1]))), row[-1])
-              for row in zip(*(flags[c] for c in CATEGORY_ORDER), n_branches - n_named)]
-    return pd.Series(labels, index=regime_map.index)
+    if equilibria is None:
+        if stable_only:
+            raise ValueError("stable_only needs the equilibria table")
+        return regime_map["combination"].astype(str)
+    eq = equilibria[equilibria["stable"].astype(bool)] if stable_only else equilibria
+    key = ["point"] if "point" in eq.columns and "point" in regime_map.columns else ["E", "B"]
+    per_point = {}
+    for *where, regime in zip(*(eq[c] for c in key), eq["regime"].astype(str)):
+        per_point.setdefault(tuple(where), []).append(regime)
+    points = zip(*(regime_map[c] for c in key))
+    return pd.Series([combination(per_point.get(tuple(p), [])) for p in points], index=regime_map.index)
 
 
 def _order_key(label):
-    parts = label.rstrip("+").split("/")
-    first = parts[0].partition("×")[0]
-    rank = CATEGORY_ORDER.index(first) if first in CATEGORY_ORDER else len(CATEGORY_ORDER)
-    return (label == "none", len(parts), "×" in label or label.endswith("+"), rank, label)
+    parts = label.split("+")
+    distinct = list(dict.fromkeys(parts))
+    rank = CATEGORY_ORDER.index(parts[0]) if parts[0] in CATEGORY_ORDER else len(CATEGORY_ORDER)
+    return (label == "none", len(distinct), len(parts) > len(distinct), rank, label)
 
 
 def _log_edges(values):
@@ -166,7 +152,7 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
                + (f" ({E_vals.size} x {B_vals.size} log grid)" if gridded else "")
                + ", shaded by the set of admissible equilibria"
                + (" (stable branches only)" if stable_only else "")
-               + f" -- {parts}. 'A/B' marks coexistence of regimes A and B, 'A×2' two branches of A"
+               + f" -- {parts}. 'A+B' marks coexistence of regimes A and B, 'A+A' two branches of A"
                + ("; x marks points with an unverified branch" if "status" in regime_map.columns
                   and (regime_map["status"].astype(str) == "unverified").any() else "")
                + ". Dashed lines: the paper's stated boundaries E = "

@@ -69,19 +69,15 @@ _METADATA = {"png": {"Software": None}, "pdf": {"CreationDate": None, "ModDate":
 
 
 def regime_colour(label):
-    """Colour of a regime-map category: a pure regime, or the mean of its members for coexistence labels
-    such as 'I/II' or 'II×2' (a repeated regime is drawn darker; a trailing '+', an extra branch of an
-    unnamed regime, darker still)."""
+    """Colour of a regime-map category: a pure regime, or for a combination such as 'I+II' or 'II+II' the
+    mean of its regimes' colours, a repeated regime drawn darker."""
     if label in REGIME_COLOURS:
         return to_rgb(REGIME_COLOURS[label])
-    if label.endswith("+"):
-        return tuple(0.75 * c for c in regime_colour(label[:-1]))
-    parts = label.split("/")
+    parts = label.split("+")
     rgbs = []
-    for part in parts:
-        name, _, times = part.partition("×")
+    for name in dict.fromkeys(parts):
         rgb = to_rgb(REGIME_COLOURS.get(name, REGIME_COLOURS["failed"]))
-        rgbs.append(tuple(0.7 * c for c in rgb) if times else rgb)
+        rgbs.append(tuple(0.7 * c for c in rgb) if parts.count(name) > 1 else rgb)
     return tuple(sum(c) / len(rgbs) for c in zip(*rgbs))
 
 
