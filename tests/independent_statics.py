@@ -6,9 +6,9 @@ the roots are counted and isolated exactly, on the rational values of the point'
 
   I, II  the equilibrium polynomial p(s) = B s H(s) - 1 (H the shape with the meniscus held at s): its real
          roots in (0, 1) isolated by sympy (continued fractions on exact rationals, so two roots however
-         close are two intervals), each refined by bisection in 60-digit arithmetic. p = -R, so a root is
-         stable (R from + to -) when p goes from - to + across it: read off the exact signs at the ends of
-         its isolating interval.
+         close are two intervals), each refined inside its interval in 60-digit arithmetic (Illinois regula
+         falsi, keeping the bracket). p = -R, so a root is stable (R from + to -) when p goes from - to +
+         across it: read off the exact signs at the ends of its isolating interval.
   III    the resultant of P1 and P2 in c is G^5 times one irreducible polynomial in s (degree 28); its roots
          in (0, 1) are isolated the same way, and at each the contact edge c is the real root of the
          quintic P1(c, s) at which P2 vanishes (the common root); 0 < c < s is kept.
@@ -78,6 +78,36 @@ def _sign(p, x):
     return int(bool(v > 0)) - int(bool(v < 0))
 
 
+def _illinois(f, a, b, sign_a, width=1e-16):
+    """The root of f in [a, b] (f(a) of sign sign_a, f(b) of the other) by the Illinois variant of regula
+    falsi, keeping the bracket, to a bracket narrower than width (relative)."""
+    fa, fb, side = f(a), f(b), 0
+    if mpmath.sign(fa) != sign_a or mpmath.sign(fb) != -sign_a:
+        raise AssertionError("no sign change on the isolating interval: raise _DPS")
+    for _ in range(200):
+        if b - a <= width * abs(b):
+            break
+        c = (a * fb - b * fa) / (fb - fa)
+        if not a < c < b:
+            c = (a + b) / 2
+        fc = f(c)
+        if fc == 0:
+            return c
+        if mpmath.sign(fc) == sign_a:
+            a, fa = c, fc
+            if side == 1:
+                fb /= 2
+            side = 1
+        else:
+            b, fb = c, fc
+            if side == -1:
+                fa /= 2
+            side = -1
+    else:
+        raise AssertionError("the root refinement did not converge")
+    return (a + b) / 2
+
+
 def _isolated_roots(p):
     """[(root, sign of p left of it, sign right of it)] for the real roots in (0, 1), however close."""
     out = []
@@ -89,16 +119,8 @@ def _isolated_roots(p):
         left, right = _sign(p, lo), _sign(p, hi)
         with mpmath.workdps(_DPS):
             coefs = [mpmath.mpf(int(c.p)) / int(c.q) for c in p.all_coeffs()]
-            a, b = mpmath.mpf(lo.p) / lo.q, mpmath.mpf(hi.p) / hi.q
-            for _ in range(60):
-                mid = (a + b) / 2
-                if mpmath.sign(mpmath.polyval(coefs, mid)) == left:
-                    a = mid
-                else:
-                    b = mid
-            if (mpmath.sign(mpmath.polyval(coefs, a)), mpmath.sign(mpmath.polyval(coefs, b))) != (left, right):
-                raise AssertionError("the refinement lost the sign change: raise _DPS")
-            root = float((a + b) / 2)
+            root = float(_illinois(lambda x: mpmath.polyval(coefs, x), mpmath.mpf(lo.p) / lo.q,
+                                   mpmath.mpf(hi.p) / hi.q, left))
         if 0 < root < 1:
             out.append((root, left, right))
     return out
