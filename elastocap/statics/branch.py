@@ -31,9 +31,14 @@ JSON_FIELDS = ("regime", "zm", "zc", "h_tip", "tip_force", "slope_tip", "stable"
 
 
 def regime_rank(regime) -> np.ndarray:
-    """Position of each regime name in REGIME_ORDER."""
-    rank = {name: i for i, name in enumerate(REGIME_ORDER)}
-    return np.array([rank[str(r)] for r in np.atleast_1d(regime)], dtype=np.int64)
+    """Position of each regime name in REGIME_ORDER (vectorised)."""
+    names = np.array(REGIME_ORDER)
+    order = np.argsort(names)
+    regime = np.atleast_1d(np.asarray(regime).astype(str))
+    idx = np.minimum(np.searchsorted(names[order], regime), len(names) - 1)
+    if np.any(names[order][idx] != regime):
+        raise ValueError(f"unknown regime among {sorted(set(regime.tolist()) - set(REGIME_ORDER))}")
+    return order[idx].astype(np.int64)
 
 
 def combination(regimes) -> str:
