@@ -1,4 +1,5 @@
-"""The regime map: exact enumeration against collocation, one row per point, failures kept, the CLI."""
+"""The regime map: exact enumeration against collocation and against an independent exact root count, one
+row per point, failures kept, the closed form at small E, the CLI."""
 
 import json
 import subprocess
@@ -7,6 +8,7 @@ import sys
 import numpy as np
 import pytest
 
+import independent_statics as independent
 from conftest import subprocess_env
 from elastocap.statics import edge, exact, grid, search
 
@@ -24,26 +26,116 @@ def test_one_row_per_point_and_zero_disagreements():
     assert set(regime_map["status"]) <= {"ok", "no_equilibrium"}
 
 
-# (E, B) points chosen to include a multi-branch one found on the grid (I+I+II at E = 12.74, B = 10).
-SEARCH_POINTS = [(7.2, 1.7), (12.0, 1.9), (192.0, 3.9), (43.9, 2.8), (0.5, 1.3), (12.74275, 10.0)]
+# ---------------------------------------------------------------- completeness, against an independent count
+
+# Tolerances of the comparison: the map's own agreement tolerance for zm (config statics.agreement); the
+# largest difference observed on these points is 5e-12 in zm and zc.
+ROOT_TOL = 1e-10
 
 
-@pytest.mark.parametrize("E, B", SEARCH_POINTS)
-def test_exact_enumeration_equals_collocation_search(E, B):
-    """The exact branch set equals what collocation alone finds from a sweep of initial guesses."""
-    exact_rows = [r for r in search.equilibria_at(E, B) if r["regime"] != "filled"]
-    colloc_rows = search.collocation_search(E, B, n_guess=24)
-    assert [r["regime"] for r in exact_rows] == [r["regime"] for r in colloc_rows]
-    for a, b in zip(exact_rows, colloc_rows):
-        assert abs(a["zm"] - b["zm"]) < 1e-10 and abs(a["zc"] - b["zc"]) < 1e-9
+def _random_points(n, seed):
+    rng = np.random.default_rng(seed)
+    return np.exp(rng.uniform(np.log(0.1), np.log(1000), n)), np.exp(rng.uniform(0, np.log(10), n))
+
+
+def _near(folds, offsets):
+    """Points at relative distances ``offsets`` in E on both sides of each fold (E, B)."""
+    return [(e * (1 + sign * dl), b) for e, b in folds for dl in offsets for sign in (-1, 1)]
+
+
+@pytest.fixture(scope="module")
+def count_points():
+    """200 random points of the Fig. 2 domain, and points next to folds where two roots merge: of I and II
+    (E within 1e-4 and 1e-8 of the fold, the roots then 1e-2 to 1e-4 apart) and of III (E within 1e-2; the
+    III folds lie at B > 600, outside the Fig. 2 domain, and the map (zc, zm) -> (G, B) has none inside
+    it). With the independent enumeration at each."""
+    E, B = _random_points(200, 12)
+    folds = (independent.fold_points_I_II("I", np.linspace(0.05, 0.95, 19))
+             + independent.fold_points_I_II("II", np.linspace(0.05, 0.95, 19)))
+    near = _near(folds, (1e-4, 1e-8)) + _near(independent.fold_points_III(np.geomspace(1e-3, 0.03, 5)), (1e-2,))
+    E = np.concatenate([E, [p[0] for p in near]])
+    B = np.concatenate([B, [p[1] for p in near]])
+    return E, B, [independent.equilibria(e, b) for e, b in zip(E, B)]
+
+
+def test_enumeration_has_every_root_of_an_independent_exact_count(count_points):
+    """Not started from the exact roots: sympy isolates every real root in (0, 1) of each regime's
+    polynomial (of the resultant in III) in exact arithmetic, however close two roots are."""
+    E, B, expected = count_points
+    assert sum(len(r) for r in expected) > len(E)  # many points have several branches
+    assert sum(len(r) >= 3 for r in expected[200:]) > 20  # the near-fold points have their root pairs
+    assert independent.mismatches(E, B, exact.enumerate_equilibria(E, B), expected, zm_tol=ROOT_TOL,
+                                  zc_tol=ROOT_TOL) == []
+
+
+def test_the_count_check_detects_a_dropped_root_an_extra_one_and_a_wrong_stability(count_points):
+    E, B, expected = count_points
+    pick = [i for i in range(200, len(E)) if len(expected[i]) >= 3][:3]
+    E, B, expected = E[pick], B[pick], [expected[i] for i in pick]
+    br = exact.enumerate_equilibria(E, B)
+    assert independent.mismatches(E, B, br, expected, zm_tol=ROOT_TOL, zc_tol=ROOT_TOL) == []
+    k = np.flatnonzero(br.point == 1)[1]  # one root of a close pair near a fold
+    dropped = br.take(np.delete(np.arange(len(br)), k))
+    assert len(independent.mismatches(E, B, dropped, expected)) == 1
+    extra = br.concatenate([br, br.take([k])]).sorted()
+    assert len(independent.mismatches(E, B, extra, expected)) == 1
+    moved = br.take(np.arange(len(br)))
+    moved.zm = moved.zm + np.where(np.arange(len(br)) == k, 1e-9, 0.0)
+    assert len(independent.mismatches(E, B, moved, expected, zm_tol=ROOT_TOL)) == 1
+    flipped = br.take(np.arange(len(br)))
+    flipped.stable = flipped.stable ^ (np.arange(len(br)) == k)
+    assert len(independent.mismatches(E, B, flipped, expected)) == 1
+
+
+@pytest.mark.xfail(strict=True, reason="known: two regime III roots closer than the triangle mesh near a fold "
+                   "(within 1e-4 in E of the folds at B > 600) are merged or missed (exact.py docstring)")
+def test_enumeration_resolves_regime_III_root_pairs_next_to_a_fold():
+    folds = independent.fold_points_III(np.geomspace(1e-3, 0.03, 3))
+    E = np.array([e * (1 + 1e-4) for e, _ in folds])
+    B = np.array([b for _, b in folds])
+    expected = [independent.equilibria(e, b) for e, b in zip(E, B)]
+    assert all(sum(r["regime"] == "III" for r in ref) == 2 for ref in expected)
+    assert independent.mismatches(E, B, exact.enumerate_equilibria(E, B), expected) == []
 
 
 def test_multi_branch_points_are_all_kept():
-    E, B = np.geomspace(5, 40, 80), np.full(80, 10.0)
-    equilibria, regime_map = grid.solve_points(np.arange(80), E, B)
-    assert (regime_map["n_branches"] >= 2).any()
-    multi = regime_map[regime_map["n_branches"] >= 2]
-    assert (multi["status"] == "ok").all()
+    # across the I+I+II band at B = 10 (E = 11.3 to 13.5): every branch of the independent count is a
+    # verified map row
+    E, B = np.geomspace(10, 16, 40), np.full(40, 10.0)
+    equilibria, regime_map = grid.solve_points(np.arange(40), E, B)
+    expected = [independent.equilibria(e, b) for e, b in zip(E, B)]
+    assert sum(len(r) == 3 for r in expected) >= 10
+    np.testing.assert_array_equal(regime_map["n_branches"], [len(r) for r in expected])
+    assert list(regime_map["combination"]) == ["+".join(b["regime"] for b in r) for r in expected]
+    assert (equilibria["status"] == "ok").all() and (regime_map["status"] == "ok").all()
+
+
+# ---------------------------------------------------------------- conventions
+
+@pytest.mark.parametrize("allow_tensile", [False, True])
+def test_map_at_small_E_is_the_closed_form(allow_tensile):
+    """Rigid limit, E = 1e-8 (G = B E <= 1e-7). At G = 0 the I shape is H = 1, so zm = 1/B; the II shape is
+    the pinned-clamped cubic H = (3Z - Z^3)/2 whatever zm, with H'''(0) = -3 (tensile), so Laplace
+    B zm H(zm) = 1 gives zm^2 = (3 - sqrt(9 - 8/B))/2, in (0, 1) for B > 1; both have dR/dzm < 0. For
+    B <= 1 neither root is below 1 and the sheets fill (I; with tensile tips also II: H'(0) = 3/2 > 0).
+    Tolerances: the O(G) corrections, |dzm/dG| < 0.006 in I and < 0.15 in II, |dH'''(0)/dG| < 1.1."""
+    B = np.array([0.5, 0.95, 1.0, 1.2, 2.0, 5.0, 10.0])
+    E = np.full(B.size, 1e-8)
+    equilibria, regime_map = grid.solve_points(np.arange(B.size), E, B, allow_tensile=allow_tensile)
+    above = B > 1
+    if allow_tensile:
+        combos = np.where(above, "I+II", "filled+filled")
+    else:
+        combos = np.where(above, "I", "filled")
+    assert list(regime_map["combination"]) == list(combos)
+    assert (regime_map["n_stable"] == regime_map["n_branches"]).all() and (regime_map["status"] == "ok").all()
+    I, II = equilibria[equilibria["regime"] == "I"], equilibria[equilibria["regime"] == "II"]
+    np.testing.assert_allclose(I["zm"], 1 / B[above], rtol=0, atol=1e-9)
+    if allow_tensile:
+        np.testing.assert_allclose(II["zm"], np.sqrt((3 - np.sqrt(9 - 8 / B[above])) / 2), rtol=0, atol=2e-8)
+        np.testing.assert_allclose(II["tip_force"], -3.0, rtol=0, atol=2e-7)
+    filled = equilibria[equilibria["regime"] == "filled"]
+    assert (filled["zm"] == 1.0).all() and len(filled) == (2 if allow_tensile else 1) * (~above).sum()
 
 
 def test_failed_verification_is_recorded_not_dropped():
@@ -68,22 +160,51 @@ def cli(*args):
                           text=True, env=subprocess_env(), timeout=300)
 
 
-def test_cli_json_contract():
+# The JSON contract of `elastocap equilibria --json` (README): these keys, in this order.
+JSON_KEYS = ["regime", "zm", "zc", "h_tip", "tip_force", "slope_tip", "stable", "residual", "method", "status"]
+
+
+@pytest.fixture(scope="module")
+def json_III():
+    """The paper's regime III example (192, 3.9), by the default (exact + collocation) path."""
     proc = cli("--E", "192", "--B", "3.9", "--json")
     assert proc.returncode == 0, proc.stderr
+    return json.loads(proc.stdout)
+
+
+def test_cli_json_contract(json_III):
+    assert [list(row) for row in json_III] == [JSON_KEYS]
+    row = json_III[0]
+    assert row["regime"] == "III" and row["method"] == "exact+collocation" and row["status"] == "ok"
+    assert 0 < row["zc"] < row["zm"] < 1 and row["tip_force"] > 0 and row["stable"] is True
+    assert row["h_tip"] == 0 and row["slope_tip"] == 0
+
+
+def test_cli_collocation_only_on_a_regime_III_point(json_III):
+    # collocation alone, from a sweep of guesses, finds the same branch as the exact path
+    proc = cli("--E", "192", "--B", "3.9", "--json", "--collocation-only")
+    assert proc.returncode == 0, proc.stderr
     rows = json.loads(proc.stdout)
-    assert rows and {"regime", "zm", "zc", "h_tip", "stable", "tip_force", "method"} <= set(rows[0])
-    assert rows[0]["regime"] in {"I", "II", "III", "filled"}
-    for row in rows:
-        if row["regime"] in ("I", "II"):
-            assert row["zc"] == 0
-        if row["regime"] in ("II", "III"):
-            assert row["h_tip"] == 0
+    assert [list(row) for row in rows] == [JSON_KEYS]
+    row, ref = rows[0], json_III[0]
+    assert row["regime"] == "III" and row["method"] == "collocation" and row["status"] == "ok"
+    assert row["stable"] is None  # collocation alone does not judge stability
+    # the map's agreement tolerances (config statics.agreement)
+    assert abs(row["zm"] - ref["zm"]) < 1e-10 and abs(row["zc"] - ref["zc"]) < 1e-9
+    assert row["tip_force"] == pytest.approx(ref["tip_force"], rel=1e-8)
 
 
 def test_cli_table_and_empty_list():
-    proc = cli("--E", "7.2", "--B", "1.7")
-    assert proc.returncode == 0 and "regime" in proc.stdout
+    proc = cli("--E", "7.2", "--B", "1.7")  # the paper's regime I example
+    assert proc.returncode == 0, proc.stderr
+    header, *rows = proc.stdout.splitlines()
+    assert header.split() == ["regime", "zm", "zc", "h_tip", "tip_force", "stable", "method"]
+    assert [r.split()[0] for r in rows] == ["I"]
+    # B < 1: the sheets fill, and that state is no free-meniscus solution, so collocation alone finds none
+    proc = cli("--E", "1", "--B", "0.5", "--collocation-only")
+    assert proc.returncode == 0 and proc.stdout.strip() == "no admissible equilibrium at E = 1, B = 0.5"
+    proc = cli("--E", "1", "--B", "0.5", "--json")
+    assert [row["regime"] for row in json.loads(proc.stdout)] == ["filled"]
 
 
 @pytest.mark.parametrize("args, name", [(["--E", "-1", "--B", "2"], "--E"), (["--E", "nan", "--B", "2"], "--E"),
