@@ -54,6 +54,8 @@ from elastocap.dynamics.layout import N_FIELDS, StateLayout
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern
 from elastocap.model import disjoining_pressure
 
+N_GROUPS = N_FIELDS + 3
+"""Unknowns grouped by size: the five node fields, Zm, theta_d^2, Zc."""
 THETA_SERIES = 1e-6
 """Below this theta_d^2, cos(theta_d) is its Taylor series (regular derivative at theta_d = 0)."""
 TANNER_LINEAR_BELOW = 1e-6
@@ -239,7 +241,14 @@ class ElastocapillaryProblem:
         self.ig_zm = self.N
         self.ig_zc = self.N + 1 if regime == "III" else None
         self.pattern = self._fn.pattern
+        self.n_rows = lay.size
         self.banded = BorderedBandedLayout(self.pattern, len(lay.globals))
+        cols = self.pattern.cols
+        group = np.where(cols < lay.izm, cols % N_FIELDS, N_FIELDS)
+        group[cols == lay.itheta] = N_FIELDS + 1
+        if lay.izc is not None:
+            group[cols == lay.izc] = N_FIELDS + 2
+        self._row_group = self.pattern.rows * N_GROUPS + group
         delta, amp = film if film is not None else (0.0, 0.0)
         self.p = np.array([self.E, self.B, self.k, delta, amp])
 
@@ -259,30 +268,32 @@ class ElastocapillaryProblem:
         return self._fn.bdf_residual(y, ghist, a0, self.p)
 
     def linearise(self, t, y, gdot):
-        """(dR/dy, dR/dgdot dg/dy) as values on ``self.pattern``; dR/dgdot is kept for ``gdot_magnitude``."""
+        """(dR/dy, dR/dgdot dg/dy) as values on ``self.pattern``; magnitudes are kept for ``row_scale``."""
         A, Bm, Rg = self._fn.linearise(y, gdot, self.p)
-        self._abs_Rg = self._fn.gdot_pattern.csr(np.abs(Rg))
+        self._abs_A_by_group = np.bincount(self._row_group, weights=np.abs(A),
+                                           minlength=self.n_rows * N_GROUPS).reshape(self.n_rows, N_GROUPS)
+        self._abs_Rg = np.abs(Rg)
         return A, Bm
 
-    def gdot_magnitude(self, y, gdot, gterms):
-        """Per row, sum over g of |dR/dgdot| (at the last linearisation) times the size of the BDF terms of
-        that g (``gterms``)."""
-        return self._abs_Rg @ gterms
+    def row_scale(self, y, gterms):
+        """Per row, the sum of the magnitudes of its terms at the last linearisation: sum_j |dR/dy_j| times the
+        size of unknown j (the largest |value| of its field over the nodes; |Zm| for Zm and Zc; 1 for theta_d^2),
+        plus sum_g |dR/dgdot_g| times the size of the BDF terms of g (``gterms``). Residuals are judged
+        against this."""
+        rows, cols = self._fn.gdot_pattern.rows, self._fn.gdot_pattern.cols
+        return (self._abs_A_by_group @ self._group_scale(y)
+                + np.bincount(rows, weights=self._abs_Rg * gterms[cols], minlength=self.n_rows))
+
+    def _group_scale(self, y):
+        lay = self.layout
+        out = np.ones(N_GROUPS)
+        out[:N_FIELDS] = np.abs(y[: lay.izm].reshape(lay.n_nodes, N_FIELDS)).max(axis=0)
+        out[N_FIELDS] = out[N_FIELDS + 2] = abs(y[lay.izm])
+        return out
 
     def factorise(self, values):
         """LU of the Newton matrix with ``values`` on ``self.pattern`` (banded with a border of globals)."""
         return BorderedBandedLU(self.banded, values, refine_with=self.pattern if self.regime == "III" else None)
-
-    def unknown_scale(self, y):
-        """Per-field maxima over the nodes, |Zm| for Zm and Zc, 1 for theta_d^2: the size of each unknown."""
-        lay = self.layout
-        out = np.empty_like(y)
-        out[: lay.izm] = np.tile(np.abs(y[: lay.izm].reshape(lay.n_nodes, N_FIELDS)).max(axis=0), lay.n_nodes)
-        out[lay.izm] = abs(y[lay.izm])
-        if lay.izc is not None:
-            out[lay.izc] = abs(y[lay.izm])
-        out[lay.itheta] = 1.0
-        return out
 
     def admissible(self, t, y) -> bool:
         """False rejects a Newton iterate: non-finite, Zm outside (Zc, 1), or a gap the mobility cannot take."""

@@ -16,8 +16,8 @@ residual is below ``newton_tol`` relative to the sum of the magnitudes of that r
 
 Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
 ``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (A, B)`` values on ``problem.pattern``,
-``factorise(values) -> object with solve(rhs)``, ``gdot_magnitude(y, gdot, gterms)``, ``unknown_scale(y)``,
-``admissible(t, y)``.
+``factorise(values) -> object with solve(rhs)``, ``row_scale(y, gterms)`` (per row, the sum of the magnitudes
+of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``.
 """
 
 from __future__ import annotations
@@ -62,20 +62,19 @@ class DAEProblem:
             rows, cols = np.divmod(np.arange(n * n), n)
             self._pattern = Pattern(rows, cols, (n, n))
         self._Rg = Rg
-        return Ry.ravel(), (Rg @ gy).ravel()
+        self._A = Ry.ravel()
+        return self._A, (Rg @ gy).ravel()
 
     def factorise(self, values):
         return SparseLU(self.pattern, values)
 
-    def gdot_magnitude(self, y, gdot, gterms):
-        return np.abs(self._Rg) @ gterms
+    def row_scale(self, y, gterms):
+        """Per row, sum_j |dR/dy_j| |y_j| + sum_g |dR/dgdot_g| gterms_g at the last linearisation."""
+        return self.pattern.matvec_abs(self._A, np.abs(y)) + np.abs(self._Rg) @ gterms
 
     def bdf_residual(self, t, y, a0, ghist):
         g = self.g(t, y)
         return self.residual(t, y, a0 * g + ghist), g
-
-    def unknown_scale(self, y):
-        return np.abs(y)
 
     def admissible(self, t, y):
         return True
@@ -183,14 +182,11 @@ class BDF2:
 
     def _linearise(self, t, y, gdot):
         self._lin = self.problem.linearise(t, y, gdot)
-        self._abs_A = self.problem.pattern.csr(np.abs(self._lin[0]))
         self.n_jacobians += 1
 
     def _row_scale(self, y, gdot, gterms):
         """Per row, the sum of the magnitudes of its terms: what a residual is judged against."""
-        p = self.problem
-        scale = self._abs_A @ p.unknown_scale(y) + p.gdot_magnitude(y, gdot, gterms)
-        return np.maximum(scale, 1e-300)
+        return np.maximum(self.problem.row_scale(y, gterms), 1e-300)
 
     def _newton(self, t, y0, a0, ghist):
         """Solve R(t, y, a0 g(y) + ghist) = 0 from y0: (ok, y, gdot, relative residual).
