@@ -49,6 +49,8 @@ localrules:
     figure_fig5,
     figure_fig6,
     figure_regime_map_dynamics,
+    figure_dynamic_regime_map,
+    dynamics_map_merge,
 
 
 rule all:

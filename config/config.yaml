@@ -16,6 +16,16 @@ dynamics:
     zm0: 1.0e-3
     contact: film           # the paper's experiments keep a liquid film between touching sheets
     delta: 1.0e-2           # film thickness in units of h0 (1.8 um for h0 = 0.18 mm)
+  map:                      # the dynamic regime map: 24 x 16 runs to rest, film model, Tanner with h0/l = 0.0072
+    grid:
+      E: {min: 1.0, max: 300.0, n: 24, spacing: log}
+      B: {min: 1.2, max: 8.0, n: 16, spacing: log}
+    aspect: 0.0072
+    tanner_gamma: 60.0
+    contact: film
+    delta: 1.0e-2
+    n_nodes: 41             # statuses and final regimes agree with 81 nodes (README)
+    chunks: 8
   cases:
     # Fig. 4: h0 = 0.18 mm, V100, glass sheets (Bs = 0.022 N m)
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}

@@ -236,6 +236,7 @@ def test_slurm_profile_dry_run_plans_the_chunks(slurm_dry_run):
     jobs = planned(out)
     assert jobs["statics_chunk"] == TINY["statics"]["chunks"] == 2, jobs
     assert jobs["statics_merge"] == 1 and jobs["dynamics_simulate"] == len(TINY["dynamics"]["cases"]), jobs
+    assert jobs["dynamics_map_chunk"] == TINY["dynamics"]["map"]["chunks"] == 2, jobs
     assert not (workdir / "results").exists()
 
 
@@ -247,6 +248,11 @@ def test_slurm_profile_gives_the_chunks_their_resources(slurm_dry_run):
     for block in blocks:
         text = "\n".join(block)
         assert "threads: 2" in text and "cpus_per_task=2" in text and "mem_mb=3000" in text, text
+    blocks = job_blocks(proc.stdout + proc.stderr, "dynamics_map_chunk")
+    assert len(blocks) == 2
+    for block in blocks:
+        text = "\n".join(block)
+        assert "mem_mb=1500" in text and "runtime=60" in text, text
 
 
 # ----------------------------------------------------------------------------------------------------

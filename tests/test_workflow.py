@@ -110,8 +110,19 @@ def test_smoke_dynamics_tables_and_figures(smoke):
     comparison = pd.read_csv(smoke / "results/tables/paper_comparison.csv")
     assert {"paper", "computed", "relative_difference", "reason"} <= set(comparison.columns)
     for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
-                 "regime_map_dynamics"):
+                 "regime_map_dynamics", "dynamic_regime_map"):
         assert (smoke / "results/figures" / f"{stem}.png").stat().st_size > 0, stem
+
+
+def test_smoke_dynamic_map_has_one_row_per_point(smoke):
+    import pandas as pd
+
+    grid = yaml.safe_load((smoke / "config/smoke.yaml").read_text())["dynamics"]["map"]["grid"]
+    table = pd.read_parquet(smoke / "results/dynamics/map.parquet")
+    assert len(table) == grid["E"]["n"] * grid["B"]["n"]
+    assert list(table["point"]) == list(range(len(table)))
+    assert table["run_status"].notna().all() and table["relation"].notna().all()
+    assert (smoke / "results/tables/dynamic_map_summary.csv").stat().st_size > 0
 
 
 def test_report_builds(smoke):

@@ -8,7 +8,7 @@ latency-wait: 60
 rerun-incomplete: true
 retries: 1
 show-failed-logs: true
-slurm-array-jobs: statics_chunk
+slurm-array-jobs: statics_chunk,dynamics_map_chunk
 default-resources:
   runtime: 30          # minutes
   mem_mb: 2000
@@ -23,4 +23,8 @@ set-resources:
   dynamics_simulate:
     runtime: 240
     mem_mb: 2000
+    cpus_per_task: 1
+  dynamics_map_chunk:     # tens of runs to rest per chunk, ~1-3 s each (README: map cost)
+    runtime: 60
+    mem_mb: 1500
     cpus_per_task: 1

@@ -11,6 +11,12 @@ statics:
 dynamics:
   solver:
     rtol: 1.0e-5
+  map:
+    grid:
+      E: {min: 3.0, max: 30.0, n: 2, spacing: log}
+      B: {min: 2.0, max: 2.0, n: 1, spacing: log}
+    n_nodes: 21
+    chunks: 2
   cases:
     rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}, n_nodes: 21}
 

@@ -46,4 +46,7 @@ def all_outputs():
     for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
                  "regime_map_dynamics"):
         outputs += figure_files(stem)
+    if config["dynamics"]["map"]["enabled"]:
+        outputs += ["results/dynamics/map.parquet", "results/tables/dynamic_map_summary.csv"]
+        outputs += figure_files("dynamic_regime_map")
     return outputs

@@ -1,4 +1,6 @@
 DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py")
+MAP_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
+                     PACKAGE / "analysis" / "measures.py", PACKAGE / "dynamic_map.py")
 
 
 rule case_parameters:
@@ -43,3 +45,34 @@ rule dynamics_contact_threshold:
         "logs/dynamics/contact_threshold.log",
     script:
         "../scripts/dynamics_contact_threshold.py"
+
+
+MAP = config["dynamics"]["map"]
+MAP_CHUNKS = range(MAP["chunks"])
+
+
+rule dynamics_map_chunk:
+    output:
+        "results/dynamics/map/chunk_{chunk}.parquet",
+    params:
+        map=canonical(MAP),
+        solver=canonical(config["dynamics"]["solver"]),
+        allow_tensile=config["statics"]["allow_tensile"],
+        code=MAP_CODE,
+    log:
+        "logs/dynamics/map/chunk_{chunk}.log",
+    script:
+        "../scripts/dynamics_map_chunk.py"
+
+
+rule dynamics_map_merge:
+    input:
+        expand("results/dynamics/map/chunk_{chunk}.parquet", chunk=MAP_CHUNKS),
+    output:
+        map="results/dynamics/map.parquet",
+        summary=report("results/tables/dynamic_map_summary.csv", caption="../report/dynamic_regime_map.rst",
+                       category="Dynamics"),
+    log:
+        "logs/dynamics/map/merge.log",
+    script:
+        "../scripts/dynamics_map_merge.py"

@@ -135,3 +135,18 @@ rule figure_regime_map_dynamics:
         "logs/figures/regime_map_dynamics.log",
     script:
         "../scripts/figure_regime_map_dynamics.py"
+
+
+rule figure_dynamic_regime_map:
+    input:
+        map="results/dynamics/map.parquet",
+        regime_map="results/statics/regime_map.parquet",
+        equilibria="results/statics/equilibria.parquet",
+    output:
+        report(figure_files("dynamic_regime_map"), caption="../report/dynamic_regime_map.rst", category="Dynamics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/dynamic_regime_map.log",
+    script:
+        "../scripts/figure_dynamic_regime_map.py"

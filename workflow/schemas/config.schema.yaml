@@ -147,6 +147,31 @@ properties:
           rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
           t_end: {$ref: "#/$defs/positive", default: 5.0}
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
+      map:
+        type: object
+        additionalProperties: false
+        description: >
+          the dynamic regime map: one run to rest per (E, B) grid point, k = Gamma h0 / (3 E l) from
+          tanner_gamma and aspect = h0 / l (or a fixed k), split into chunks jobs
+        properties:
+          enabled: {type: boolean, default: true}
+          grid:
+            type: object
+            additionalProperties: false
+            required: [E, B]
+            default: {E: {min: 1.0, max: 300.0, n: 24, spacing: log}, B: {min: 1.2, max: 8.0, n: 16, spacing: log}}
+            properties:
+              E: {$ref: "#/$defs/axis"}
+              B: {$ref: "#/$defs/axis"}
+          aspect: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.0072, description: h0 / l}
+          tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60}
+          k: {type: [number, "null"], minimum: 0, maximum: 1.0e+6, default: null,
+              description: a fixed Tanner constant instead of tanner_gamma and aspect}
+          contact: {type: string, enum: [sharp, film], default: film}
+          delta: {$ref: "#/$defs/positive", default: 1.0e-2, description: film thickness in units of h0}
+          n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
+          chunks: {type: integer, minimum: 1, maximum: 100000, default: 8}
+        default: {}
       cases:
         type: object
         default: {}

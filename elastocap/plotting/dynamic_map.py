@@ -1,0 +1,109 @@
+"""The dynamic regime map figure: where the runs end over (E, B), beside the static map, with t*/tau_ve and
+tau_wait as colour maps. Drawn from the map table (``elastocap.dynamic_map``) and the statics regime map."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
+
+from elastocap.plotting import style
+from elastocap.plotting.figures import _log_edges, _order_key, regime_labels
+from elastocap.plotting.style import math as sym
+
+RELATION_MARKERS = {"selected": ("o", "k"), "not_static": ("x", "k"), "not_at_rest": ("s", "m")}
+FINAL_ORDER = ("I", "II", "III", "filled", "failed")
+
+
+def _grid(table, column):
+    E = np.unique(table["E"].to_numpy(float))
+    B = np.unique(table["B"].to_numpy(float))
+    grid = np.full((B.size, E.size), np.nan)
+    grid[np.searchsorted(B, table["B"].to_numpy(float)), np.searchsorted(E, table["E"].to_numpy(float))] = column
+    return E, B, grid
+
+
+def _axes(ax, E, B):
+    ax.set(xscale="log", yscale="log", xlabel=f"{sym('E')}", ylabel=f"{sym('B')}")
+    ax.set_xlim(_log_edges(E)[[0, -1]])
+    ax.set_ylim(_log_edges(B)[[0, -1]])
+
+
+def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, formats=("png", "pdf"), dpi=150):
+    """Four panels on the map's (E, B) range: the static regimes (the Fig. 2 map), the final regime of each run
+    with the points where dynamics and statics differ marked, t*/tau_ve and tau_wait. Returns the caption."""
+    finals = table["final_regime"].fillna("failed").astype(str).where(
+        ~table["run_status"].isin(["error"]), "failed")
+    E, B, _ = _grid(table, np.zeros(len(table)))
+    E_lo, E_hi = _log_edges(E)[[0, -1]]
+    B_lo, B_hi = _log_edges(B)[[0, -1]]
+    inside = regime_map["E"].between(E_lo, E_hi) & regime_map["B"].between(B_lo, B_hi)
+    statics = regime_map[inside]
+    static_labels = regime_labels(statics, equilibria)
+    static_cats = sorted(static_labels.unique(), key=_order_key)
+    with style.context():
+        fig = style.figure((11.0, 8.2))
+        axes = fig.subplots(2, 2)
+        ax = axes[0, 0]
+        code = {c: i for i, c in enumerate(static_cats)}
+        sE, sB, sgrid = _grid(statics, [code[c] for c in static_labels])
+        cmap = ListedColormap([style.regime_colour(c) for c in static_cats])
+        ax.pcolormesh(_log_edges(sE), _log_edges(sB), np.ma.masked_invalid(sgrid), cmap=cmap,
+                      norm=BoundaryNorm(np.arange(len(static_cats) + 1) - 0.5, len(static_cats)), shading="flat",
+                      rasterized=True)
+        ax.legend(handles=[Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=c)
+                           for c in static_cats], fontsize=7, loc="lower left", ncols=2)
+        ax.set_title("static equilibria (compressive contact)")
+        _axes(ax, E, B)
+
+        ax = axes[0, 1]
+        cats = [c for c in FINAL_ORDER if c in set(finals)]
+        code = {c: i for i, c in enumerate(cats)}
+        _, _, fgrid = _grid(table, [code[c] for c in finals])
+        cmap = ListedColormap([style.regime_colour(c) for c in cats])
+        ax.pcolormesh(_log_edges(E), _log_edges(B), fgrid, cmap=cmap,
+                      norm=BoundaryNorm(np.arange(len(cats) + 1) - 0.5, len(cats)), shading="flat")
+        handles = [Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=f"ends in {c}")
+                   for c in cats]
+        for relation, (marker, colour) in RELATION_MARKERS.items():
+            sel = table["relation"] == relation
+            if sel.any():
+                ax.plot(table.loc[sel, "E"], table.loc[sel, "B"], marker, ls="", color=colour, mfc="none",
+                        ms=5, mew=0.9)
+                handles.append(Line2D([], [], ls="", marker=marker, color=colour, mfc="none",
+                                      label=f"{relation.replace('_', ' ')} ({int(sel.sum())})"))
+        ax.legend(handles=handles, fontsize=7, loc="lower left", ncols=2)
+        ax.set_title("final regime of the dynamics")
+        _axes(ax, E, B)
+
+        for ax, column, title in ((axes[1, 0], "t_star_over_tau_ve", f"{sym('tstar')} / {sym('tau_ve')}"),
+                                  (axes[1, 1], "tau_wait", r"$\tau_{wait}$ / " + sym("tau_ve"))):
+            values = table[column].astype(float).to_numpy()
+            positive = values[np.isfinite(values) & (values > 0)]
+            _, _, grid = _grid(table, np.where(values > 0, values, np.nan))
+            if positive.size:
+                mesh = ax.pcolormesh(_log_edges(E), _log_edges(B), np.ma.masked_invalid(grid), cmap="viridis",
+                                     norm=LogNorm(positive.min(), positive.max()), shading="flat")
+                fig.colorbar(mesh, ax=ax, label=title)
+            zero = np.isfinite(values) & (values == 0)
+            if zero.any():
+                ax.plot(table.loc[zero, "E"], table.loc[zero, "B"], ".", color="0.6", ms=2)
+            ax.set_title(title + (" (grey dots: 0)" if zero.any() else "") + " (blank: not at rest)")
+            _axes(ax, E, B)
+        style.save(fig, out_stem, formats, dpi)
+
+    n = len(table)
+    counts = table["relation"].value_counts()
+    ts = table["t_star_over_tau_ve"].astype(float)
+    tw = table["tau_wait"].astype(float)
+    ts, tw = ts[np.isfinite(ts)], tw[np.isfinite(tw) & (tw > 0)]
+    return (f"Dynamic regime map: {n} runs ({E.size} x {B.size} log grid, E {E.min():.3g}-{E.max():.3g}, "
+            f"B {B.min():.3g}-{B.max():.3g}) from Zm = 0.001 to rest. Top left: the static map on the same axes; "
+            f"top right: the final regime of each run (film states labelled as the sharp regimes), circles where "
+            f"several static branches coexist and the run selected one ({counts.get('selected', 0)}), crosses "
+            f"where it ends at rest in no admissible static state ({counts.get('not_static', 0)}), magenta "
+            f"squares where it did not come to rest ({counts.get('not_at_rest', 0)}). Bottom: t*/tau_ve "
+            + (f"({ts.min():.3g} to {ts.max():.3g})" if len(ts) else "(none at rest)")
+            + " and tau_wait/tau_ve "
+            + (f"({tw.min():.3g} to {tw.max():.3g} where positive)" if len(tw) else "(no plateau)") + ".")

@@ -1,0 +1,48 @@
+"""The dynamic regime map: one row per point, failures recorded with their reason, labels against the statics."""
+
+import numpy as np
+import pandas as pd
+
+from elastocap.dynamic_map import COLUMNS, map_points, run_chunk, summary
+from elastocap.dynamics.options import SolverOptions
+from elastocap.params import tanner_constant
+from elastocap.statics.search import equilibria_at
+
+CFG = {"grid": {"E": {"min": 2.0, "max": 60.0, "n": 3, "spacing": "log"},
+                "B": {"min": 1.5, "max": 4.0, "n": 2, "spacing": "log"}},
+       "aspect": 0.0072, "tanner_gamma": 60.0, "contact": "film", "delta": 0.01}
+
+
+def test_map_points_follow_the_grid_and_the_tanner_law():
+    pts = map_points(CFG)
+    assert len(pts) == 6 and list(pts["point"]) == list(range(6))
+    assert np.allclose(pts["E"][:3], np.geomspace(2.0, 60.0, 3)) and (pts["B"][:3] == 1.5).all()
+    assert np.allclose(pts["k"], [tanner_constant(E, 0.0072, 60.0) for E in pts["E"]])
+    fixed = map_points({**CFG, "k": 0.01})
+    assert (fixed["k"] == 0.01).all()
+
+
+def test_a_point_that_fails_is_a_row_with_its_reason():
+    pts = map_points(CFG).iloc[:2]
+    table = run_chunk(pts, SolverOptions(n_nodes=21, max_steps=5))
+    assert list(table.columns) == COLUMNS and len(table) == 2
+    assert (table["run_status"] == "max_steps").all()
+    assert table["reason"].str.contains("max_steps").all()
+    assert (table["relation"] == "not_at_rest").all()
+    counts = summary(table).set_index("quantity")["value"]
+    assert counts["n_points"] == 2 and counts["run_status=max_steps"] == 2
+
+
+def test_labels_match_the_statics_where_one_branch_exists():
+    """Points with a single static branch (I, II and III): the run comes to rest on it, with its regime."""
+    points = pd.DataFrame({"point": [0, 1, 2], "E": [2.7, 86.8, 182.7], "B": [2.0, 2.0, 2.9]})
+    points["k"] = [tanner_constant(E, 0.0072, 60.0) for E in points["E"]]
+    points["contact"], points["delta"] = "film", 0.01
+    table = run_chunk(points, SolverOptions(n_nodes=41))
+    for _, row in table.iterrows():
+        static = equilibria_at(row["E"], row["B"])
+        assert len(static) == 1
+        assert row["run_status"] == "equilibrium" and row["relation"] == "same"
+        assert row["final_regime"] == static[0]["regime"] == row["static_regime"]
+        assert abs(row["zm_end"] - static[0]["zm"]) < 0.02
+    assert list(table["final_regime"]) == ["I", "II", "III"]

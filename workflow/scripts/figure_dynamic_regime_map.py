@@ -1,0 +1,9 @@
+from _common import figure_stem, setup_log
+from elastocap.io import read_table
+from elastocap.plotting.dynamic_map import dynamic_regime_map
+
+log = setup_log(snakemake)
+fig = snakemake.params.figures
+inp = snakemake.input
+log.info(dynamic_regime_map(read_table(inp.map), read_table(inp.regime_map), read_table(inp.equilibria),
+                            figure_stem(snakemake), formats=fig["formats"], dpi=fig["dpi"]))
