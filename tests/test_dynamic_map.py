@@ -46,3 +46,19 @@ def test_labels_match_the_statics_where_one_branch_exists():
         assert row["final_regime"] == static[0]["regime"] == row["static_regime"]
         assert abs(row["zm_end"] - static[0]["zm"]) < 0.02
     assert list(table["final_regime"]) == ["I", "II", "III"]
+
+
+def test_a_film_touching_down_flat_keeps_its_step_size():
+    """E = 86.8, B = 1.36 (a map point): the tips reach the film where the sheets already lie flat on it, so
+    the label jumps I -> III at once. Located by redoing the step, that jump left a step of 1e-12 and the run
+    crawled to 200,000 steps; located on the dense output it reaches rest in a normal number of steps."""
+    E = float(np.geomspace(1.0, 300.0, 24)[18])
+    B = float(np.geomspace(1.2, 8.0, 16)[1])
+    from elastocap.dynamics.simulate import simulate
+
+    run = simulate(E, B, k=tanner_constant(E, 0.0072, 60.0), contact="film", delta=0.01, n_nodes=41,
+                   max_steps=5000)
+    assert run.status == "equilibrium" and run.n_steps < 3000
+    assert "I->III" in list(run.events["kind"])
+    touch = run.trajectory[run.trajectory["source"] == "interpolated"]
+    assert len(touch) >= 1 and (touch["regime"].iloc[0] == "III")

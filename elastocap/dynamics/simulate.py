@@ -30,7 +30,7 @@ from elastocap.dynamics.contact import (FILL_LEVEL, TRANSITIONS, film_parameters
 from elastocap.dynamics.options import DEFAULTS, SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem
 from elastocap.dynamics.status import RunStatus
-from elastocap.dynamics.stepper import BDF2, Event, crossed, locate_event
+from elastocap.dynamics.stepper import BDF2, Event, crossed, interpolate_event, locate_event
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
 
@@ -146,7 +146,7 @@ class Run:
             return problem.regime, float(problem.unpack(y).zc)
         return film_regime(problem.unpack(y), self.film[0], self.film_contact_factor)
 
-    def _record(self, problem, y, T, gdot, residual, label=None):
+    def _record(self, problem, y, T, gdot, residual, label=None, source="numeric"):
         u = problem.unpack(y)
         zmdot = float(gdot[problem.ig_zm]) if gdot is not None else rigid_speed(u.zm, self.E, self.B, self.k)[0]
         regime, zc = label or self._labels(problem, y)
@@ -155,7 +155,7 @@ class Run:
         self.rows.append(dict(T=T, zm=u.zm, zc=zc, h_tip=float(u.H[0]), h_min=float(u.H.min()), regime=regime,
                               tip_force=force, theta_d=u.theta_d, volume=float(volume),
                               inflow=float(inflow) if gdot is not None else zmdot, cell_volume=float(content),
-                              dzm_dT=zmdot, newton_residual=residual, status="ok", source="numeric"))
+                              dzm_dT=zmdot, newton_residual=residual, status="ok", source=source))
         return zmdot
 
     def _profile(self, problem, y, T):
@@ -169,9 +169,9 @@ class Run:
             rows = pd.concat([pd.DataFrame({"T": T, "Z": Zcs, "H": 0.0, "wet": False}), rows], ignore_index=True)
         self.profiles.append(rows)
 
-    def _event(self, kind, problem, y, T):
+    def _event(self, kind, problem, y, T, label=None):
         u = problem.unpack(y)
-        regime, zc = self._labels(problem, y)
+        regime, zc = label or self._labels(problem, y)
         self.events.append(dict(T=T, kind=kind, zm=u.zm, zc=zc, h_tip=float(u.H[0]), tip_force=reaction(problem, y)))
 
     def _analytic_rows(self, zm0, T0):
@@ -239,28 +239,33 @@ class Run:
             if not ok:
                 self._count(stepper)
                 return RunStatus(stepper.status), message
-            fired = None
-            new = []
-            for j, (e, _) in enumerate(events):
+            switch, labels, new = None, [], []
+            for j, (e, target) in enumerate(events):
                 v = float(e.function(stepper.t, stepper.y))
                 new.append(v)
-                if fired is None and crossed(e, values[j], v, armed[j]):
-                    fired = j
+                if crossed(e, values[j], v, armed[j]):
+                    if target == "label":
+                        labels.append(j)
+                    elif switch is None:
+                        switch = j
                 if not armed[j]:
                     armed[j] = abs(v) > e.tol
-            if fired is not None:
-                event, target = events[fired]
-                if not locate_event(stepper, event, t_old, values[fired]):
+            if switch is not None:
+                event, _ = events[switch]
+                if not locate_event(stepper, event, t_old, values[switch]):
                     self._count(stepper)
                     return RunStatus.EVENT_LOCATION_FAILED, f"could not locate event {event.name}"
                 new = [float(e.function(stepper.t, stepper.y)) for e, _ in events]
-                armed[fired] = False
+                armed[switch] = False
+                labels = []
+            elif labels:
+                self._label_changes(problem, stepper, [(events[j][0], values[j]) for j in labels], t_old)
+                for j in labels:
+                    armed[j] = False
+            fired = switch
             T, y = stepper.t, stepper.y
-            label = None
-            if fired is not None and events[fired][1] == "label":
-                label = self._film_label_across(events[fired][0].name, values[fired], problem, y)
             values = new
-            zmdot = self._record(problem, y, T, stepper.gdot, stepper.newton_residual, label)
+            zmdot = self._record(problem, y, T, stepper.gdot, stepper.newton_residual)
             while pending and T >= pending[0]:
                 pending.pop(0)
                 self._profile(problem, y, T)
@@ -270,8 +275,6 @@ class Run:
                 self._event(kind, problem, y, T)
             if fired is not None:
                 event, target = events[fired]
-                if target == "label":
-                    continue
                 self._event(event.name, problem, y, T)
                 self._profile(problem, y, T)
                 if target not in TRANSITIONS.values():
@@ -309,6 +312,24 @@ class Run:
                 self._count(stepper)
                 self._profile(problem, y, T)
                 return RunStatus.T_END, f"reached t_end = {o.t_end:g}"
+
+    def _label_changes(self, problem, stepper, fired, t_old):
+        """Film label events inside the last step: each located on the dense output (the step is kept: no
+        equation changes), recorded as an interpolated row with the label of the side it crossed to."""
+        located = sorted((interpolate_event(stepper, e, t_old, v0), e.name, v0) for e, v0 in fired)
+        dense, rate = stepper.dense_output(), stepper.dense_output(derivative=True)
+        for te, name, v0 in located:
+            if te >= stepper.t:
+                continue
+            ye = dense(te)
+            label = self._film_label_across(name, v0, problem, ye)
+            if label[0] == self.label:
+                continue
+            gdot = np.zeros(problem.m)
+            gdot[problem.ig_zm] = rate(te)[problem.layout.izm]
+            self._record(problem, ye, te, gdot, np.nan, label, source="interpolated")
+            self._event(f"{self.label}->{label[0]}", problem, ye, te, label)
+            self.label = label[0]
 
     def _film_label_across(self, name, value_before, problem, y):
         """The film label just past a located zero of a film event (the located state may sit a rounding

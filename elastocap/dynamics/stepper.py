@@ -36,7 +36,8 @@ REFRESH_RATE = 0.1
 factor per iteration."""
 """A factorisation is reused while a0 stays within this factor of the a0 it was made with (SUNDIALS IDA)."""
 
-__all__ = ["DAEProblem", "BDF2", "Event", "IntegrationResult", "integrate", "bdf_coefficients"]
+__all__ = ["DAEProblem", "BDF2", "Event", "IntegrationResult", "integrate", "bdf_coefficients", "locate_event",
+           "interpolate_event", "crossed"]
 
 
 class DAEProblem:
@@ -106,6 +107,23 @@ def lagrange(ts, ys, t):
         for i, ti in enumerate(ts):
             if i != j:
                 wj *= (t - ti) / (tj - ti)
+        out = wj * yj if out is None else out + wj * yj
+    return out
+
+
+def lagrange_derivative(ts, ys, t):
+    """The derivative at t of the polynomial through the points (ts, ys)."""
+    out = None
+    for j, (tj, yj) in enumerate(zip(ts, ys)):
+        wj = 0.0
+        for m, tm in enumerate(ts):
+            if m == j:
+                continue
+            term = 1.0 / (tj - tm)
+            for i, ti in enumerate(ts):
+                if i != j and i != m:
+                    term *= (t - ti) / (tj - ti)
+            wj += term
         out = wj * yj if out is None else out + wj * yj
     return out
 
@@ -307,10 +325,12 @@ class BDF2:
                                f"({'Newton did not converge' if not ok else 'error test failed'}; "
                                f"last relative residual {rel:.2e})")
 
-    def dense_output(self):
-        """The interpolant of the last step (through the last two or three accepted points)."""
+    def dense_output(self, derivative=False):
+        """The interpolant of the last step (through the last two or three accepted points), or its derivative."""
         ts = [q[0] for q in self._pts]
         ys = [q[1] for q in self._pts]
+        if derivative:
+            return lambda t: lagrange_derivative(ts, ys, t)
         return lambda t: lagrange(ts, ys, t)
 
     def redo_last_step(self, t_target):
@@ -363,6 +383,17 @@ def locate_event(stepper: BDF2, event: Event, t0, v0):
             return True
         te, ta, va = te - v * (te - ta) / (v - va), te, v
     return True
+
+
+def interpolate_event(stepper: BDF2, event: Event, t0, v0):
+    """Time of the zero of ``event`` inside the last step (which started at t0 with value v0), on the dense output,
+    leaving the step as it is (for events that change no equation: a record, not a restart)."""
+    t1 = stepper.t
+    dense = stepper.dense_output()
+    f = lambda s: float(event.function(s, dense(s)))
+    if v0 * f(t1) >= 0:
+        return t1
+    return brentq(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1)))
 
 
 def crossed(event: Event, v0, v, armed):

@@ -1,7 +1,7 @@
 # README assets: small copies of the key figures and the comparison tables under docs/, spliced into the
 # README between its markers. Not part of `all`: `make docs` runs it after a full reproduction.
 DOC_FIGURES = ["fig2_regime_map", "fig2_profiles", "fig3_equilibrium_time", "fig4_regimes", "fig5_collapse",
-               "fig6_power_laws", "regime_map_dynamics"]
+               "fig6_power_laws", "regime_map_dynamics", "dynamic_regime_map"]
 
 
 rule docs:
@@ -9,6 +9,8 @@ rule docs:
         figures=expand("results/figures/{stem}.png", stem=DOC_FIGURES),
         comparison="results/tables/paper_comparison.md",
         film="results/tables/film_study.csv",
+        film_fits="results/tables/film_delta_fits.csv",
+        map_summary="results/tables/dynamic_map_summary.csv",
         threshold="results/tables/contact_threshold.csv",
         measures="results/tables/dynamics_measures.csv",
     output:
