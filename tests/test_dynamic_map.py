@@ -60,5 +60,6 @@ def test_a_film_touching_down_flat_keeps_its_step_size():
                    max_steps=5000)
     assert run.status == "equilibrium" and run.n_steps < 3000
     assert "I->III" in list(run.events["kind"])
-    touch = run.trajectory[run.trajectory["source"] == "interpolated"]
-    assert len(touch) >= 1 and (touch["regime"].iloc[0] == "III")
+    flat = run.events[run.events["kind"] == "I->III"]["T"].iloc[0]
+    row = run.trajectory[run.trajectory["T"] == flat]
+    assert list(row["source"]) == ["interpolated"] and list(row["regime"]) == ["III"]
