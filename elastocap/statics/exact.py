@@ -24,6 +24,8 @@ Regimes and their reduction:
 Admissibility (model.md table): 0 < zm < 1; I: H(0) > 0 (H'' = -G Z^3/6 < 0, so H is concave and its
 minimum on [0, zm] is at an end); II: H'(0) >= 0 and H'''(0) >= 0 (H/Z is concave in Z^2, so H > 0 on
 (0, zm] iff H'(0) >= 0); III: 0 < zc < zm, f > 0; all: the dry cubic on (zm, 1] stays positive.
+Other readings of the paper (elastocap.statics.conventions) are options of enumerate_equilibria: any sign
+of the II tip force (allow_tensile), II without H'(0) >= 0 (require_tip_slope=False), stable branches only.
 
 Filled: the meniscus at the clamp, zm = 1, the dry region vanishes and H(1) = 1, so the quasi-static
 suction-minus-head there is R(1) = 1 - B, independent of E. The liquid fills the gap when B <= 1 and the
@@ -190,15 +192,15 @@ def _at_meniscus(regime, G, zm, zc=None):
 
 # ----------------------------------------------------------------------------- regimes I and II
 
-def _lower_end_I_II(regime, wet, allow_tensile):
+def _lower_end_I_II(regime, wet, allow_tensile, require_tip_slope):
     """The lower-end conditions of the model.md table on I or II shapes (wet coefficients, one row each):
-    I: H(0) > 0; II: H'(0) >= 0 and, unless allow_tensile, H'''(0) >= 0. Returns (admissible, the tip
-    fields h_tip, tip_force, slope_tip of the branch record)."""
+    I: H(0) > 0; II: H'(0) >= 0 unless not require_tip_slope, and H'''(0) >= 0 unless allow_tensile.
+    Returns (admissible, the tip fields h_tip, tip_force, slope_tip of the branch record)."""
     zero = np.zeros(wet.shape[0])
     if regime == "I":
         return wet[:, 0] > 0, dict(h_tip=wet[:, 0], tip_force=zero, slope_tip=zero)
     tip_force, slope = 6.0 * wet[:, 3], wet[:, 1]
-    ok = slope >= 0
+    ok = slope >= 0 if require_tip_slope else np.ones(len(slope), dtype=bool)
     if not allow_tensile:
         ok &= tip_force >= 0
     return ok, dict(h_tip=zero, tip_force=tip_force, slope_tip=slope)
@@ -208,13 +210,13 @@ def _take(fields, ok):
     return {k: v[ok] for k, v in fields.items()}
 
 
-def _regime_I_II(regime, E, B, allow_tensile):
+def _regime_I_II(regime, E, B, allow_tensile, require_tip_slope):
     G = B * E
     coefs = _equilibrium_coefficients(regime, G, B)
     point, zm = bracketed_roots_in(coefs, 0.0, _ZM_MAX)
     Gp, Bp = G[point], B[point]
     wet, (h, _, moment, shear) = _at_meniscus(regime, Gp, zm)
-    ok, tip = _lower_end_I_II(regime, wet, allow_tensile)
+    ok, tip = _lower_end_I_II(regime, wet, allow_tensile, require_tip_slope)
     ok &= _dry_positive(h, moment, shear, zm)
     _, der = horner(coefs[point].T, zm)
     dR = -der
@@ -347,7 +349,7 @@ def _filled_stable(B, dR):
     return (r > 0) | ((r == 0) & (dR < 0))
 
 
-def _filled(E, B, allow_tensile):
+def _filled(E, B, allow_tensile, require_tip_slope):
     sel = np.nonzero(B <= 1.0)[0]
     parts = []
     if len(sel) == 0:
@@ -357,7 +359,7 @@ def _filled(E, B, allow_tensile):
     for regime in ("I", "II"):
         wet, _ = _wet_local(regime, G, one)
         h1 = _eval_local(wet, one)
-        ok, tip = _lower_end_I_II(regime, wet, allow_tensile)
+        ok, tip = _lower_end_I_II(regime, wet, allow_tensile, require_tip_slope)
         _, der = horner(_equilibrium_coefficients(regime, G, B[sel]).T, one)
         dR = -der
         parts.append(Branches.of(E, B, sel[ok], "filled", zm=one[ok], dR_ds=dR[ok],
@@ -380,14 +382,19 @@ def _filled(E, B, allow_tensile):
 
 # ----------------------------------------------------------------------------- public API
 
-def enumerate_equilibria(E, B, *, allow_tensile=False, mesh_size=(200, 200)) -> Branches:
+def enumerate_equilibria(E, B, *, allow_tensile=False, require_tip_slope=True, stable_only=False,
+                         mesh_size=(200, 200)) -> Branches:
     """Every admissible static equilibrium (regimes I, II, III and filled) at each (E, B) point.
 
-    E, B: 1-D arrays of equal length (E > 0, B > 0). allow_tensile=True drops the sign condition on the
-    tip contact force of regime II (regime III is unaffected, see the module docstring). mesh_size is the
-    (wet length, contact fraction) resolution of the simplicial sweep that brackets the regime III roots
-    before Newton polish. Points with no admissible equilibrium contribute no branch. Output sorted by
-    point, then regime, then zm.
+    E, B: 1-D arrays of equal length (E > 0, B > 0). The defaults are the model.md table; the other
+    settings are the alternative readings compared by :mod:`elastocap.statics.conventions`:
+    allow_tensile=True drops the sign condition on the tip contact force of regime II (regime III is
+    unaffected, see the module docstring); require_tip_slope=False drops H'(0) >= 0 in regime II (with
+    H'(0) < 0 the sheets cross just above the touching tips); stable_only=True keeps only the
+    quasi-statically stable branches. The first two apply to the shapes of the filled branches as well.
+    mesh_size is the (wet length, contact fraction) resolution of the simplicial sweep that brackets the
+    regime III roots before Newton polish. Points with no admissible equilibrium contribute no branch.
+    Output sorted by point, then regime, then zm.
     """
     E = np.atleast_1d(np.asarray(E, dtype=float))
     B = np.atleast_1d(np.asarray(B, dtype=float))
@@ -395,9 +402,10 @@ def enumerate_equilibria(E, B, *, allow_tensile=False, mesh_size=(200, 200)) -> 
         raise ValueError("E and B must be 1-D arrays of equal length")
     if np.any(~np.isfinite(E) | ~np.isfinite(B) | (E <= 0) | (B <= 0)):
         raise ValueError("E and B must be positive and finite")
-    parts = [_regime_I_II("I", E, B, allow_tensile), _regime_I_II("II", E, B, allow_tensile),
-             _regime_III(E, B, mesh_size)] + _filled(E, B, allow_tensile)
-    return Branches.concatenate(parts).sorted()
+    parts = [_regime_I_II(r, E, B, allow_tensile, require_tip_slope) for r in ("I", "II")]
+    parts += [_regime_III(E, B, mesh_size)] + _filled(E, B, allow_tensile, require_tip_slope)
+    branches = Branches.concatenate(parts).sorted()
+    return branches.take(np.flatnonzero(branches.stable)) if stable_only else branches
 
 
 def profile(regime, E, B, zm, zc, Z, order=0):
@@ -449,7 +457,7 @@ def shape_at(regime, E, B, zm, *, allow_tensile=False) -> QuasiStaticShape:
         wet, (h, _, moment, shear) = _at_meniscus(regime, G, zm_arr)
         _, der = horner(_equilibrium_coefficients(regime, np.array([G]), np.array([float(B)])).T, zm_arr)
         dR = -der
-        ok, _ = _lower_end_I_II(regime, wet, allow_tensile)
+        ok, _ = _lower_end_I_II(regime, wet, allow_tensile, True)
         ok &= _dry_positive(h, moment, shear, zm_arr)
     elif regime == "III":
         _, zc = companion_roots_in(_edge_coefficients(G, zm_arr[0]), 0.0, zm_arr[0])
