@@ -4,6 +4,10 @@ statics:
     E: {min: 0.1, max: 1000.0, n: 20, spacing: log}
     B: {min: 1.0, max: 10.0, n: 15, spacing: log}
   chunks: 2
+  conventions:              # B = 2 is a node of this axis (the statements are read there)
+    grid:
+      E: {min: 0.1, max: 1000.0, n: 40, spacing: log}
+      B: {min: 1.0, max: 10.0, n: 10, spacing: linear}
 
 dynamics:
   solver:

@@ -97,6 +97,27 @@ def _case_errors(name, case):
             yield f"{_key((*path, 'dimensionless'))}: needs 'k' (0 for no dynamic contact angle) or 'tanner_gamma' with 'aspect'"
 
 
+def _conventions_errors(statics):
+    """statics.conventions.grid: ordered axes and a B row where elastocap.statics.conventions reads the paper's
+    statements."""
+    from .statics.conventions import B_ROW_RTOL, PAPER
+
+    conventions = statics.get("conventions", {}) if isinstance(statics, dict) else {}
+    grid = conventions.get("grid", {}) if isinstance(conventions, dict) else {}
+    if not isinstance(grid, dict):
+        return
+    path = ("statics", "conventions", "grid")
+    for axis in ("E", "B"):
+        yield from _axis_errors(grid.get(axis), (*path, axis))
+    try:
+        B = grid_axis(grid["B"])
+    except (KeyError, TypeError, ValueError):
+        return
+    if B.size and np.min(np.abs(B / PAPER["B"] - 1.0)) > B_ROW_RTOL:
+        yield (f"{_key((*path, 'B'))}: no value within {B_ROW_RTOL:.0%} of B = {PAPER['B']:g}, where the paper's "
+               f"Fig. 2 statements are read (nearest {B[np.argmin(np.abs(np.log(B / PAPER['B'])))]:.4g})")
+
+
 def check_config(config, schema) -> list[str]:
     """Every problem with `config`, one message each, naming the offending key; [] when it is valid."""
     if not isinstance(config, dict):
@@ -115,6 +136,7 @@ def check_config(config, schema) -> list[str]:
                 errors.append(f"statics.grid: {n} points is more than the supported {MAX_GRID_POINTS}")
         except (KeyError, TypeError):
             pass
+    errors += _conventions_errors(config.get("statics"))
     dynamics = config.get("dynamics", {}) if isinstance(config.get("dynamics"), dict) else {}
     threshold = dynamics.get("contact_threshold", {})
     E_range = threshold.get("E_range") if isinstance(threshold, dict) else None

@@ -27,6 +27,7 @@ def mutate(path, value):
 
 DELETE = object()
 E_AXIS = ("statics", "grid", "E")
+CONVENTIONS_GRID = ("statics", "conventions", "grid")
 FIG4A = {"dimensional": {"length": 0.022, "h0": 0.00018, "fluid": "V100"}}
 
 BAD = {
@@ -39,6 +40,10 @@ BAD = {
     "NaN bound": (mutate((*E_AXIS, "max"), float("nan")), "statics.grid.E.max"),
     "infinite bound": (mutate((*E_AXIS, "max"), float("inf")), "statics.grid.E.max"),
     "min > max": (mutate(E_AXIS, {"min": 10.0, "max": 1.0, "n": 3}), "statics.grid.E"),
+    "conventions grid without B = 2": (mutate(CONVENTIONS_GRID + ("B",), {"min": 3.0, "max": 10.0, "n": 4}),
+                                       "statics.conventions.grid.B"),
+    "conventions grid min > max": (mutate(CONVENTIONS_GRID + ("E",), {"min": 10.0, "max": 1.0, "n": 3}),
+                                   "statics.conventions.grid.E"),
     "unknown spacing": (mutate((*E_AXIS, "spacing"), "cubic"), "statics.grid.E.spacing"),
     "unknown top-level key": (mutate(("plots",), {}), "plots"),
     "unknown statics key": (mutate(("statics", "gird"), {}), "statics.gird"),

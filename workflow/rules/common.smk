@@ -32,7 +32,8 @@ def figure_files(stem):
 def all_outputs():
     outputs = ["results/statics/equilibria.parquet", "results/statics/regime_map.parquet",
                "results/tables/statics_summary.csv", "results/statics/example_profiles.parquet",
-               "results/tables/regime_I_edge_exponents.csv", "results/tables/cases.csv"]
+               "results/tables/regime_I_edge_exponents.csv", "results/tables/fig2_conventions.csv",
+               "results/tables/cases.csv"]
     outputs += expand("results/dynamics/{case}/parameters.json", case=CASES)
     outputs += figure_files("cases_EB") + figure_files("fig2_regime_map") + figure_files("fig2_profiles")
     outputs += figure_files("fig2_regime_map_other_convention")

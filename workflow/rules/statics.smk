@@ -83,3 +83,15 @@ rule statics_other_convention:
         "logs/statics/other_convention.log",
     script:
         "../scripts/statics_chunk.py"
+
+
+rule statics_conventions:
+    output:
+        "results/tables/fig2_conventions.csv",
+    params:
+        conventions=canonical(config["statics"]["conventions"]),
+        code=STATICS_CODE,
+    log:
+        "logs/statics/conventions.log",
+    script:
+        "../scripts/statics_conventions.py"

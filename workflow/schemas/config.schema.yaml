@@ -102,6 +102,22 @@ properties:
             type: object
             default: {small_B: [1.1, 3.0], large_B: [100.0, 1000.0]}
             additionalProperties: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      conventions:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          results/tables/fig2_conventions.csv: the map under each admissibility convention of
+          elastocap.statics.conventions and which reproduce the paper's three Fig. 2 statements; the
+          grid needs a B row within 5 % of B = 2, where the statements are read
+        properties:
+          grid:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              E: {$ref: "#/$defs/axis", default: {min: 0.1, max: 1000.0, n: 400, spacing: log}}
+              B: {$ref: "#/$defs/axis", default: {min: 1.0, max: 10.0, n: 46, spacing: linear}}
     required: [grid]
   dynamics:
     type: object
