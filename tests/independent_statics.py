@@ -14,8 +14,9 @@ the roots are counted and isolated exactly, on the rational values of the point'
          quintic P1(c, s) at which P2 vanishes (the common root); 0 < c < s is kept.
 
 Admissibility is checked on the shapes themselves, sampled, from model.md's table (not from exact.py's
-closed-form arguments): I  H > 0 on [0, s]; II  H > 0 on (0, s], H'(0) >= 0 and (unless allow_tensile)
-H'''(0) >= 0; III  H > 0 on (c, s] and the edge force A = H'''(c+) > 0; all: the dry cubic > 0 on [s, 1].
+closed-form arguments): I  H > 0 on [0, s]; II  H > 0 on (0, s] and H'(0) >= 0 (neither when not
+require_tip_slope) and (unless allow_tensile) H'''(0) >= 0; III  H > 0 on (c, s] and the edge force
+A = H'''(c+) > 0; all: the dry cubic > 0 on [s, 1].
 """
 
 from __future__ import annotations
@@ -126,11 +127,12 @@ def _isolated_roots(p):
     return out
 
 
-def _positive(regime, zm, zc, G, lower_open):
-    """H > 0 on the wet part (open at its lower end if lower_open) and on the dry cubic, by sampling."""
+def _positive(regime, zm, zc, G, lower_open, wet=True):
+    """H > 0 on the wet part (open at its lower end if lower_open; skipped unless wet) and on the dry cubic,
+    by sampling."""
     fs = _setup()["shape"][regime]
     Zw = np.linspace(zc, zm, _SAMPLES)[1 if lower_open else 0:]
-    if not np.all(fs[0](Zw, zm, zc, G) > 0):
+    if wet and not np.all(fs[0](Zw, zm, zc, G) > 0):
         return False
     h, dh, m, q = (float(f(zm, zm, zc, G)) for f in fs)
     Zd = np.linspace(zm, 1.0, _SAMPLES)
@@ -138,9 +140,10 @@ def _positive(regime, zm, zc, G, lower_open):
     return bool(np.all(h + dh * X + m * X**2 / 2 + q * X**3 / 6 > 0))
 
 
-def equilibria(E, B, *, allow_tensile=False):
+def equilibria(E, B, *, allow_tensile=False, require_tip_slope=True):
     """Every admissible equilibrium of regimes I, II, III at (E, B) (floats, taken as exact rationals):
-    a list of dicts regime, zm, zc, stable (None in III), sorted by regime then zm."""
+    a list of dicts regime, zm, zc, stable (None in III), and in II the tip force H'''(0) and slope H'(0),
+    sorted by regime then zm."""
     setup = _setup()
     g, b = Fraction(E) * Fraction(B), Fraction(B)
     G, Bf = float(g), float(b)
@@ -148,13 +151,15 @@ def equilibria(E, B, *, allow_tensile=False):
     for regime in ("I", "II"):
         fs = setup["shape"][regime]
         for zm, left, right in _isolated_roots(_at(setup[regime], g, b)):
+            tip = {}
             if regime == "I":
                 ok = _positive("I", zm, 0.0, G, lower_open=False)
             else:
-                ok = (fs[1](0.0, zm, 0.0, G) >= 0 and (allow_tensile or fs[3](0.0, zm, 0.0, G) >= 0)
-                      and _positive("II", zm, 0.0, G, lower_open=True))
+                tip = dict(tip_force=float(fs[3](0.0, zm, 0.0, G)), slope=float(fs[1](0.0, zm, 0.0, G)))
+                ok = ((tip["slope"] >= 0 or not require_tip_slope) and (allow_tensile or tip["tip_force"] >= 0)
+                      and _positive("II", zm, 0.0, G, lower_open=True, wet=require_tip_slope))
             if ok:
-                out.append(dict(regime=regime, zm=zm, zc=0.0, stable=left < 0 < right))
+                out.append(dict(regime=regime, zm=zm, zc=0.0, stable=left < 0 < right, **tip))
     for zm, _, _ in _isolated_roots(_at(setup["III"], g, b)):
         c = np.roots([f(zm, G) for f in setup["P1_in_c"]])
         c = c[np.abs(c.imag) < 1e-6].real

@@ -161,7 +161,7 @@ def _example(convention: Convention) -> dict:
     E, B = PAPER["example_II"]
     branches = exact.enumerate_equilibria(np.array([E]), np.array([B]), **convention.options)
     ii = branches.regime == "II"
-    fmt = lambda values: ";".join(f"{v:.6g}" for v in values)  # noqa: E731
+    fmt = lambda values: ";".join(f"{v:.12g}" for v in values)  # noqa: E731
     return {"example_E": E, "example_B": B,
             "example_regimes": combinations(branches.point, branches.regime, 1)[0],
             "example_II_tip_force": fmt(branches.tip_force[ii]), "example_II_slope": fmt(branches.slope_tip[ii]),
