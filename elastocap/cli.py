@@ -7,7 +7,7 @@ import json
 import math
 import sys
 
-from . import params
+from . import equilibria, parameters, params, simulate
 from .dynamics.options import DEFAULTS
 
 
@@ -65,15 +65,13 @@ def _print_table(rows: list[tuple[str, object, str]]) -> None:
 
 def _cmd_params(args) -> int:
     if args.fluid is not None:
-        fluid = params.fluid(args.fluid)
+        liquid = {"fluid": args.fluid}
     else:
-        given = [args.viscosity, args.density, args.surface_tension]
-        if any(v is None for v in given):
+        liquid = {"viscosity": args.viscosity, "density": args.density, "surface_tension": args.surface_tension}
+        if None in liquid.values():
             return _fail(args, "argument --fluid: give --fluid or all of --viscosity, "
                                "--density, --surface-tension")
-        fluid = params.Fluid(*given)
-    d = params.dimensionless(args.length, args.h0, args.stiffness, fluid.viscosity, fluid.density,
-                             fluid.surface_tension, args.tanner_gamma)
+    d = parameters(args.length, args.h0, stiffness=args.stiffness, tanner_gamma=args.tanner_gamma, **liquid)
     if args.json:
         print(json.dumps(d.as_dict(), indent=2, sort_keys=True))
         return 0
@@ -93,12 +91,11 @@ def _cmd_params(args) -> int:
 
 def _cmd_equilibria(args) -> int:
     from .config import MAX_STATICS_E
-    from .statics.search import equilibria_at
 
     if args.E > MAX_STATICS_E:
         return _fail(args, f"argument --E: {args.E:g} is above the largest supported E ({MAX_STATICS_E:g})")
-    rows = equilibria_at(args.E, args.B, allow_tensile=args.allow_tensile,
-                         collocation_only=args.collocation_only, n_nodes=args.n_nodes)
+    rows = equilibria(args.E, args.B, allow_tensile=args.allow_tensile, collocation_only=args.collocation_only,
+                      n_nodes=args.n_nodes).to_dict("records")
     if args.json:
         print(json.dumps(rows, indent=2))
         return 0
@@ -116,7 +113,6 @@ def _cmd_equilibria(args) -> int:
 def _cmd_simulate(args) -> int:
     from pathlib import Path
 
-    from .dynamics.simulate import simulate
     from .io import write_table
     from .params import tanner_constant
 

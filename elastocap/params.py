@@ -44,6 +44,24 @@ def fluid(name: str) -> Fluid:
         raise ValueError(f"unknown fluid {name!r}; known: {', '.join(sorted(FLUIDS))}") from None
 
 
+_preset = fluid  # for `resolve_fluid`, whose argument of that name shadows it
+
+
+def resolve_fluid(fluid=None, viscosity=None, density=None, surface_tension=None) -> Fluid:
+    """The liquid of a set-up given one of two ways: ``fluid``, a preset name or a ``Fluid``, or all three of
+    ``viscosity``, ``density``, ``surface_tension`` (a ValueError for both ways, or for neither)."""
+    properties = {"viscosity": viscosity, "density": density, "surface_tension": surface_tension}
+    given = [name for name, value in properties.items() if value is not None]
+    if fluid is not None:
+        if given:
+            raise ValueError(f"give fluid or {', '.join(properties)}, not both")
+        return fluid if isinstance(fluid, Fluid) else _preset(fluid)
+    if len(given) != len(properties):
+        missing = [name for name in properties if name not in given]
+        raise ValueError(f"give fluid or all of {', '.join(properties)} (missing {', '.join(missing)})")
+    return Fluid(**properties)
+
+
 def capillary_gravity_length(h0, density, surface_tension, g=GRAVITY):
     """l_cg = gamma / (rho g h0): the rigid-plate Jurin height."""
     return surface_tension / (density * g * h0)
