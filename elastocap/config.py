@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from . import params
+from . import parameters, params
 from .dynamics.options import DEFAULTS
 
 MAX_GRID_POINTS = 10**8
@@ -162,7 +162,7 @@ def resolve_case(case: dict, solver: dict) -> dict:
     Settings a case does not give come from ``solver`` (the ``dynamics.solver`` section), then from
     ``elastocap.dynamics.options.DEFAULTS``; ``delta`` and ``film_amplitude`` are None for sharp runs.
 
-    Dimensional cases go through `elastocap.params.dimensionless`; a dimensionless case has k given, or
+    Dimensional cases go through `elastocap.parameters`; a dimensionless case has k given, or
     k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.
     """
     contact = case.get("contact", solver.get("contact", DEFAULTS.contact))
@@ -176,11 +176,9 @@ def resolve_case(case: dict, solver: dict) -> dict:
     }
     if "dimensional" in case:
         d = dict(case["dimensional"])
-        fluid = params.fluid(d["fluid"]) if "fluid" in d else params.Fluid(
-            d["viscosity"], d["density"], d["surface_tension"])
-        dims = params.dimensionless(
-            d["length"], d["h0"], d.get("stiffness", params.GLASS.stiffness), fluid.viscosity,
-            fluid.density, fluid.surface_tension, d.get("tanner_gamma", params.TANNER_GAMMA))
+        fluid = params.resolve_fluid(d.get("fluid"), d.get("viscosity"), d.get("density"), d.get("surface_tension"))
+        dims = parameters(d["length"], d["h0"], stiffness=d.get("stiffness"), fluid=fluid,
+                          tanner_gamma=d.get("tanner_gamma"))
         run.update(dims.as_dict())
         run.update(fluid=d.get("fluid"), viscosity=fluid.viscosity)
     else:

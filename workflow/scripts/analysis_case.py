@@ -2,18 +2,18 @@ import numpy as np
 import pandas as pd
 
 from _common import setup_log
+from elastocap import equilibria
 from elastocap.analysis.measures import matching_equilibrium, rigid_curve, summarise
 from elastocap.dynamics.contact import INTERIOR_CONTACT_GAP
 from elastocap.io import read_json, read_table, write_json, write_table
 from elastocap.statics.collocation import solve_film_continued
-from elastocap.statics.search import equilibria_at
 
 log = setup_log(snakemake)
 trajectory = read_table(snakemake.input.trajectory)
 result = read_json(snakemake.input.result)
 run = result["run"]
 params = {**run, "case": snakemake.wildcards.case, "run_status": result["status"]}
-statics = pd.DataFrame(equilibria_at(run["E"], run["B"], allow_tensile=snakemake.params.allow_tensile))
+statics = equilibria(run["E"], run["B"], allow_tensile=snakemake.params.allow_tensile)
 statics["E"], statics["B"] = run["E"], run["B"]
 zm_end = float(trajectory["zm"].iloc[-1]) if len(trajectory) else np.nan
 film = run.get("contact") == "film"

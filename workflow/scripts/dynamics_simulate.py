@@ -1,6 +1,6 @@
 from _common import setup_log
+from elastocap import simulate
 from elastocap.dynamics.options import SolverOptions
-from elastocap.dynamics.simulate import simulate
 from elastocap.io import write_json, write_table
 
 log = setup_log(snakemake)
