@@ -7,9 +7,7 @@ one message per problem, each starting with the dotted key it is about.
 
 from __future__ import annotations
 
-import hashlib
 import math
-from pathlib import Path
 
 import numpy as np
 import yaml
@@ -186,25 +184,3 @@ def resolve_case(case: dict, solver: dict) -> dict:
         k = d["k"] if "k" in d else params.tanner_constant(d["E"], d["aspect"], d["tanner_gamma"])
         run.update(E=float(d["E"]), B=float(d["B"]), G=float(d["E"] * d["B"]), k=float(k))
     return run
-
-
-def code_hash(*paths) -> str:
-    """SHA-256 of the Python sources at `paths` (files or directories), so that a change of solver code
-    reruns the rules that run it."""
-    digest = hashlib.sha256()
-    for root in map(Path, paths):
-        files = sorted(root.rglob("*.py")) if root.is_dir() else [root]
-        for path in files:
-            digest.update(path.name.encode())
-            digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
-
-
-def canonical(node):
-    """`node` with every mapping's keys sorted: Snakemake compares params by their text, so key order
-    in a config file must not look like a change."""
-    if isinstance(node, dict):
-        return {k: canonical(node[k]) for k in sorted(node)}
-    if isinstance(node, list):
-        return [canonical(v) for v in node]
-    return node

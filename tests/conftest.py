@@ -7,6 +7,10 @@ import pytest
 from workflow_copy import copy_workflow  # noqa: F401  (re-exported for the tests)
 
 ROOT = Path(__file__).resolve().parents[1]
+WORKFLOW_LIB = ROOT / "workflow" / "lib"
+"""The workflow's own Python helpers (``rerun_params``), importable by the tests as the rules import them."""
+if str(WORKFLOW_LIB) not in sys.path:
+    sys.path.insert(0, str(WORKFLOW_LIB))
 BIN = Path(sys.executable).parent
 
 

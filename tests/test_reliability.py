@@ -25,7 +25,8 @@ import pytest
 import yaml
 
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
-from elastocap.config import check_config, code_hash, grid_points, load_schema
+from elastocap.config import check_config, grid_points, load_schema
+from rerun_params import canonical, code_hash
 from test_config import BAD, WORKFLOW_BAD
 from test_workflow import planned
 
@@ -436,6 +437,14 @@ def test_code_hash_follows_file_contents_not_location(tmp_path):
     # A new file counts too.
     (first / "statics" / "extra.py").write_text("X = 1\n")
     assert code_hash(*(first / p for p in parts)) not in (original, changed)
+
+
+def test_canonical_params_do_not_depend_on_key_order():
+    one = {"b": 1, "a": {"y": [{"q": 1, "p": 2}], "x": 0.5}}
+    other = {"a": {"x": 0.5, "y": [{"p": 2, "q": 1}]}, "b": 1}
+    assert str(one) != str(other)
+    assert str(canonical(one)) == str(canonical(other)) == "{'a': {'x': 0.5, 'y': [{'p': 2, 'q': 1}]}, 'b': 1}"
+    assert canonical(one) == one  # the same content
 
 
 @workflow

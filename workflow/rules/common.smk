@@ -1,9 +1,16 @@
 # Shared helpers: output lists and the config subsections that each rule receives as params, so that
 # Snakemake's params rerun trigger sees exactly what a rule depends on.
+import os
+import sys
 from pathlib import Path
 
 import elastocap
-from elastocap.config import canonical, code_hash, resolve_case
+from elastocap.config import resolve_case
+
+WORKFLOW_LIB = os.path.join(os.path.abspath(workflow.basedir), "workflow", "lib")
+if WORKFLOW_LIB not in sys.path:
+    sys.path.insert(0, WORKFLOW_LIB)
+from rerun_params import canonical, code_hash
 
 PACKAGE = Path(elastocap.__file__).parent
 STATICS_CODE = code_hash(PACKAGE / "statics", PACKAGE / "discretization", PACKAGE / "model.py")
