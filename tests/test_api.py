@@ -14,11 +14,7 @@ from conftest import subprocess_env
 from elastocap import cli, params
 from elastocap.dynamics.options import DEFAULTS
 from elastocap.statics.branch import JSON_FIELDS
-
-
-def run_cli(*args):
-    return subprocess.run([sys.executable, "-m", "elastocap", *args], capture_output=True, text=True,
-                          env=subprocess_env(), timeout=120)
+from test_cli import cli as run_cli
 
 
 def test_import_loads_no_solver():
