@@ -7,14 +7,12 @@ one message per problem, each starting with the dotted key it is about.
 
 from __future__ import annotations
 
-import hashlib
 import math
-from pathlib import Path
 
 import numpy as np
 import yaml
 
-from . import params
+from . import parameters, params
 from .dynamics.options import DEFAULTS
 
 MAX_GRID_POINTS = 10**8
@@ -184,7 +182,7 @@ def resolve_case(case: dict, solver: dict) -> dict:
     Settings a case does not give come from ``solver`` (the ``dynamics.solver`` section), then from
     ``elastocap.dynamics.options.DEFAULTS``; ``delta`` and ``film_amplitude`` are None for sharp runs.
 
-    Dimensional cases go through `elastocap.params.dimensionless`; a dimensionless case has k given, or
+    Dimensional cases go through `elastocap.parameters`; a dimensionless case has k given, or
     k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.
     """
     contact = case.get("contact", solver.get("contact", DEFAULTS.contact))
@@ -198,11 +196,9 @@ def resolve_case(case: dict, solver: dict) -> dict:
     }
     if "dimensional" in case:
         d = dict(case["dimensional"])
-        fluid = params.fluid(d["fluid"]) if "fluid" in d else params.Fluid(
-            d["viscosity"], d["density"], d["surface_tension"])
-        dims = params.dimensionless(
-            d["length"], d["h0"], d.get("stiffness", params.GLASS.stiffness), fluid.viscosity,
-            fluid.density, fluid.surface_tension, d.get("tanner_gamma", params.TANNER_GAMMA))
+        fluid = params.resolve_fluid(d.get("fluid"), d.get("viscosity"), d.get("density"), d.get("surface_tension"))
+        dims = parameters(d["length"], d["h0"], stiffness=d.get("stiffness"), fluid=fluid,
+                          tanner_gamma=d.get("tanner_gamma"))
         run.update(dims.as_dict())
         run.update(fluid=d.get("fluid"), viscosity=fluid.viscosity)
     else:
@@ -210,25 +206,3 @@ def resolve_case(case: dict, solver: dict) -> dict:
         k = d["k"] if "k" in d else params.tanner_constant(d["E"], d["aspect"], d["tanner_gamma"])
         run.update(E=float(d["E"]), B=float(d["B"]), G=float(d["E"] * d["B"]), k=float(k))
     return run
-
-
-def code_hash(*paths) -> str:
-    """SHA-256 of the Python sources at `paths` (files or directories), so that a change of solver code
-    reruns the rules that run it."""
-    digest = hashlib.sha256()
-    for root in map(Path, paths):
-        files = sorted(root.rglob("*.py")) if root.is_dir() else [root]
-        for path in files:
-            digest.update(path.name.encode())
-            digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
-
-
-def canonical(node):
-    """`node` with every mapping's keys sorted: Snakemake compares params by their text, so key order
-    in a config file must not look like a change."""
-    if isinstance(node, dict):
-        return {k: canonical(node[k]) for k in sorted(node)}
-    if isinstance(node, list):
-        return [canonical(v) for v in node]
-    return node
