@@ -71,8 +71,9 @@ def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
     """Zm(T) of the rigid-sheet rise with the Tanner contact angle (paper eq. 4.2), for an array T >= 0.
 
     The rise starts from Zm = zm0 at T = 0 (zm0 = 0: the classical start; zm0 > 0 matches the initial
-    meniscus height of a dynamic run). It is integrated with solve_ivp (DOP853) in the logarithmic
-    variables ln Zm against ln T, where the early law is smooth, from a start Zm_s at 1e-9 of the
+    meniscus height of a dynamic run). It is integrated with solve_ivp (LSODA: the approach to 1/B is stiff
+    in ln T, and an explicit method failed on it at T ~ 1e3) in the logarithmic variables ln Zm against
+    ln T, where the early law is smooth, from a start Zm_s at 1e-9 of the
     smallest length scale (1, 1/B, k E) whose time is the exact quadrature ``time_to_reach``. When B <= 1
     the liquid reaches the clamp (Zm = 1, "filled") and Zm stays 1 afterwards; otherwise, once Zm is within
     1e-12 of 1/B, Zm = 1/B.
@@ -117,7 +118,7 @@ def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
 
         s0 = math.log(t_start)
         s1 = max(s_eval[-1], s0)
-        sol = solve_ivp(rhs, (s0, s1), [math.log(zm_start)], method="DOP853", t_eval=s_eval,
+        sol = solve_ivp(rhs, (s0, s1), [math.log(zm_start)], method="LSODA", t_eval=s_eval,
                         rtol=rtol, atol=rtol * 1e-2, events=arrives)
         if sol.status < 0:
             raise RuntimeError(f"rigid_rise integration failed: {sol.message}")
