@@ -25,6 +25,7 @@ dynamics:
     contact: film
     delta: 1.0e-2
     n_nodes: 41             # statuses and final regimes agree with 81 nodes (README)
+    rtol: 1.0e-5            # final regimes and relations agree with 1e-6 (README)
     chunks: 8
   cases:
     # Fig. 4: h0 = 0.18 mm, V100, glass sheets (Bs = 0.022 N m)
@@ -55,7 +56,28 @@ dynamics:
     fig4c_film_3e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 3.0e-3}
     fig4c_film_1e-3: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 1.0e-3}
     fig4c_film_3e-4: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 3.0e-4}
+    fig4c_film_3e-2: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 3.0e-2}
+    fig4c_film_1e-1: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 1.0e-1}
+    fig4c_film_3e-1: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, delta: 3.0e-1}
     fig4c_sharp: {dimensional: {length: 0.035, h0: 0.00018, fluid: V100}, contact: sharp}
+    # the paper's other touching cases over the film thickness (effective film thickness, film_thickness.csv)
+    V100_l30_film_3e-2: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}, delta: 3.0e-2}
+    V100_l30_film_1e-1: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}, delta: 1.0e-1}
+    V100_l30_film_3e-1: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}, delta: 3.0e-1}
+    V100_l30_film_3e-3: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}, delta: 3.0e-3}
+    V100_l30_film_1e-3: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}, delta: 1.0e-3}
+    V100_l40_film_3e-2: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}, delta: 3.0e-2}
+    V100_l40_film_1e-1: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}, delta: 1.0e-1}
+    V100_l40_film_3e-1: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}, delta: 3.0e-1}
+    V100_l40_film_3e-3: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}, delta: 3.0e-3}
+    V100_l40_film_1e-3: {dimensional: {length: 0.040, h0: 0.00018, fluid: V100}, delta: 1.0e-3}
+    V100_l50_film_3e-2: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}, delta: 3.0e-2}
+    V100_l50_film_1e-1: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}, delta: 1.0e-1}
+    V100_l50_film_3e-1: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}, delta: 3.0e-1}
+    V100_l50_film_3e-3: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}, delta: 3.0e-3}
+    V100_l50_film_1e-3: {dimensional: {length: 0.050, h0: 0.00018, fluid: V100}, delta: 1.0e-3}
+    # the Fig. 6 case moved just above the computed contact threshold at B = 2 (E = 11.88), so that it touches
+    fig6_touching: {dimensionless: {E: 12.0, B: 2.0, tanner_gamma: 60.0, aspect: 0.0072}}
     V100_l30_sharp: {dimensional: {length: 0.030, h0: 0.00018, fluid: V100}, contact: sharp}
     fig4b_sharp: {dimensional: {length: 0.025, h0: 0.00018, fluid: V100}, contact: sharp}
 
@@ -65,5 +87,6 @@ analysis:
   plateau_exponent: 0.05
 
 figures:
+  fig6_touching_case: fig6_touching
   dpi: 150
   formats: [png, pdf]

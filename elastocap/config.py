@@ -151,6 +151,8 @@ def check_config(config, schema) -> list[str]:
         named = [("figures.fig4_cases", c) for c in figures.get("fig4_cases", FIGURE_CASES["fig4_cases"])
                  if isinstance(c, str)]
         named.append(("figures.fig6_case", figures.get("fig6_case", FIGURE_CASES["fig6_case"])))
+        if figures.get("fig6_touching_case") is not None:
+            named.append(("figures.fig6_touching_case", figures["fig6_touching_case"]))
         for key, case in named:
             if cases and isinstance(case, str) and case not in cases:
                 errors.append(f"{key}: {case!r} is not one of dynamics.cases ({', '.join(sorted(cases))})")

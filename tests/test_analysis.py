@@ -392,11 +392,15 @@ def test_delta_fits_recover_a_power_law():
 
     delta = np.array([1e-2, 3e-3, 1e-3, 3e-4])
     study = pd.DataFrame({"E": 44.0, "B": 2.8, "k": 0.002, "delta": delta, "tau_wait": 0.05 * delta**-3.0,
-                          "zone_lifetime": [np.nan, 1.0, 2.0, np.nan]})
+                          "zone_lifetime": [np.nan, 1.0, 2.0, np.nan], "t_contact": 0.003})
+    untouched = pd.DataFrame({"E": 5.0, "B": 2.0, "k": 0.01, "delta": delta, "tau_wait": 0.0, "zone_lifetime": np.nan,
+                              "t_contact": np.nan})
+    study = pd.concat([study, untouched], ignore_index=True)
     fits = delta_fits(study).set_index("quantity")
     assert fits.loc["tau_wait", "exponent"] == pytest.approx(-3.0, abs=1e-12)
     assert fits.loc["tau_wait", "prefactor"] == pytest.approx(0.05, rel=1e-10)
     assert fits.loc["zone_lifetime", "status"] == "too_few_runs"
+    assert set(delta_fits(study)["E"]) == {44.0}
 
 
 def test_time_to_reach_refuses_heights_the_rigid_rise_never_reaches():

@@ -133,26 +133,43 @@ def test_fig4(tmp_path):
     assert "(b) E = 11.4, B = 2, l = 25 mm, final regime II" in cap
 
 
-def test_fig5(tmp_path):
-    trajectories = {f"E{E:g}": demo_case(E, 2.0) for E in (2.0, 6.8, 11.4, 43.9)}
-    meas = pd.DataFrame({"E": [2.0, 6.8, 11.4, 43.9], "t_prime": 0.25 * np.array([2.0, 6.8, 11.4, 43.9]) ** -1.5,
-                         "t_prime_reason": "", "alpha": [0.64, 0.65, 0.66, 0.65]})
-    meas.loc[0, "t_prime"] = math.nan
-    meas.loc[0, "t_prime_reason"] = "never departs"
-    cap = figures.fig5(trajectories, meas, tmp_path / "fig5")
+def demo_speed(traj):
+    T, zm = traj["T"].to_numpy(), traj["zm"].to_numpy()
+    return traj.assign(dzm_dT=np.gradient(zm, T))
+
+
+def test_fig5_collapse(tmp_path):
+    from elastocap.plotting.power_laws import fig5_collapse
+    from elastocap.rigid import early_prefactor
+
+    cases = {f"E{E:g}": demo_case(E, 2.0) for E in (2.0, 6.8, 11.4, 43.9)}
+    cases = {c: (demo_speed(t), p) for c, (t, p) in cases.items()}
+    tp = np.geomspace(1e-3, 1e3, 40)
+    alpha = pd.DataFrame({"t_prime": tp, "alpha": early_prefactor(tp)})
+    collapse = pd.DataFrame({"case": list(cases), "T_leave": [1e-4, 2e-4, np.nan, 3e-4], "cause": "gravity"})
+    thresholds = pd.DataFrame({"case": list(cases) * 2, "E": [2.0, 6.8, 11.4, 43.9] * 2,
+                               "departure": [0.01] * 4 + [0.05] * 4,
+                               "T_prime": 0.25 * np.array([2.0, 6.8, 11.4, 43.9] * 2) ** -1.5})
+    fits = pd.DataFrame({"departure": [0.01, 0.05], "prefactor": [0.25, 0.25], "ci_low": [0.2, 0.2],
+                         "ci_high": [0.3, 0.3]})
+    cap = fig5_collapse(cases, alpha, collapse, thresholds, fits, tmp_path / "fig5")
     assert_written(tmp_path / "fig5")
-    assert "T' = 0.25 E^(-3/2)" in cap and "alpha = 0.650" in cap and "1 x never departs" in cap
+    t065 = float(cap.split("alpha = 0.65 at t' = ")[1].split(")")[0])
+    assert abs(t065 - 0.3731) < 0.01  # read off the 40-point curve; the exact value is 0.3731
+    assert "c = 0.25 [0.2, 0.3] at 5 %" in cap and "3 gravity" in cap
 
 
-def test_fig6(tmp_path):
+def test_fig6_power_laws(tmp_path):
+    from elastocap.plotting.power_laws import fig6_power_laws
+
     traj, params = demo_case(11.4, 2.0)
-    fits = {"early": ms.fit_power_law(traj["T"], traj["zm"], (1e-5, 1e-3), 11.4),
-            "wedge": {"exponent": 1 / 3, "prefactor": 0.28, "window": (0.01, 0.1)},
-            "late": ms.fit_power_law(traj["T"], traj["zm"], (50.0, 60.0), 11.4)}
-    cap = figures.fig6((traj, params), fits, tmp_path / "fig6")
+    laws = pd.DataFrame({"case": ["b", "b", "b"], "stage": ["early", "wedge", "late"], "exponent": [0.5, np.nan, 0.0],
+                         "prefactor": [0.65, np.nan, 0.1], "T_from": [1e-5, np.nan, 1.0], "T_to": [1e-3, np.nan, 5.0],
+                         "status": ["plateau", "no_plateau", "plateau"], "reason": ["", "n sweeps", ""]})
+    cap = fig6_power_laws({"b": (demo_speed(traj), params, 0.1)}, laws, tmp_path / "fig6")
     assert_written(tmp_path / "fig6")
-    assert "early: Zm = 0.65 sqrt(2E) T^0.5000" in cap and "late: not fitted" in cap
-    assert "first contact at T =" in cap
+    assert "b early: n = 0.500 on [1e-05, 0.001]" in cap and "first contact at T = 0.1" in cap
+    assert "b wedge" not in cap
 
 
 @pytest.mark.parametrize("fmt", ["png", "pdf", "svg"])
@@ -200,18 +217,5 @@ def test_figures_survive_missing_data(tmp_path):
     bare = {"E": params["E"], "B": params["B"], "k": params["k"]}
     cap = figures.fig4({"b": (traj, bare)}, {}, {}, tmp_path / "f4", formats=("png",))
     assert "final regime I" in cap and "l =" not in cap
-    assert figures.fig5({"b": (traj, bare)}, None, tmp_path / "f5", formats=("png",))
-    cap = figures.fig6((traj, bare), {}, tmp_path / "f6", formats=("png",))
-    assert "the sheets never touch" in cap
-    for stem in ("f3", "f4", "f5", "f6"):
+    for stem in ("f3", "f4"):
         assert_written(tmp_path / stem, ("png",))
-
-
-def test_fig5_without_any_t_prime(tmp_path):
-    """A run set with no finite T' (e.g. one rigid case) still draws, without the inset."""
-    trajectories = {"rigid": demo_case(0.001, 2.0)}
-    meas = pd.DataFrame({"E": [0.001], "t_prime": [math.nan], "t_prime_reason": ["never departs"],
-                         "alpha": [math.nan]})
-    cap = figures.fig5(trajectories, meas, tmp_path / "fig5")
-    assert_written(tmp_path / "fig5")
-    assert "Inset" not in cap

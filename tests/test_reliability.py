@@ -491,7 +491,7 @@ def test_local_cluster_run_equals_local_run(launched):
     assert any("statics_chunk" in name for name in submitted), submitted
     # localrules (the merge, bookkeeping) stay on the submit host; a dry run cannot show this, since
     # Snakemake does not say in a dry run whether a job would run locally.
-    for local_rule in ("statics_merge", "statics_grid", "case_parameters"):
+    for local_rule in ("statics_merge", "statics_grid", "cases_table"):
         assert not any(f".{local_rule}." in name for name in submitted), (local_rule, submitted)
     # The cluster run made the table targets only; the local run also made the figures' inputs.
     files = assert_same_tables(cluster["workdir"], local["workdir"], subset=True)

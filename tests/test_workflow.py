@@ -87,6 +87,7 @@ def test_one_case_change_plans_only_that_case(smoke):
     for rule, count in jobs.items():
         if rule.startswith("case_") or rule.startswith("dynamics_"):
             assert count == 1, jobs
+    assert "statics_chunk" not in jobs and "dynamics_map_chunk" not in jobs, jobs
 
 
 def test_statics_change_plans_only_the_statics_chain(smoke):

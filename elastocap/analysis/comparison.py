@@ -1,79 +1,36 @@
-"""The paper's reported numbers (model.md section 5) set beside the computed ones.
+"""The paper's reported numbers (``elastocap.paper``) set beside the computed ones, with reasons computed too.
 
-Each row: id, figure, quantity, paper value, computed value, relative difference (numbers) or
-match/differ (labels), and the definition used for the computed value. Values the computation cannot
-provide (e.g. no run reached equilibrium) are written as missing with the reason in `note`, never as a
-made-up number.
+Each row: id, figure, quantity, paper value, computed value, relative difference (numbers) or match/differ
+(labels), the definition used for the computed value (``note``) and, where the two differ by more than 10 %
+or in kind, a ``reason``. A reason is built from the numbers of the result tables that explain the difference
+(the admissibility conventions, the rigid rise with the same contact law, the departure thresholds, the
+contact threshold, the film thickness, ...), or says "unexplained": never a fixed sentence. Values the
+computation cannot provide are missing with the reason in ``note``, never a made-up number.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
 
-from .measures import fit_scaling
+from elastocap import paper
+from elastocap.analysis.film_thickness import spread
+from elastocap.analysis.measures import fit_scaling, t_star
+from elastocap.rigid import early_prefactor, early_prefactor_time, rigid_rise
 
-PAPER = {
-    "fig2_points": ("Fig. 2", "number of (E, B) pairs in the map", 120000),
-    "fig2_example_I": ("Fig. 2", "regime at (E, B) = (7.2, 1.7)", "I"),
-    "fig2_example_II": ("Fig. 2", "regime at (E, B) = (12, 1.9)", "II"),
-    "fig2_example_III": ("Fig. 2", "regime at (E, B) = (192, 3.9)", "III"),
-    "fig2_I_upper_B2": ("Fig. 2", "upper E of regime I at B = 2 (paper: I for E <~ 10)", 10.0),
-    "fig2_III_lower_B2": ("Fig. 2", "lowest E of regime III at B = 2 (paper: III for E >~ 100)", 100.0),
-    "fig2_coexist_lo_B2": ("Fig. 2", "I/II coexistence, lower E at B = 2", 10.0),
-    "fig2_coexist_hi_B2": ("Fig. 2", "I/II coexistence, upper E at B = 2", 30.0),
-    "fig2_edge_small_B": ("Fig. 2", "exponent of the regime-I upper edge E(B), small B", -1.0),
-    "fig2_edge_large_B": ("Fig. 2", "exponent of the regime-I upper edge E(B), B >> 1", 1.0),
-    "fig3_rigid": ("Fig. 3(b)", "t*/tau_r for B^2 E <~ 10", 3.6),
-    "fig3_viscoelastic": ("Fig. 3(b)", "t*/tau_ve for B^2 E >~ 10", 1.0),
-    "fig5_alpha": ("Fig. 5", "early prefactor alpha in Zm = alpha sqrt(2 E T)", 0.65),
-    "fig5_Tprime": ("Fig. 5", "prefactor c of T' = c E^(-3/2)", 0.25),
-    "fig5_zm_prime": ("Fig. 5", "zm / l_ec at T'", 0.5),
-    "fig5_max_E": ("Fig. 5", "largest E whose run reaches equilibrium", 35.0),
-    "fig6_early_exponent": ("Fig. 6", "early exponent", 0.5),
-    "fig6_early_prefactor": ("Fig. 6", "early prefactor c in Zm = c sqrt(2E) T^n", 0.65),
-    "fig6_wedge_exponent": ("Fig. 6", "wedge exponent", 1.0 / 3.0),
-    "fig6_wedge_prefactor": ("Fig. 6", "wedge prefactor", 0.28),
-    "fig6_late_exponent": ("Fig. 6", "late exponent", 1.0 / 13.0),
-    "fig6_late_prefactor": ("Fig. 6", "late prefactor (numerics)", 0.11),
-    "fig6_contact": ("Fig. 6", "time T at which the sheets touch", 0.118),
-    "fig6_touch": ("Fig. 6", "do the tips touch in the E = 11.4, B = 2 run", "yes"),
-    "contact_threshold_B2": ("Fig. 4", "smallest E at B = 2 whose run touches (paper: E = 11.4 touches)", 11.4),
-    "fig4a_final": ("Fig. 4(a)", "final regime of the E = 6.8, B = 1.8 run", "I"),
-    "fig4b_final": ("Fig. 4(b)", "final regime of the E = 11.4, B = 2 run", "II"),
-    "fig4c_final": ("Fig. 4(c)", "final regime of the E = 43.9, B = 2.8 run", "III"),
-}
-
+PAPER = paper.REPORTED
 COLUMNS = ["id", "figure", "quantity", "paper", "computed", "relative_difference", "note", "reason"]
+FAR = 0.10
 
-# Why a computed value differs from the paper's (shown where they differ by more than 10 % or not at all
-# comparably); mechanisms found while building the pipeline, not fitted corrections.
-REASONS = {
-    "fig2_example_II": "at (12, 1.9) a II branch needs a tensile tip force; only I is admissible with compressive contact",
-    "fig2_I_upper_B2": "the linear-plate statics (Table 1) keep I to larger E than the paper's map, which used nonlinear statics",
-    "fig2_III_lower_B2": "the linear-plate statics (Table 1); the paper's map used nonlinear statics",
-    "fig2_coexist_lo_B2": "no I/II coexistence below B = 6.9 with compressive contact; with tensile tips II coexists with all of I",
-    "fig2_coexist_hi_B2": "no I/II coexistence below B = 6.9 with compressive contact; with tensile tips II coexists with all of I",
-    "fig2_edge_small_B": "the edge E_I(B) is curved on 1 < B < 3; a local slope over a stated window, not an asymptote",
-    "fig3_rigid": "the runs keep Tanner's dynamic angle, which slows the rise; 3.6 tau_r is the theta_d = 0 rigid value",
-    "fig3_viscoelastic": "the paper's t* ~ tau_ve is an order-of-magnitude scaling; this is the median ratio",
-    "fig5_alpha": "with Tanner's law alpha is a function of T/(k^2 E), not a constant; a windowed fit averages it",
-    "fig5_Tprime": "T' depends on the departure threshold (here analysis.t_prime_departure), which the paper does not state",
-    "fig5_zm_prime": "follows T' and its threshold",
-    "fig5_max_E": "sharp runs stall once the tips seal or touch inside; film runs reach equilibrium where liquid can seep in",
-    "fig6_early_exponent": "the early window starts at the constant-speed stage (theta_d near pi/2), where Zm grows faster than T^(1/2)",
-    "fig6_early_prefactor": "prefactor of a free-exponent fit; not comparable when the exponent differs",
-    "fig6_wedge_exponent": "the local exponent drifts continuously; a fixed window gives a window-dependent slope",
-    "fig6_wedge_prefactor": "follows the wedge window",
-    "fig6_late_exponent": "the run settles (equilibrium) instead of following a T^(1/13) law: no contact, so no wedge creep",
-    "fig6_late_prefactor": "follows the late window",
-    "fig6_contact": "E for l = 25 mm, h0 = 0.18 mm is just below the computed contact threshold at B = 2",
-    "fig6_touch": "E for l = 25 mm, h0 = 0.18 mm is just below the computed contact threshold at B = 2",
-    "fig4b_final": "no contact below the threshold, so the run settles in I, the only static branch there",
-    "fig4c_final": "the sharp run seals in II (the static map has only II here) and cannot coalesce from the tip",
-}
+
+@dataclass(frozen=True)
+class Computed:
+    value: object
+    note: str = ""
+    reason: str = ""
 
 
 def _row_at_B(regime_map, B):
@@ -88,113 +45,254 @@ def _example_regimes(profiles, E, B):
     return "+".join(regimes) if regimes else "none"
 
 
-def _measure(measures, case, column):
+def _case(measures, case):
     row = measures[measures["case"] == case]
-    if row.empty or column not in row:
-        return math.nan, f"case {case!r} or column {column!r} not in the measures table"
-    value = float(row[column].iloc[0])
-    reason_col = column.rsplit("_", 1)[0] + "_reason" if column.startswith("fit_") else f"{column}_reason"
-    reason = str(row[reason_col].iloc[0]) if reason_col in row and isinstance(row[reason_col].iloc[0], str) else ""
-    return value, reason
+    return row.iloc[0] if len(row) else None
 
 
-def _final_regime(measures, case):
-    row = measures[measures["case"] == case]
+def _conventions_summary(conventions, regime_I="present"):
+    """Per tip-force reading (compressive / any), the numbers behind the three statements: the first row with
+    that reading of "regime I" (present: any I branch; alone: I only), else the first row."""
+    if conventions is None or not len(conventions):
+        return {}
+    out = {}
+    for force, group in conventions.groupby("tip_force", sort=True):
+        pick = group[group["regime_I"] == regime_I] if "regime_I" in group else group
+        out[force] = (pick if len(pick) else group).iloc[0]
+    return out
+
+
+def _tip_force(text):
+    try:
+        values = [float(v) for v in str(text).split(";") if v.strip()]
+    except ValueError:
+        return math.nan
+    values = [v for v in values if math.isfinite(v)]
+    return values[0] if values else math.nan
+
+
+def _conventions_reason(conventions, what):
+    summary = _conventions_summary(conventions)
+    if not summary:
+        return "unexplained (no convention table)"
+    n, good = len(conventions), int(conventions["all_three"].astype(bool).sum())
+    parts = []
+    for force, r in summary.items():
+        if what == "I_upper":
+            parts.append(f"{force} contact force: I (present) up to E = {float(r['E_I_upper']):.3g}")
+        elif what == "coexist":
+            lo, hi = float(r["coexist_E_min"]), float(r["coexist_E_max"])
+            span = "none" if not math.isfinite(lo) else f"E = {lo:.3g} to {hi:.3g}"
+            parts.append(f"{force} contact force: I/II coexistence at B = {float(r['B_row']):.3g}: {span}")
+        elif what == "example":
+            f = _tip_force(r["example_II_tip_force"])
+            parts.append(f"{force} contact force: {r['example_regimes']}"
+                         + (f" (II tip force {f:.3g})" if math.isfinite(f) else ""))
+    return ("; ".join(parts) + f" (linear statics, fig2_conventions.csv); {good} of {n} admissibility conventions "
+            "give all three of the paper's statements; the paper's nonlinear statics (Kim & Mahadevan 2006) are "
+            "not computed, so the rest is unexplained")
+
+
+def _edge_reason(edge, window, exponent_paper):
+    if edge is None or not len(edge) or "E_I" not in edge:
+        return "unexplained"
+    e = edge[np.isfinite(edge["E_I"].astype(float))].sort_values("B")
+    lo, hi = window
+    sel = e[(e["B"] >= lo) & (e["B"] <= hi)]
+    if len(sel) < 3:
+        return "unexplained"
+    x, y = np.log(sel["B"].to_numpy(float)), np.log(sel["E_I"].to_numpy(float))
+    slopes = np.gradient(y, x)
+    return (f"the local slope d ln E_I / d ln B runs from {slopes[0]:.3g} to {slopes[-1]:.3g} across "
+            f"{lo:g} <= B <= {hi:g} (regime_I_edge.csv): the edge is curved there, so the fit is not the "
+            f"asymptotic {exponent_paper:g}")
+
+
+def _rigid_t_star_over_tau_r(E, B, k, T_end):
+    T = np.geomspace(1e-8 * T_end, T_end, 2000)
+    zm = rigid_rise(E, B, k, T)
+    speed = np.gradient(zm, T)
+    ts = t_star(pd.DataFrame({"T": T, "zm": zm, "dzm_dT": speed}), settled_exponent=1.0)
+    return ts.value * B * B * E
+
+
+def _stage(power_laws, case, stage, column):
+    if power_laws is None or not len(power_laws):
+        return Computed(math.nan, "no power-law table")
+    row = power_laws[(power_laws["case"] == case) & (power_laws["stage"] == stage)]
     if row.empty:
-        return math.nan, f"case {case!r} not in the measures table"
+        return Computed(math.nan, f"no {stage} row for case {case}")
     r = row.iloc[0]
-    note = f"case {case}: run status {r.get('run_status', '')}; static branches at its (E, B): {r.get('static_regimes', '')}"
-    force = r.get("tip_force_end", math.nan)
-    if isinstance(force, (int, float)) and force < 0:
-        note += f"; final tip force {force:.3g} (tensile: held by the sealed liquid, inadmissible in the statics)"
-    return str(r.get("final_regime", "")), note
-
-
-def _touch(measures, case):
-    row = measures[measures["case"] == case]
-    if row.empty or "h_tip_min" not in row:
-        return math.nan, f"case {case!r} or column 'h_tip_min' not in the measures table"
-    r = row.iloc[0]
-    if float(r["h_tip_min"]) <= 0.0:
-        return "yes", f"first contact at T = {float(r['t_contact']):.4g}"
-    return "no", f"closest approach min H(0) = {float(r['h_tip_min']):.4g} at T = {float(r['T_h_tip_min']):.4g}"
+    how = f"plateau of n(T) = d ln Zm/d ln T for {r['T_from']:.3g} <= T <= {r['T_to']:.3g}" \
+        if r["status"] == "plateau" else ""
+    if r["status"] != "plateau":
+        return Computed(math.nan, f"{r['status']}: {r['reason']}", f"{r['status']}: {r['reason']}")
+    return Computed(float(r[column]), how)
 
 
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
-                    fig4_cases=(), contact_threshold=None):
-    """id -> (value, note) for every row of PAPER."""
-    out = {"fig2_points": (len(regime_map), "grid points in results/statics/regime_map.parquet")}
-    for (E, B), key in zip(examples, ("fig2_example_I", "fig2_example_II", "fig2_example_III")):
-        out[key] = (_example_regimes(example_profiles, E, B), "every admissible branch at the exact point")
+                    fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
+                    film_thickness=None, edge=None, early_window=(1e-5, 1e-3), paper_cases=None):
+    """id -> Computed(value, note, reason) for every row of PAPER (module docstring)."""
+    out = {}
+    nE, nB = regime_map["E"].nunique(), regime_map["B"].nunique()
+    out["fig2_points"] = Computed(len(regime_map), "grid points in results/statics/regime_map.parquet",
+                                  f"the grid is {nE} x {nB} (statics.grid)")
+    keys = ("fig2_example_I", "fig2_example_II", "fig2_example_III")
+    for (E, B), key in zip(examples, keys):
+        reason = _conventions_reason(conventions, "example") if key == "fig2_example_II" else "unexplained"
+        out[key] = Computed(_example_regimes(example_profiles, E, B), "every admissible branch at the exact point",
+                            reason)
     row, b = _row_at_B(regime_map, 2.0)
     E_I = row.loc[row["has_I"], "E"]
-    out["fig2_I_upper_B2"] = (float(E_I.max()) if len(E_I) else math.nan, f"largest grid E with regime I at B = {b:.4g}")
+    out["fig2_I_upper_B2"] = Computed(float(E_I.max()) if len(E_I) else math.nan,
+                                      f"largest grid E with regime I at B = {b:.4g}",
+                                      _conventions_reason(conventions, "I_upper"))
     E_III = row.loc[row["has_III"], "E"]
-    out["fig2_III_lower_B2"] = (float(E_III.min()) if len(E_III) else math.nan, f"smallest grid E with regime III at B = {b:.4g}")
+    out["fig2_III_lower_B2"] = Computed(float(E_III.min()) if len(E_III) else math.nan,
+                                        f"smallest grid E with regime III at B = {b:.4g}", "unexplained")
     both = row.loc[row["has_I"] & row["has_II"], "E"]
     note = f"grid points with both I and II at B = {b:.4g}" if len(both) else f"no I/II coexistence at B = {b:.4g}"
-    out["fig2_coexist_lo_B2"] = (float(both.min()) if len(both) else math.nan, note)
-    out["fig2_coexist_hi_B2"] = (float(both.max()) if len(both) else math.nan, note)
+    coexist_reason = _conventions_reason(conventions, "coexist")
+    out["fig2_coexist_lo_B2"] = Computed(float(both.min()) if len(both) else math.nan, note, coexist_reason)
+    out["fig2_coexist_hi_B2"] = Computed(float(both.max()) if len(both) else math.nan, note, coexist_reason)
+    if conventions is not None and len(conventions):
+        good = conventions[conventions["all_three"].astype(bool)]
+        out["fig2_conventions"] = Computed(
+            "some" if len(good) else "none", f"{len(good)} of {len(conventions)} conventions (fig2_conventions.csv)",
+            f"the best reading gets {int(conventions[['I_for_E_below_10', 'I_II_coexist_10_to_30', 'II_at_12_1p9']].sum(axis=1).max())}"
+            " of the three statements; " + _conventions_reason(conventions, "coexist"))
+    else:
+        out["fig2_conventions"] = Computed(math.nan, "no convention table")
     fits = edge_exponents.set_index("window")
-    for key, window in (("fig2_edge_small_B", "small_B"), ("fig2_edge_large_B", "large_B")):
+    for key, window, exponent in (("fig2_edge_small_B", "small_B", -1.0), ("fig2_edge_large_B", "large_B", 1.0)):
         if window in fits.index:
             r = fits.loc[window]
-            out[key] = (float(r["exponent"]), f"fit of ln E_I against ln B for {r['B_min']:g} <= B <= {r['B_max']:g}")
+            out[key] = Computed(float(r["exponent"]), f"fit of ln E_I against ln B for {r['B_min']:g} <= B <= "
+                                f"{r['B_max']:g}", _edge_reason(edge, (float(r["B_min"]), float(r["B_max"])), exponent))
         else:
-            out[key] = (math.nan, f"no {window} window in the edge fits")
+            out[key] = Computed(math.nan, f"no {window} window in the edge fits")
 
     m = measures
-    settled = m[m["run_status"] == "equilibrium"] if "run_status" in m else m.iloc[:0]
-    small, large = settled[settled["B2E"] <= 10], settled[settled["B2E"] > 10]
-    out["fig3_rigid"] = (float(small["t_star_over_tau_r"].median()) if len(small) else math.nan,
-                         f"median over {len(small)} settled runs with B^2 E <= 10")
-    out["fig3_viscoelastic"] = (float(large["t_star"].median()) if len(large) else math.nan,
-                                f"median t*/tau_ve over {len(large)} settled runs with B^2 E > 10")
-    alphas = m["alpha"].dropna() if "alpha" in m else pd.Series(dtype=float)
-    out["fig5_alpha"] = (float(alphas.median()) if len(alphas) else math.nan,
-                         f"median over {len(alphas)} runs of the fixed-exponent 1/2 fit over the 'early' window")
-    tp = fit_scaling(m["E"], m["t_prime"], -1.5) if "t_prime" in m else None
-    out["fig5_Tprime"] = ((tp.value, f"geometric mean of T' E^(3/2) over {tp.details.get('n_points', 0)} runs")
-                          if tp is not None and not tp.reason else (math.nan, "no T' measured"))
-    zp = m["zm_prime_over_lec"].dropna() if "zm_prime_over_lec" in m else pd.Series(dtype=float)
-    out["fig5_zm_prime"] = (float(zp.median()) if len(zp) else math.nan, f"median over {len(zp)} runs")
-    if len(settled):
-        top = settled.loc[settled["E"].idxmax()]
-        how = f"{top.get('contact', 'sharp')} model, case {top.get('case', '')}"
-        out["fig5_max_E"] = (float(top["E"]), f"largest E among the {len(settled)} of {len(m)} runs with status "
-                                               f"'equilibrium' ({how}; E up to {m['E'].max():.4g} run)")
+    rest = m[m["run_status"] == "equilibrium"] if "run_status" in m else m.iloc[:0]
+    small, large = rest[rest["B2E"] <= 10], rest[rest["B2E"] > 10]
+    if len(small):
+        rigid = [_rigid_t_star_over_tau_r(r["E"], r["B"], r["k"], 50.0 / (r["B"] ** 2 * r["E"]))
+                 for _, r in small.iterrows()]
+        rigid0 = [_rigid_t_star_over_tau_r(r["E"], r["B"], 0.0, 50.0 / (r["B"] ** 2 * r["E"])) for _, r in small.iterrows()]
+        reason = (f"the rigid-sheet rise with each run's own Tanner law has t*/tau_r = {np.median(rigid):.3g} "
+                  f"(median; {np.median(rigid0):.3g} with theta_d = 0): the dynamic contact angle sets the difference")
     else:
-        out["fig5_max_E"] = (math.nan, f"none of {len(m)} runs reached an equilibrium")
-    for key, col in (("fig6_early_exponent", "fit_early_exponent"), ("fig6_early_prefactor", "fit_early_prefactor"),
-                     ("fig6_wedge_exponent", "fit_wedge_exponent"), ("fig6_wedge_prefactor", "fit_wedge_prefactor"),
-                     ("fig6_late_exponent", "fit_late_exponent"), ("fig6_late_prefactor", "fit_late_prefactor"),
-                     ("fig6_contact", "t_contact")):
-        out[key] = _measure(m, fig6_case, col)
-    out["fig6_touch"] = _touch(m, fig6_case)
+        reason = "no run at rest with B^2 E <= 10"
+    out["fig3_rigid"] = Computed(float(small["t_star_over_tau_r"].median()) if len(small) else math.nan,
+                                 f"median over {len(small)} runs at rest with B^2 E <= 10", reason)
+    ratio = large["t_star"].astype(float)
+    reason = (f"t*/tau_ve spans {ratio.min():.3g} to {ratio.max():.3g} over {len(ratio)} runs at rest with "
+              f"B^2 E > 10 ({', '.join(sorted(set(str(c) for c in large.get('contact', []))))})"
+              if len(ratio) else "no run at rest with B^2 E > 10")
+    if film_thickness is not None and len(film_thickness):
+        s = spread(film_thickness)
+        if s["n"]:
+            reason += (f"; touching cases reach t* = tau_ve at a film delta_eff = {s['geometric_mean']:.3g} h0 "
+                       f"(geometric mean of {s['n']}, {s['min']:.3g} to {s['max']:.3g}; film_thickness.csv)")
+    out["fig3_viscoelastic"] = Computed(float(ratio.median()) if len(ratio) else math.nan,
+                                        f"median t*/tau_ve over {len(ratio)} runs at rest with B^2 E > 10", reason)
+
+    t065 = early_prefactor_time(paper.ALPHA)
+    cases = m if paper_cases is None else m[m["case"].isin(paper_cases)]
+    tk = cases[(cases["k"] > 0)] if "k" in cases else cases.iloc[:0]
+    if len(tk):
+        lo = (early_window[0] / (tk["k"] ** 2 * tk["E"])).min()
+        hi = (early_window[1] / (tk["k"] ** 2 * tk["E"])).max()
+        a_lo, a_hi = early_prefactor(np.array([lo, hi]))
+        note = (f"exact alpha(t') of the gravity-free rigid rise (rigid.early_prefactor_time); the early window "
+                f"{early_window[0]:g} <= T <= {early_window[1]:g} spans t' = {lo:.3g} to {hi:.3g} over {len(tk)} runs, "
+                f"where alpha = {a_lo:.3g} to {a_hi:.3g}")
+    else:
+        note = "exact alpha(t') of the gravity-free rigid rise (rigid.early_prefactor_time)"
+    out["fig5_alpha_t"] = Computed(float(t065), note)
+
+    if t_prime_fits is not None and len(t_prime_fits):
+        f = t_prime_fits.set_index("departure")
+        d5 = min(f.index, key=lambda d: abs(d - 0.05))
+        spread_c = "; ".join(f"c = {f.loc[d, 'prefactor']:.3g} [{f.loc[d, 'ci_low']:.3g}, {f.loc[d, 'ci_high']:.3g}] "
+                             f"at {100 * d:g} %" for d in f.index)
+        spread_z = "; ".join(f"{f.loc[d, 'zm_over_lec']:.3g} at {100 * d:g} %" for d in f.index)
+        out["fig5_Tprime"] = Computed(float(f.loc[d5, "prefactor"]),
+                                      f"geometric mean of T' E^(3/2) over {int(f.loc[d5, 'n_runs'])} runs at a "
+                                      f"{100 * d5:g} % departure from the rigid rise with the same Tanner law",
+                                      f"T' depends on the departure threshold, which the paper does not state: {spread_c}")
+        out["fig5_zm_prime"] = Computed(float(f.loc[d5, "zm_over_lec"]), f"at {100 * d5:g} % departure",
+                                        f"follows the threshold: zm/l_ec = {spread_z}")
+    else:
+        tp = fit_scaling(m["E"], m["t_prime"], -1.5) if "t_prime" in m else None
+        out["fig5_Tprime"] = (Computed(tp.value, f"geometric mean of T' E^(3/2) over {tp.details.get('n_points', 0)} runs")
+                              if tp is not None and not tp.reason else Computed(math.nan, "no T' measured"))
+        out["fig5_zm_prime"] = Computed(math.nan, "no T' table")
+    if len(rest):
+        top = rest.loc[rest["E"].idxmax()]
+        statuses = m.groupby(m.get("contact", pd.Series("sharp", index=m.index)))["run_status"].agg(
+            lambda s: ", ".join(f"{v} {c}" for v, c in s.value_counts().sort_index().items()))
+        out["fig5_max_E"] = Computed(float(top["E"]), f"largest E among the {len(rest)} of {len(m)} runs at rest "
+                                     f"(case {top['case']}, {top.get('contact', '')})",
+                                     "statuses by model: " + "; ".join(f"{k}: {v}" for k, v in statuses.items()))
+    else:
+        out["fig5_max_E"] = Computed(math.nan, f"none of {len(m)} runs came to rest")
+
+    for stage in ("early", "wedge", "late"):
+        out[f"fig6_{stage}_exponent"] = _stage(power_laws, fig6_case, stage, "exponent")
+        out[f"fig6_{stage}_prefactor"] = _stage(power_laws, fig6_case, stage, "prefactor")
+    r6 = _case(m, fig6_case)
+    thr = contact_threshold.iloc[0] if contact_threshold is not None and len(contact_threshold) else None
+    thr_text = (f"the contact threshold at B = 2 is E = {float(thr['E_threshold']):.4g}" if thr is not None
+                and thr.get("status", "") == "ok" else "no contact threshold computed")
+    if r6 is None:
+        out["fig6_contact"] = Computed(math.nan, f"case {fig6_case!r} not in the measures table")
+        out["fig6_touch"] = Computed(math.nan, f"case {fig6_case!r} not in the measures table")
+    else:
+        touched = math.isfinite(float(r6.get("t_contact", math.nan)))
+        approach = f"closest approach min H(0) = {float(r6['h_tip_min']):.4g} at T = {float(r6['T_h_tip_min']):.4g}"
+        why = f"{approach}; case E = {float(r6['E']):.4g}, {thr_text}"
+        out["fig6_contact"] = Computed(float(r6["t_contact"]) if touched else math.nan,
+                                       "first row labelled II or III" if touched else "the sheets never touch", why)
+        out["fig6_touch"] = Computed("yes" if touched else "no", approach, why)
+    if thr is not None and thr.get("status", "") == "ok":
+        out["contact_threshold_B2"] = Computed(float(thr["E_threshold"]),
+                                               f"bisection: no contact at E = {float(thr['E_below']):.4g}, contact at "
+                                               f"E = {float(thr['E_above']):.4g} (h0/l = {float(thr['aspect']):g}, sharp "
+                                               "model)", "unexplained")
+    elif thr is not None:
+        out["contact_threshold_B2"] = Computed(math.nan, f"{thr.get('status', '')}: {thr.get('reason', '')}")
     for key, case in zip(("fig4a_final", "fig4b_final", "fig4c_final"), fig4_cases):
-        out[key] = _final_regime(m, case)
-    if contact_threshold is not None and len(contact_threshold):
-        c = contact_threshold.iloc[0]
-        if c.get("status", "") == "ok":
-            out["contact_threshold_B2"] = (float(c["E_threshold"]),
-                                           f"bisection: no contact at E = {float(c['E_below']):.4g}, contact at "
-                                           f"E = {float(c['E_above']):.4g} (h0/l = {float(c['aspect']):g})")
-        else:
-            out["contact_threshold_B2"] = (math.nan, f"{c.get('status', '')}: {c.get('reason', '')}")
+        r = _case(m, case)
+        if r is None:
+            out[key] = Computed(math.nan, f"case {case!r} not in the measures table")
+            continue
+        events = str(r.get("events", "")) or "none"
+        out[key] = Computed(str(r.get("final_regime", "")),
+                            f"case {case} ({r.get('contact', '')}): {r.get('run_status', '')}",
+                            f"events {events}; static branches at its (E, B): {r.get('static_regimes', '')}")
     return out
 
 
 def comparison_table(computed: dict) -> pd.DataFrame:
     rows = []
-    for key, (figure, quantity, paper) in PAPER.items():
-        value, note = computed.get(key, (math.nan, "not computed"))
-        if isinstance(paper, str):
-            rel = "match" if value == paper else "differ"
+    for key, (figure, quantity, paper_value) in PAPER.items():
+        c = computed.get(key, Computed(math.nan, "not computed"))
+        value = c.value
+        if paper_value is None:
+            rel = math.nan
+            far = False
+        elif isinstance(paper_value, str):
+            rel = "match" if value == paper_value else "differ"
+            far = rel == "differ"
         else:
-            rel = (value - paper) / abs(paper) if isinstance(value, (int, float)) and math.isfinite(value) else math.nan
-        far = rel == "differ" or (isinstance(rel, float) and (math.isnan(rel) or abs(rel) > 0.10))
-        rows.append({"id": key, "figure": figure, "quantity": quantity, "paper": paper, "computed": value,
-                     "relative_difference": rel, "note": note, "reason": REASONS.get(key, "") if far else ""})
+            rel = ((value - paper_value) / abs(paper_value)
+                   if isinstance(value, (int, float)) and math.isfinite(value) else math.nan)
+            far = math.isnan(rel) or abs(rel) > FAR
+        rows.append({"id": key, "figure": figure, "quantity": quantity,
+                     "paper": "—" if paper_value is None else paper_value, "computed": value,
+                     "relative_difference": rel, "note": c.note, "reason": c.reason if far else ""})
     return pd.DataFrame(rows, columns=COLUMNS)
 
 

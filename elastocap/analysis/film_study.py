@@ -75,9 +75,12 @@ def film_study(measures: pd.DataFrame, trajectories: dict, events: dict) -> pd.D
 
 def delta_fits(study: pd.DataFrame, quantities=("tau_wait", "zone_lifetime"), min_runs=3) -> pd.DataFrame:
     """q = prefactor delta^exponent by least squares in logs, per (E, B, k) and quantity, over the runs where q
-    is finite and positive; a family with fewer than ``min_runs`` such runs gets a row with its reason."""
+    is finite and positive, for the families run at two or more delta that touch; a family with fewer than
+    ``min_runs`` such runs gets a row with its reason."""
     rows = []
     for (E, B, k), group in study.groupby(["E", "B", "k"], sort=True):
+        if len(group) < 2 or not np.isfinite(group["t_contact"].astype(float)).any():
+            continue
         for q in quantities:
             ok = group[np.isfinite(group[q].astype(float)) & (group[q].astype(float) > 0)]
             row = dict(E=E, B=B, k=k, quantity=q, n_runs=len(ok), delta_min=math.nan, delta_max=math.nan,

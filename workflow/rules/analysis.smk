@@ -1,4 +1,5 @@
-ANALYSIS_CODE = code_hash(PACKAGE / "analysis", PACKAGE / "model.py", PACKAGE / "rigid.py")
+ANALYSIS_CODE = code_hash(PACKAGE / "analysis", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "paper.py",
+                          PACKAGE / "statics", PACKAGE / "dynamics")
 
 
 rule cases_table:
@@ -12,42 +13,74 @@ rule cases_table:
         "../scripts/cases_table.py"
 
 
-rule analysis_case:
+rule dynamics_measures:
     input:
-        trajectory="results/dynamics/{case}/trajectory.parquet",
-        result="results/dynamics/{case}/result.json",
+        trajectories=case_files(CASES, "trajectory.parquet"),
+        results=case_files(CASES, "result.json"),
+        events=case_files(CASES, "events.csv"),
     output:
-        measures="results/dynamics/{case}/measures.json",
-        rigid="results/dynamics/{case}/rigid.parquet",
+        measures=case_files(CASES, "measures.json"),
+        rigid=case_files(CASES, "rigid.parquet"),
+        csv="results/tables/dynamics_measures.csv",
+        parquet="results/tables/dynamics_measures.parquet",
     params:
+        cases=CASES,
         analysis=canonical(config["analysis"]),
         allow_tensile=config["statics"]["allow_tensile"],
         code=ANALYSIS_CODE,
-    log:
-        "logs/analysis/{case}.log",
-    script:
-        "../scripts/analysis_case.py"
-
-
-rule dynamics_measures:
-    input:
-        expand("results/dynamics/{case}/measures.json", case=CASES),
-    output:
-        csv="results/tables/dynamics_measures.csv",
-        parquet="results/tables/dynamics_measures.parquet",
     log:
         "logs/analysis/dynamics_measures.log",
     script:
         "../scripts/dynamics_measures.py"
 
 
+rule analysis_tables:
+    input:
+        trajectories=case_files(CASES, "trajectory.parquet"),
+        results=case_files(CASES, "result.json"),
+    output:
+        power_laws=report("results/tables/power_laws.csv", caption="../report/power_laws.rst", category="Analysis"),
+        t_prime="results/tables/t_prime.csv",
+        t_prime_fits="results/tables/t_prime_fits.csv",
+        collapse="results/tables/early_collapse.csv",
+        alpha_curve="results/tables/alpha_curve.csv",
+    params:
+        cases=CASES,
+        analysis=canonical(config["analysis"]),
+        code=ANALYSIS_CODE,
+    log:
+        "logs/analysis/analysis_tables.log",
+    script:
+        "../scripts/analysis_tables.py"
+
+
+rule film_thickness:
+    input:
+        "results/tables/film_study.csv",
+    output:
+        report("results/tables/film_thickness.csv", caption="../report/film_thickness.rst", category="Analysis"),
+    params:
+        target=1.0,
+        h0=config["figures"]["family_h0"],
+        code=ANALYSIS_CODE,
+    log:
+        "logs/analysis/film_thickness.log",
+    script:
+        "../scripts/film_thickness.py"
+
+
 rule paper_comparison:
     input:
         regime_map="results/statics/regime_map.parquet",
         example_profiles="results/statics/example_profiles.parquet",
-        edge="results/tables/regime_I_edge_exponents.csv",
+        edge="results/tables/regime_I_edge.csv",
+        edge_exponents="results/tables/regime_I_edge_exponents.csv",
         measures="results/tables/dynamics_measures.parquet",
         contact_threshold="results/tables/contact_threshold.csv",
+        conventions="results/tables/fig2_conventions.csv",
+        power_laws="results/tables/power_laws.csv",
+        t_prime_fits="results/tables/t_prime_fits.csv",
+        film_thickness="results/tables/film_thickness.csv",
     output:
         csv=report("results/tables/paper_comparison.csv", caption="../report/paper_comparison.rst",
                    category="Comparison"),
@@ -55,6 +88,7 @@ rule paper_comparison:
     params:
         figures=canonical({k: config["figures"][k] for k in ("fig4_cases", "fig6_case")}),
         examples=config["statics"]["examples"],
+        early_window=config["analysis"]["fits"].get("early", [1.0e-5, 1.0e-3]),
         code=ANALYSIS_CODE,
     log:
         "logs/analysis/paper_comparison.log",

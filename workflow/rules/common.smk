@@ -49,7 +49,9 @@ def all_outputs():
                             "measures.json"])
     outputs += ["results/tables/dynamics_measures.csv", "results/tables/paper_comparison.csv",
                 "results/tables/paper_comparison.md", "results/tables/film_study.csv",
-                "results/tables/film_delta_fits.csv",
+                "results/tables/film_delta_fits.csv", "results/tables/power_laws.csv",
+                "results/tables/t_prime.csv", "results/tables/t_prime_fits.csv",
+                "results/tables/early_collapse.csv", "results/tables/film_thickness.csv",
                 "results/tables/contact_threshold.csv"]
     for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
                  "regime_map_dynamics"):

@@ -3,21 +3,9 @@ MAP_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigi
                      PACKAGE / "analysis" / "measures.py", PACKAGE / "dynamic_map.py")
 
 
-rule case_parameters:
-    output:
-        "results/dynamics/{case}/parameters.json",
-    params:
-        run=case_run,
-    log:
-        "logs/dynamics/{case}/parameters.log",
-    script:
-        "../scripts/case_parameters.py"
-
-
 rule dynamics_simulate:
-    input:
-        "results/dynamics/{case}/parameters.json",
     output:
+        parameters="results/dynamics/{case}/parameters.json",
         trajectory="results/dynamics/{case}/trajectory.parquet",
         profiles="results/dynamics/{case}/profiles.parquet",
         events="results/dynamics/{case}/events.csv",

@@ -94,7 +94,10 @@ rule figure_fig5:
     input:
         trajectories=case_files(CASES, "trajectory.parquet"),
         results=case_files(CASES, "result.json"),
-        measures="results/tables/dynamics_measures.parquet",
+        alpha_curve="results/tables/alpha_curve.csv",
+        collapse="results/tables/early_collapse.csv",
+        t_prime="results/tables/t_prime.csv",
+        t_prime_fits="results/tables/t_prime_fits.csv",
     output:
         report(figure_files("fig5_collapse"), caption="../report/fig5.rst", category="Dynamics"),
     params:
@@ -106,15 +109,21 @@ rule figure_fig5:
         "../scripts/figure_fig5.py"
 
 
+FIG6_CASES = [FIG6_CASE] + ([config["figures"]["fig6_touching_case"]]
+                            if config["figures"].get("fig6_touching_case") else [])
+
+
 rule figure_fig6:
     input:
-        trajectory=f"results/dynamics/{FIG6_CASE}/trajectory.parquet",
-        result=f"results/dynamics/{FIG6_CASE}/result.json",
-        measures=f"results/dynamics/{FIG6_CASE}/measures.json",
+        trajectories=case_files(FIG6_CASES, "trajectory.parquet"),
+        results=case_files(FIG6_CASES, "result.json"),
+        measures=case_files(FIG6_CASES, "measures.json"),
+        power_laws="results/tables/power_laws.csv",
     output:
         report(figure_files("fig6_power_laws"), caption="../report/fig6.rst", category="Dynamics"),
     params:
         figures=FIGURES,
+        cases=FIG6_CASES,
     log:
         "logs/figures/fig6.log",
     script:

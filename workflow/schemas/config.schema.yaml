@@ -186,6 +186,8 @@ properties:
           contact: {type: string, enum: [sharp, film], default: film}
           delta: {$ref: "#/$defs/positive", default: 1.0e-2, description: film thickness in units of h0}
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-5,
+                 description: "local error tolerance of the map's runs (final regimes and relations agree with 1e-6)"}
           chunks: {type: integer, minimum: 1, maximum: 100000, default: 8}
         default: {}
       cases:
@@ -234,5 +236,7 @@ properties:
         items: {type: string, enum: [png, pdf, svg]}
       fig4_cases: {type: array, items: {type: string}, default: [fig4a, fig4b, fig4c], maxItems: 6}
       fig6_case: {type: string, default: fig4b}
+      fig6_touching_case: {type: [string, "null"], default: null,
+                           description: a case of dynamics.cases drawn beside fig6_case in Fig. 6 (one that touches)}
       family_h0: {$ref: "#/$defs/positive", default: 0.00018, description: "h0 (m) of the sheet-length family of Figs. 3a and 5"}
 required: [statics]

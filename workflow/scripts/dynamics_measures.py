@@ -1,9 +1,20 @@
 import pandas as pd
 
 from _common import setup_log
-from elastocap.io import read_json, write_table
+from elastocap.analysis.case import case_measures, rigid_comparison
+from elastocap.io import read_json, read_table, write_json, write_table
 
 log = setup_log(snakemake)
-table = pd.DataFrame([read_json(p) for p in snakemake.input])
-write_table(table, snakemake.output.csv)
-write_table(table, snakemake.output.parquet)
+inp, out = snakemake.input, snakemake.output
+rows = []
+for i, case in enumerate(snakemake.params.cases):
+    trajectory = read_table(inp.trajectories[i])
+    result = read_json(inp.results[i])
+    row = case_measures(trajectory, result, read_table(inp.events[i]), snakemake.params.analysis, case=case,
+                        allow_tensile=snakemake.params.allow_tensile)
+    write_json(row, out.measures[i])
+    write_table(rigid_comparison(trajectory, result["run"]), out.rigid[i])
+    rows.append(row)
+table = pd.DataFrame(rows)
+write_table(table, out.csv)
+write_table(table, out.parquet)

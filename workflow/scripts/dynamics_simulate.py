@@ -8,6 +8,7 @@ run = snakemake.params.run
 options = SolverOptions(**snakemake.params.solver).updated(t_end=run["t_end"], n_nodes=run["n_nodes"])
 result = simulate(run["E"], run["B"], k=run["k"], contact=run["contact"], delta=run["delta"],
                   film_amplitude=run["film_amplitude"], options=options)
+write_json({"case": snakemake.wildcards.case, **run}, snakemake.output.parameters)
 meta = {"case": snakemake.wildcards.case, "status": str(result.status), "message": result.message}
 write_table(result.trajectory, snakemake.output.trajectory, metadata=meta)
 write_table(result.profiles, snakemake.output.profiles, metadata=meta)

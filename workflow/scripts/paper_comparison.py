@@ -4,11 +4,15 @@ from elastocap.io import read_table, write_table, write_text
 
 log = setup_log(snakemake)
 inp = snakemake.input
+figures = snakemake.params.figures
 values = computed_values(regime_map=read_table(inp.regime_map), example_profiles=read_table(inp.example_profiles),
-                         edge_exponents=read_table(inp.edge), measures=read_table(inp.measures),
-                         fig6_case=snakemake.params.figures["fig6_case"], examples=snakemake.params.examples,
-                         fig4_cases=snakemake.params.figures["fig4_cases"],
-                         contact_threshold=read_table(inp.contact_threshold))
+                         edge_exponents=read_table(inp.edge_exponents), edge=read_table(inp.edge),
+                         measures=read_table(inp.measures), fig6_case=figures["fig6_case"],
+                         examples=snakemake.params.examples, fig4_cases=figures["fig4_cases"],
+                         contact_threshold=read_table(inp.contact_threshold),
+                         conventions=read_table(inp.conventions), power_laws=read_table(inp.power_laws),
+                         t_prime_fits=read_table(inp.t_prime_fits), film_thickness=read_table(inp.film_thickness),
+                         early_window=tuple(snakemake.params.early_window))
 table = comparison_table(values)
 write_table(table.astype({"paper": str, "computed": str}), snakemake.output.csv)
 write_text(to_markdown(table), snakemake.output.md)
