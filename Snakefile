@@ -49,6 +49,7 @@ localrules:
     figure_fig6,
     figure_regime_map_dynamics,
     figure_dynamic_regime_map,
+    figure_film_thickness,
     dynamics_map_merge,
 
 

@@ -9,6 +9,13 @@ from __future__ import annotations
 EXAMPLES = ((7.2, 1.7, "I"), (12.0, 1.9, "II"), (192.0, 3.9, "III"))
 """Fig. 2's example points (E, B) and their regimes."""
 
+
+def example_regimes(points):
+    """(E, B, regime) for each configured example point (E, B): the paper's regime where the point is one of
+    Fig. 2's examples, None where it is not."""
+    known = {(float(E), float(B)): regime for E, B, regime in EXAMPLES}
+    return [(float(E), float(B), known.get((float(E), float(B)))) for E, B in points]
+
 BOUNDARIES = (10.0, 30.0, 100.0)
 """Fig. 2's stated E boundaries: I for E <~ 10, I/II coexistence up to 30, III for E >~ 100."""
 
@@ -54,6 +61,8 @@ REPORTED = {
     "fig6_wedge_prefactor": ("Fig. 6", "wedge prefactor", STAGES["wedge"][1]),
     "fig6_late_exponent": ("Fig. 6", "late exponent", STAGES["late"][0]),
     "fig6_late_prefactor": ("Fig. 6", "late prefactor (numerics)", STAGES["late"][1]),
+    "fig6_touching_late": ("Fig. 6", "late exponent after contact, a touching case at B = 2 (E above the threshold)",
+                           STAGES["late"][0]),
     "fig6_contact": ("Fig. 6", "time T at which the sheets touch", FIG6["t_contact"]),
     "fig6_touch": ("Fig. 6", "do the tips touch in the E = 11.4, B = 2 run", "yes"),
     "contact_threshold_B2": ("Fig. 4", "smallest E at B = 2 whose run touches (paper: E = 11.4 touches)", FIG6["E"]),

@@ -34,7 +34,7 @@ def tables(**changes):
     edge_exponents = pd.DataFrame({"window": ["small_B", "large_B"], "B_min": [1.1, 100], "B_max": [3, 1000],
                                    "exponent": [-0.6, 0.99]})
     B = np.geomspace(1.05, 4.0, 12)
-    edge = pd.DataFrame({"B": B, "E_I": 20.0 * B ** (-0.3 - 0.2 * np.log(B))})
+    edge = pd.DataFrame({"B": B, "E_edge": 20.0 * B ** (-0.3 - 0.2 * np.log(B))})
     measures = pd.DataFrame({"case": ["a", "b"], "E": [1.0, 40.0], "B": [2.0, 2.8], "k": [0.05, 0.002],
                              "B2E": [4.0, 300.0], "run_status": ["equilibrium", "equilibrium"],
                              "contact": ["film", "film"], "t_star": [0.9, 2.0], "t_star_over_tau_r": [3.6, 600.0],
@@ -94,3 +94,29 @@ def test_a_missing_threshold_is_a_note_not_a_number():
     rows = comparison_table(computed_values(**tables(contact_threshold=failed))).set_index("id")
     assert math.isnan(rows.loc["contact_threshold_B2", "computed"])
     assert "does not touch" in rows.loc["contact_threshold_B2", "note"]
+
+
+def test_the_touching_case_reports_its_first_plateau_after_contact():
+    laws = tables()["power_laws"]
+    after = pd.DataFrame({"case": ["b", "b"], "stage": ["late", "late"], "exponent": [0.004, 0.3],
+                          "prefactor": [0.4, 0.2], "T_from": [0.001, 0.01], "T_to": [0.5, 30.0],
+                          "status": ["plateau", "plateau"], "reason": ["", ""]})
+    rows = comparison_table(computed_values(**tables(power_laws=pd.concat([laws, after]), touching_case="b")))
+    row = rows.set_index("id").loc["fig6_touching_late"]
+    assert row["computed"] == 0.3 and "T = 0.004" in row["note"]
+    untouched = comparison_table(computed_values(**tables(touching_case="a"))).set_index("id")
+    assert math.isnan(untouched.loc["fig6_touching_late", "computed"])
+    assert "does not touch" in untouched.loc["fig6_touching_late", "note"]
+
+
+def test_fig3_statistics_use_the_default_film_thickness_only():
+    m = tables()["measures"]
+    thin = m.iloc[[1]].assign(case="b_thin", delta=1e-4, t_star=50.0)
+    measures = pd.concat([m.assign(delta=1e-2), thin], ignore_index=True)
+    all_runs = computed_values(**tables(measures=measures))["fig3_viscoelastic"]
+    default = computed_values(**tables(measures=measures, default_delta=1e-2))["fig3_viscoelastic"]
+    assert all_runs.value == 26.0 and default.value == 2.0
+
+
+def test_configured_examples_take_the_paper_regime_only_where_the_paper_places_them():
+    assert paper.example_regimes([[12.0, 1.9], [50.0, 2.0]]) == [(12.0, 1.9, "II"), (50.0, 2.0, None)]

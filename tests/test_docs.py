@@ -7,7 +7,7 @@ import pytest
 from conftest import ROOT
 
 
-@pytest.mark.parametrize("name", ["paper_comparison", "dynamics_summary"])
+@pytest.mark.parametrize("name", ["paper_comparison", "dynamics_summary", "analysis_summary"])
 def test_readme_block_is_the_docs_file(name):
     readme = (ROOT / "README.md").read_text()
     block = re.search(rf"<!-- BEGIN {name} -->\n(.*?)<!-- END {name} -->", readme, re.S)

@@ -79,8 +79,9 @@ def test_fig2_regime_map_with_coexistence_and_dynamic_finals(tmp_path):
     cap = figures.fig2_regime_map(rmap, tmp_path / "fig2", equilibria=eq, dynamic_finals=finals)
     assert_written(tmp_path / "fig2")
     assert "I+II" in cap and "II+II" in cap and "3 dynamic runs" in cap and "E = 10, 30, 100" in cap
-    cap_map_only = figures.fig2_regime_map(rmap, tmp_path / "fig2m", formats=("png",))
-    assert "I+II" in cap_map_only
+    cap_map_only = figures.fig2_regime_map(rmap, tmp_path / "fig2m", formats=("png",),
+                                           examples=[(12.0, 1.9, "II"), (50.0, 2.0, None)])
+    assert "I+II" in cap_map_only and "(12, 1.9) II, (50, 2) (not in the paper)" in cap_map_only
     assert_written(tmp_path / "fig2m", ("png",))
 
 
@@ -170,6 +171,21 @@ def test_fig6_power_laws(tmp_path):
     assert_written(tmp_path / "fig6")
     assert "b early: n = 0.500 on [1e-05, 0.001]" in cap and "first contact at T = 0.1" in cap
     assert "b wedge" not in cap
+
+
+def test_film_thickness_draws_the_cases_with_an_effective_thickness(tmp_path):
+    from elastocap.analysis.film_thickness import effective_thickness
+    from elastocap.plotting.film import film_thickness
+
+    delta = np.array([1e-3, 1e-2, 1e-1])
+    study = pd.concat([pd.DataFrame({"case": [f"{name}_{d:g}" for d in delta], "E": E, "B": 2.0, "k": 0.01,
+                                     "delta": delta, "t_star": scale * delta ** -2.0, "t_contact": 0.01})
+                       for name, E, scale in (("a", 20.0, 1e-2), ("b", 40.0, 1e-4), ("c", 60.0, np.nan))])
+    thickness = effective_thickness(study, target=1.0, h0=1.8e-4)
+    cap = film_thickness(study, thickness, tmp_path / "film")
+    assert_written(tmp_path / "film")
+    assert "E = 20, B = 2: delta_eff = 0.1 h0" in cap and "E = 40, B = 2: delta_eff = 0.01 h0" in cap
+    assert "E = 60" not in cap
 
 
 @pytest.mark.parametrize("fmt", ["png", "pdf", "svg"])

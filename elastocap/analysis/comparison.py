@@ -94,14 +94,14 @@ def _conventions_reason(conventions, what):
 
 
 def _edge_reason(edge, window, exponent_paper):
-    if edge is None or not len(edge) or "E_I" not in edge:
+    if edge is None or not len(edge) or "E_edge" not in edge:
         return "unexplained"
-    e = edge[np.isfinite(edge["E_I"].astype(float))].sort_values("B")
+    e = edge[np.isfinite(edge["E_edge"].astype(float))].sort_values("B")
     lo, hi = window
     sel = e[(e["B"] >= lo) & (e["B"] <= hi)]
     if len(sel) < 3:
         return "unexplained"
-    x, y = np.log(sel["B"].to_numpy(float)), np.log(sel["E_I"].to_numpy(float))
+    x, y = np.log(sel["B"].to_numpy(float)), np.log(sel["E_edge"].to_numpy(float))
     slopes = np.gradient(y, x)
     return (f"the local slope d ln E_I / d ln B runs from {slopes[0]:.3g} to {slopes[-1]:.3g} across "
             f"{lo:g} <= B <= {hi:g} (regime_I_edge.csv): the edge is curved there, so the fit is not the "
@@ -126,13 +126,37 @@ def _stage(power_laws, case, stage, column):
     how = f"plateau of n(T) = d ln Zm/d ln T for {r['T_from']:.3g} <= T <= {r['T_to']:.3g}" \
         if r["status"] == "plateau" else ""
     if r["status"] != "plateau":
-        return Computed(math.nan, f"{r['status']}: {r['reason']}", f"{r['status']}: {r['reason']}")
+        return Computed(math.nan, f"{r['status']} for case {case}", f"{r['status']}: {r['reason']}")
     return Computed(float(r[column]), how)
+
+
+def _post_contact_plateau(power_laws, row, case):
+    """The exponent of the first plateau of n(T) after the first contact of ``case`` (any stage)."""
+    if row is None:
+        return Computed(math.nan, "no touching case (figures.fig6_touching_case)")
+    tc = float(row.get("t_contact", math.nan))
+    if not math.isfinite(tc):
+        return Computed(math.nan, f"case {case} does not touch")
+    if power_laws is None or not len(power_laws):
+        return Computed(math.nan, "no power-law table")
+    p = power_laws[(power_laws["case"] == case) & power_laws["T_from"].astype(float).ge(tc)
+                   & power_laws["status"].isin(["plateau", "secondary"])].sort_values("T_from")
+    if p.empty:
+        return Computed(math.nan, f"no plateau of n(T) after the contact at T = {tc:.3g}",
+                        f"no plateau of n(T) after the contact at T = {tc:.3g} (power_laws.csv)")
+    r = p.iloc[0]
+    return Computed(float(r["exponent"]),
+                    f"case {case} (E = {float(row['E']):.3g}, B = {float(row['B']):.3g}): plateau of n(T) after the "
+                    f"contact at T = {tc:.3g}, for {r['T_from']:.3g} <= T <= {r['T_to']:.3g}",
+                    f"the meniscus waits on the film (n = {float(r['exponent']):.3g} over {r['T_from']:.3g} to "
+                    f"{r['T_to']:.3g}, tau_wait = {float(row.get('tau_wait', math.nan)):.3g}) and re-accelerates "
+                    f"when the tips leave it; no T^(1/13) stage")
 
 
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
-                    film_thickness=None, edge=None, early_window=(1e-5, 1e-3), paper_cases=None):
+                    film_thickness=None, edge=None, early_window=(1e-5, 1e-3), paper_cases=None,
+                    default_delta=None, touching_case=None):
     """id -> Computed(value, note, reason) for every row of PAPER (module docstring)."""
     out = {}
     nE, nB = regime_map["E"].nunique(), regime_map["B"].nunique()
@@ -175,6 +199,8 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
 
     m = measures
     rest = m[m["run_status"] == "equilibrium"] if "run_status" in m else m.iloc[:0]
+    if default_delta is not None and "delta" in rest:
+        rest = rest[np.isclose(rest["delta"].astype(float), default_delta) | ~np.isfinite(rest["delta"].astype(float))]
     small, large = rest[rest["B2E"] <= 10], rest[rest["B2E"] > 10]
     if len(small):
         rigid = [_rigid_t_star_over_tau_r(r["E"], r["B"], r["k"], 50.0 / (r["B"] ** 2 * r["E"]))
@@ -184,8 +210,9 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                   f"(median; {np.median(rigid0):.3g} with theta_d = 0): the dynamic contact angle sets the difference")
     else:
         reason = "no run at rest with B^2 E <= 10"
+    which = "" if default_delta is None else f" (film at the default delta = {default_delta:g}, and sharp)"
     out["fig3_rigid"] = Computed(float(small["t_star_over_tau_r"].median()) if len(small) else math.nan,
-                                 f"median over {len(small)} runs at rest with B^2 E <= 10", reason)
+                                 f"median over {len(small)} runs at rest with B^2 E <= 10{which}", reason)
     ratio = large["t_star"].astype(float)
     reason = (f"t*/tau_ve spans {ratio.min():.3g} to {ratio.max():.3g} over {len(ratio)} runs at rest with "
               f"B^2 E > 10 ({', '.join(sorted(set(str(c) for c in large.get('contact', []))))})"
@@ -196,7 +223,8 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
             reason += (f"; touching cases reach t* = tau_ve at a film delta_eff = {s['geometric_mean']:.3g} h0 "
                        f"(geometric mean of {s['n']}, {s['min']:.3g} to {s['max']:.3g}; film_thickness.csv)")
     out["fig3_viscoelastic"] = Computed(float(ratio.median()) if len(ratio) else math.nan,
-                                        f"median t*/tau_ve over {len(ratio)} runs at rest with B^2 E > 10", reason)
+                                        f"median t*/tau_ve over {len(ratio)} runs at rest with B^2 E > 10{which}",
+                                        reason)
 
     t065 = early_prefactor_time(paper.ALPHA)
     cases = m if paper_cases is None else m[m["case"].isin(paper_cases)]
@@ -242,6 +270,8 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
     for stage in ("early", "wedge", "late"):
         out[f"fig6_{stage}_exponent"] = _stage(power_laws, fig6_case, stage, "exponent")
         out[f"fig6_{stage}_prefactor"] = _stage(power_laws, fig6_case, stage, "prefactor")
+    out["fig6_touching_late"] = _post_contact_plateau(power_laws, _case(m, touching_case) if touching_case else None,
+                                                      touching_case)
     r6 = _case(m, fig6_case)
     thr = contact_threshold.iloc[0] if contact_threshold is not None and len(contact_threshold) else None
     thr_text = (f"the contact threshold at B = 2 is E = {float(thr['E_threshold']):.4g}" if thr is not None

@@ -23,13 +23,12 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 from matplotlib.ticker import NullFormatter
 
+from elastocap import paper
 from elastocap.analysis import measures as ms
 from elastocap.plotting import style
 from elastocap.plotting.style import math as sym
 from elastocap.statics.branch import REGIME_ORDER, combination
 
-PAPER_EXAMPLES = ((7.2, 1.7, "I"), (12.0, 1.9, "II"), (192.0, 3.9, "III"))
-PAPER_BOUNDARIES = (10.0, 30.0, 100.0)
 CATEGORY_ORDER = REGIME_ORDER
 FLUID_MARKERS = {"V100": "D", "V50": "*", "V10": "+"}
 FLUID_ORDER = ("V10", "V50", "V100")
@@ -85,12 +84,14 @@ def _log_edges(values):
 
 
 def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=None, stable_only=False,
-                    examples=PAPER_EXAMPLES, boundaries=PAPER_BOUNDARIES, formats=("png", "pdf"), dpi=150):
+                    examples=paper.EXAMPLES, boundaries=paper.BOUNDARIES, formats=("png", "pdf"), dpi=150):
     """Paper Fig. 2: the static regimes and their coexistence in the (E, B) plane, on log axes.
 
     ``dynamic_finals`` (optional; columns E, B, final_regime, optionally run_status) overlays the final
     states of dynamic runs, one marker per final regime, white when the run came to rest at an equilibrium
     and hollow magenta when it stopped otherwise: the 'regime map with dynamic final states'.
+    ``examples``: (E, B, regime) markers, the paper's regime of each (None: a configured point the paper does
+    not place; ``paper.example_regimes``).
     """
     labels = regime_labels(regime_map, equilibria, stable_only)
     cats = sorted(labels.unique(), key=_order_key)
@@ -126,7 +127,8 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
         handles.append(Line2D([], [], color="k", ls="--", lw=1.0,
                               label=r"paper: $\mathcal{E}$ = " + ", ".join(f"{b:g}" for b in boundaries)))
         handles += [Line2D([], [], ls="", marker=_marker(r), color="k", mec="w",
-                           label=f"paper example {r} ({E:g}, {B:g})") for E, B, r in examples]
+                           label=f"paper example {r} ({E:g}, {B:g})" if r else f"example ({E:g}, {B:g})")
+                    for E, B, r in examples]
         n_dyn = 0
         if dynamic_finals is not None and len(dynamic_finals):
             finals = dynamic_finals.assign(
@@ -157,8 +159,8 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
                   and (regime_map["status"].astype(str) == "unverified").any() else "")
                + ". Dashed lines: the paper's stated boundaries E = "
                + ", ".join(f"{b:g}" for b in boundaries)
-               + "; black markers: the paper's examples "
-               + ", ".join(f"({E:g}, {B:g}) {r}" for E, B, r in examples) + ".")
+               + "; black markers: the examples "
+               + ", ".join(f"({E:g}, {B:g}) {r or '(not in the paper)'}" for E, B, r in examples) + ".")
     if n_dyn:
         caption += f" Open markers: final states of {n_dyn} dynamic runs, by final regime."
     return caption

@@ -86,7 +86,8 @@ rule paper_comparison:
                    category="Comparison"),
         md="results/tables/paper_comparison.md",
     params:
-        figures=canonical({k: config["figures"][k] for k in ("fig4_cases", "fig6_case")}),
+        figures=canonical({k: config["figures"][k] for k in ("fig4_cases", "fig6_case", "fig6_touching_case")}),
+        default_delta=config["dynamics"]["solver"]["delta"],
         examples=config["statics"]["examples"],
         early_window=config["analysis"]["fits"].get("early", [1.0e-5, 1.0e-3]),
         code=ANALYSIS_CODE,

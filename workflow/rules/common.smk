@@ -54,7 +54,7 @@ def all_outputs():
                 "results/tables/early_collapse.csv", "results/tables/film_thickness.csv",
                 "results/tables/contact_threshold.csv"]
     for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
-                 "regime_map_dynamics"):
+                 "regime_map_dynamics", "film_thickness"):
         outputs += figure_files(stem)
     if config["dynamics"]["map"]["enabled"]:
         outputs += ["results/dynamics/map.parquet", "results/tables/dynamic_map_summary.csv"]

@@ -16,6 +16,8 @@ rule dynamics_simulate:
         code=DYNAMICS_CODE,
     log:
         "logs/dynamics/{case}/simulate.log",
+    benchmark:
+        "logs/benchmarks/dynamics_simulate/{case}.tsv"
     script:
         "../scripts/dynamics_simulate.py"
 

@@ -22,6 +22,7 @@ rule figure_fig2_regime_map:
         report(figure_files("fig2_regime_map"), caption="../report/fig2_regime_map.rst", category="Statics"),
     params:
         figures=FIGURES,
+        examples=config["statics"]["examples"],
     log:
         "logs/figures/fig2_regime_map.log",
     script:
@@ -50,6 +51,7 @@ rule figure_fig2_regime_map_other_convention:
                category="Statics"),
     params:
         figures=FIGURES,
+        examples=config["statics"]["examples"],
     log:
         "logs/figures/fig2_regime_map_other_convention.log",
     script:
@@ -140,6 +142,7 @@ rule figure_regime_map_dynamics:
                category="Dynamics"),
     params:
         figures=FIGURES,
+        examples=config["statics"]["examples"],
     log:
         "logs/figures/regime_map_dynamics.log",
     script:
@@ -159,3 +162,17 @@ rule figure_dynamic_regime_map:
         "logs/figures/dynamic_regime_map.log",
     script:
         "../scripts/figure_dynamic_regime_map.py"
+
+
+rule figure_film_thickness:
+    input:
+        study="results/tables/film_study.csv",
+        thickness="results/tables/film_thickness.csv",
+    output:
+        report(figure_files("film_thickness"), caption="../report/figure_film_thickness.rst", category="Analysis"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/film_thickness.log",
+    script:
+        "../scripts/figure_film_thickness.py"

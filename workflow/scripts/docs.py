@@ -24,3 +24,16 @@ if len(film):
              markdown_table(read_table(snakemake.input.film_fits)), ""]
 text += ["### Dynamic regime map", "", markdown_table(read_table(snakemake.input.map_summary)), ""]
 write_text("\n".join(text), snakemake.output.dynamics)
+
+laws = read_table(snakemake.input.power_laws)
+laws = laws[laws["case"].isin(snakemake.params.power_law_cases)]
+conventions = read_table(snakemake.input.conventions)
+convention_columns = ["convention", "E_I_upper", "E_II_lower", "coexist_E_min", "coexist_E_max", "example_regimes",
+                      "example_II_tip_force", "I_for_E_below_10", "I_II_coexist_10_to_30", "II_at_12_1p9",
+                      "all_three"]
+text = ["### Power laws from the local exponent n(T) (the Fig. 4 and Fig. 6 cases)", "", markdown_table(laws), "",
+        "### Effective film thickness delta_eff (t*/tau_ve = 1)", "",
+        markdown_table(read_table(snakemake.input.film_thickness)), "",
+        "### Fig. 2 admissibility conventions (B = 2 row and the example (12, 1.9))", "",
+        markdown_table(conventions[[c for c in convention_columns if c in conventions]]), ""]
+write_text("\n".join(text), snakemake.output.analysis)

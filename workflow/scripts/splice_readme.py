@@ -17,6 +17,6 @@ def splice(readme: str, name: str, body: str) -> str:
 if __name__ == "__main__":
     path = ROOT / "README.md"
     text = path.read_text()
-    for name in ("paper_comparison", "dynamics_summary"):
+    for name in ("paper_comparison", "dynamics_summary", "analysis_summary"):
         text = splice(text, name, (ROOT / "docs" / f"{name}.md").read_text())
     path.write_text(text)
