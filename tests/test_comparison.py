@@ -104,6 +104,10 @@ def test_the_touching_case_reports_its_first_plateau_after_contact():
     rows = comparison_table(computed_values(**tables(power_laws=pd.concat([laws, after]), touching_case="b")))
     row = rows.set_index("id").loc["fig6_touching_late"]
     assert row["computed"] == 0.3 and "T = 0.004" in row["note"]
+    assert "no plateau of n(T) within 0.025 of 1/13" in row["reason"]
+    with_late = pd.concat([laws, after.assign(exponent=[0.004, 0.09])])
+    reason = comparison_table(computed_values(**tables(power_laws=with_late, touching_case="b"))).set_index("id")
+    assert "a plateau at n = 0.09 over 0.01 to 30" in reason.loc["fig6_touching_late", "reason"]
     untouched = comparison_table(computed_values(**tables(touching_case="a"))).set_index("id")
     assert math.isnan(untouched.loc["fig6_touching_late", "computed"])
     assert "does not touch" in untouched.loc["fig6_touching_late", "note"]

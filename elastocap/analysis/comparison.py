@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap import paper
+from elastocap.analysis.power_laws import TOL as PLATEAU_TOL
 from elastocap.analysis.film_thickness import spread
 from elastocap.analysis.measures import fit_scaling, t_star
 from elastocap.rigid import early_prefactor, early_prefactor_time, rigid_rise
@@ -145,12 +146,17 @@ def _post_contact_plateau(power_laws, row, case):
         return Computed(math.nan, f"no plateau of n(T) after the contact at T = {tc:.3g}",
                         f"no plateau of n(T) after the contact at T = {tc:.3g} (power_laws.csv)")
     r = p.iloc[0]
+    late = paper.STAGES["late"][0]
+    near = p[(p["exponent"].astype(float) - late).abs() <= PLATEAU_TOL]
+    stage = (f"a plateau at n = {float(near.iloc[0]['exponent']):.3g} over {near.iloc[0]['T_from']:.3g} to "
+             f"{near.iloc[0]['T_to']:.3g}" if len(near) else
+             f"no plateau of n(T) within {PLATEAU_TOL:g} of 1/13 after contact")
     return Computed(float(r["exponent"]),
                     f"case {case} (E = {float(row['E']):.3g}, B = {float(row['B']):.3g}): plateau of n(T) after the "
                     f"contact at T = {tc:.3g}, for {r['T_from']:.3g} <= T <= {r['T_to']:.3g}",
-                    f"the meniscus waits on the film (n = {float(r['exponent']):.3g} over {r['T_from']:.3g} to "
-                    f"{r['T_to']:.3g}, tau_wait = {float(row.get('tau_wait', math.nan)):.3g}) and re-accelerates "
-                    f"when the tips leave it; no T^(1/13) stage")
+                    f"after contact n(T) = {float(r['exponent']):.3g} over {r['T_from']:.3g} to {r['T_to']:.3g} "
+                    f"(tau_wait = {float(row.get('tau_wait', math.nan)):.3g}; {len(p)} plateau(s) after contact); "
+                    f"{stage} (power_laws.csv)")
 
 
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
