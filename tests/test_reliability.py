@@ -8,7 +8,6 @@ on PYTHONPATH) so that all runs of one test session see the same code, even whil
 """
 
 import copy
-import math
 import os
 import shutil
 import signal

@@ -10,7 +10,7 @@ import pytest
 
 import independent_statics as independent
 from conftest import subprocess_env
-from elastocap.statics import edge, exact, grid, search
+from elastocap.statics import edge, exact, grid
 
 
 def test_one_row_per_point_and_zero_disagreements():

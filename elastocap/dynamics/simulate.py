@@ -25,7 +25,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
-from elastocap.dynamics.contact import (FILL_LEVEL, TRANSITIONS, film_parameters, film_regime, reaction,
+from elastocap.dynamics.contact import (TRANSITIONS, film_parameters, film_regime, reaction,
                                         regime_events, switch_state)
 from elastocap.dynamics.options import DEFAULTS, SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem

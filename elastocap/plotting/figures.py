@@ -1,9 +1,9 @@
-"""The paper's figures (Duprat, Aristoff & Stone 2011, Figs. 2-6) drawn from result tables.
+"""The paper's Figs. 2-4 (Duprat, Aristoff & Stone 2011) drawn from result tables (Figs. 5-6 are in
+``plotting.power_laws``, the film thickness in ``plotting.film``, the dynamic map in ``plotting.dynamic_map``).
 
 Each function takes DataFrames / dicts (the table contracts of ``elastocap.analysis``), writes
-``out_stem.<fmt>`` through ``style.save`` and returns the caption text. Nothing here solves a model: the
-rigid-sheet curves, profiles and measures arrive as tables; only fitting a prefactor to plotted points
-(``measures.fit_scaling``) and reading the contact time off a trajectory are done here.
+``out_stem.<fmt>`` through ``style.save`` and returns the caption text. Nothing here solves a model or
+fits: the rigid-sheet curves, profiles and measures arrive as tables.
 
 A dynamic case is passed as a pair ``(trajectory, params)``: the trajectory table (T, zm, regime, ...) and
 the case parameters (E, B, k and, when dimensional, length [m], h0 [m], tau_r [s], tau_ve [s], fluid).
@@ -12,19 +12,15 @@ the case parameters (E, B, k and, when dimensional, length [m], h0 [m], tau_r [s
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
 from matplotlib import colormaps
-from matplotlib.cm import ScalarMappable
-from matplotlib.colors import BoundaryNorm, ListedColormap, LogNorm
+from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
-from matplotlib.ticker import NullFormatter
 
 from elastocap import paper
-from elastocap.analysis import measures as ms
 from elastocap.plotting import style
 from elastocap.plotting.style import math as sym
 from elastocap.statics.branch import REGIME_ORDER, combination

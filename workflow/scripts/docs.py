@@ -1,7 +1,5 @@
 import shutil
 
-import pandas as pd
-
 from _common import setup_log
 from elastocap.analysis.comparison import markdown_table
 from elastocap.io import read_table, write_text
