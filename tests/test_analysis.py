@@ -376,13 +376,16 @@ def test_film_study_pairs_each_film_run_with_its_sharp_twin():
                       "zm_end": [0.5, 0.51, 0.52, 0.6], "final_regime": ["I"] * 4})
     T = np.linspace(0.0, 1.0, 101)
     trajectories = {"b": pd.DataFrame({"T": T, "zm": T}), "b_f1": pd.DataFrame({"T": T, "zm": T + 0.01 * T**2})}
-    events = {"b_f1": pd.DataFrame({"T": [0.2, 0.3, 0.9], "kind": ["I->II", "II->III", "III->II"]})}
+    events = {"b_f1": pd.DataFrame({"T": [0.2, 0.3, 0.9], "kind": ["I->II", "II->III", "III->II"]}),
+              "c_f1": pd.DataFrame({"T": [0.01, 5.0], "kind": ["I->III", "III->II"]})}
     out = film_study(m, trajectories, events)
     assert list(out["case"]) == ["b_f2", "b_f1", "c_f1"]
     assert list(out["sharp_case"]) == ["b", "b", ""]
     assert "no sharp run" in out["sharp_run_status"].iloc[2]
     f1 = out.set_index("case").loc["b_f1"]
     assert f1["t_coalesce"] == 0.3 and f1["zone_lifetime"] == pytest.approx(0.6)
+    direct = out.set_index("case").loc["c_f1"]
+    assert direct["t_coalesce"] == 0.01 and direct["zone_lifetime"] == pytest.approx(4.99)
     assert f1["dzm_half_contact"] == pytest.approx(0.01 * 0.05**2)
     assert f1["dzm_twice_contact"] == pytest.approx(0.01 * 0.2**2)
 

@@ -189,3 +189,19 @@ def test_secondary_and_out_of_order_plateaus():
     table = pl.power_law_table(swapped.table(np.geomspace(1e-6, 1e-2, 801)), E).set_index("stage")
     assert table.loc["early", "status"] == "plateau" and table.loc["late", "status"] == "out_of_order"
     assert "starts before the early plateau" in table.loc["late", "reason"]
+
+
+def test_a_band_reentered_later_reports_its_first_pass_and_says_it_returns():
+    """n falls linearly in ln T from 0.8 to 0.2 over two decades and rises back to 0.6 over the next one
+    (0.3 and 0.4 per decade: no plateau); the early band [5/12, 3/4] is crossed once going down, once going up."""
+    x = np.linspace(0.0, 3.0 * math.log(10), 1501)
+    turn = 2.0 * math.log(10)
+    n = np.where(x <= turn, 0.8 - 0.6 * x / turn, 0.2 + 0.4 * (x - turn) / (x[-1] - turn))
+    lnz = np.concatenate(([0.0], np.cumsum(0.5 * (n[1:] + n[:-1]) * np.diff(x))))
+    T, zm = 1e-6 * np.exp(x), 0.01 * np.exp(lnz)
+    run = pd.DataFrame({"T": T, "zm": zm, "dzm_dT": zm * n / T})
+    early = pl.power_law_table(run, E).set_index("stage").loc["early"]
+    down = lambda level: 1e-6 * math.exp((0.8 - level) / 0.6 * turn)
+    assert early["status"] == "no_plateau"
+    assert down(0.75) <= early["T_from"] <= down(0.75) * 1.01 and down(5 / 12) / 1.01 <= early["T_to"] <= down(5 / 12)
+    assert "back within the band 1 more time(s)" in early["reason"]

@@ -1,8 +1,8 @@
 """The film model towards its sharp limit: how the results depend on the film thickness delta (model.md 3).
 
 One row per film run, beside the sharp-model run with the same (E, B, k) when there is one: the first contact
-(the first row labelled II or III, ``contact.film_regime``), the coalescence (first II -> III) and the end of
-the coalesced stage (last III -> II) from the run's events, their difference (the lifetime of the coalesced
+(the first row labelled II or III, ``contact.film_regime``), the coalescence (first I or II -> III) and the end
+of the coalesced stage (last III -> II) from the run's events, their difference (the lifetime of the coalesced
 zone), tau_wait (``measures.tau_wait``), t*, the end state and, against the sharp run, the difference in Zm
 at half and at twice the sharp contact time (before and just after contact). ``delta_fits`` fits tau_wait and
 the zone lifetime as power laws of delta over the runs of each (E, B, k): the seepage through a film of
@@ -24,14 +24,12 @@ FIT_COLUMNS = ["E", "B", "k", "quantity", "n_runs", "delta_min", "delta_max", "e
                "max_log_residual", "status", "reason"]
 
 
-def _first(events, kind):
-    hit = events[events["kind"] == kind]
-    return float(hit["T"].iloc[0]) if len(hit) else math.nan
-
-
-def _last(events, kind):
-    hit = events[events["kind"] == kind]
-    return float(hit["T"].iloc[-1]) if len(hit) else math.nan
+def _coalescence_and_zone_end(events):
+    """The first transition into III (from I or II) and the last one out of it."""
+    kinds = events["kind"].astype(str)
+    into, out_of = events[kinds.str.endswith("->III")], events[kinds.str.startswith("III->")]
+    return (float(into["T"].iloc[0]) if len(into) else math.nan,
+            float(out_of["T"].iloc[-1]) if len(out_of) else math.nan)
 
 
 def _zm_at(trajectory, T):
@@ -53,7 +51,7 @@ def film_study(measures: pd.DataFrame, trajectories: dict, events: dict) -> pd.D
         twin = sharp[same[0] & same[1] & same[2]]
         t = twin.iloc[0] if len(twin) else None
         ev = events.get(r["case"], pd.DataFrame(columns=["T", "kind"]))
-        coalesce, zone_end = _first(ev, "II->III"), _last(ev, "III->II")
+        coalesce, zone_end = _coalescence_and_zone_end(ev)
         row = {c: r.get(c, math.nan) for c in ("case", "E", "B", "k", "delta", "run_status", "t_contact",
                                                "tau_wait", "tau_wait_reason", "t_star", "zm_end", "final_regime",
                                                "zm_film_static")}

@@ -44,6 +44,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from elastocap import paper
 from elastocap.analysis.measures import _log_weights, fit_power_law, local_exponent
 
 
@@ -56,8 +57,8 @@ class Stage:
     prefactor: float = math.nan
 
 
-PAPER_STAGES = (Stage("early", 0.5, 0.65), Stage("wedge", 1.0 / 3.0, 0.28), Stage("late", 1.0 / 13.0, 0.11))
-"""The paper's Fig. 6 power laws Zm = prefactor sqrt(2E) T^exponent (numerics; 0.12 late in the experiments)."""
+PAPER_STAGES = tuple(Stage(name, exponent, prefactor) for name, (exponent, prefactor) in paper.STAGES.items())
+"""The paper's Fig. 6 power laws Zm = prefactor sqrt(2E) T^exponent (``paper.STAGES``)."""
 
 OTHER_STAGES = (Stage("capped", 1.0), Stage("rest", 0.0))
 """Reference exponents that are not paper stages: the capped-speed start (Zm ~ T) and rest (Zm constant)."""
@@ -264,9 +265,13 @@ def power_law_table(trajectory, E, *, case="", tol=TOL, min_decades=MIN_DECADES,
             rows.append(_row(case, stage, "no_plateau", f"no plateau ({criterion}); n(T) never within {band}; "
                              f"over the run " + _sweep(T, n)))
             continue
-        i, j = inband[0], inband[-1]
-        rows.append(_row(case, stage, "no_plateau", f"no plateau ({criterion}); within {band} "
-                         + _sweep(T[i:j + 1], n[i:j + 1]), T_from=float(T[i]), T_to=float(T[j])))
+        passes = np.split(inband, np.flatnonzero(np.diff(inband) > 1) + 1)
+        i, j = passes[0][0], passes[0][-1]
+        again = "" if len(passes) == 1 else (
+            f"; n(T) is back within the band {len(passes) - 1} more time(s), the last over "
+            f"[{_fmt(T[passes[-1][0]])}, {_fmt(T[passes[-1][-1]])}]")
+        rows.append(_row(case, stage, "no_plateau", f"no plateau ({criterion}); on its first pass within {band} "
+                         + _sweep(T[i:j + 1], n[i:j + 1]) + again, T_from=float(T[i]), T_to=float(T[j])))
     for name, plateaus in by_stage.items():
         if name not in {s.name for s in stages}:
             stage = next(s for s in refs if s.name == name)
