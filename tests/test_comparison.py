@@ -59,8 +59,10 @@ def tables(**changes):
 
 
 def test_every_paper_number_gets_a_row():
-    table = comparison_table(computed_values(**tables()))
-    assert list(table["id"]) == list(PAPER) == list(paper.REPORTED)
+    values = computed_values(**tables(fig4_cases=["a", "b", "c"]))
+    assert set(values) == set(paper.REPORTED)
+    table = comparison_table(values)
+    assert list(table["id"]) == list(paper.REPORTED) and not table["note"].eq("not computed").any()
     rows = table.set_index("id")
     assert rows.loc["fig2_example_II", "computed"] == "I+II" and rows.loc["fig2_example_II", "relative_difference"] == "differ"
     assert rows.loc["fig2_example_I", "relative_difference"] == "match"
@@ -86,7 +88,22 @@ def test_reasons_are_computed_from_the_numbers():
     assert "spans 2 to 2 over 1 runs" in base["fig3_viscoelastic"]
     touch = base["fig6_touch"]
     assert "11.88" in touch and "E = 1" in touch
-    assert "local slope" in base["fig2_edge_small_B"]
+    assert "local slope" in base["fig2_edge_small_B"] and "never reaches -1 there: unexplained" in base["fig2_edge_small_B"]
+    assert "holds under 1 of 2 conventions" in base["fig2_example_II"]
+    assert "no convention reproduces this statement" in base["fig2_coexist_lo_B2"]
+    assert "lies within the spread" in base["fig5_Tprime"]
+
+
+def test_a_reason_says_unexplained_when_its_numbers_do_not_explain():
+    B = np.geomspace(1.05, 4.0, 12)
+    steep = pd.DataFrame({"B": B, "E_edge": 20.0 * B ** (-0.3 - 0.4 * np.log(B))})     # slope -0.3 - 0.8 ln B
+    fits = tables()["t_prime_fits"].assign(prefactor=[0.05, 0.1, 0.2])
+    slow = tables()["measures"].assign(t_star_over_tau_r=[20.0, 600.0])
+    reasons = comparison_table(computed_values(**tables(edge=steep, t_prime_fits=fits, measures=slow)))
+    reasons = reasons.set_index("id")["reason"]
+    assert "equals -1 near B = 2.4" in reasons["fig2_edge_small_B"]
+    assert reasons["fig5_Tprime"].endswith("unexplained") and "outside the spread" in reasons["fig5_Tprime"]
+    assert reasons["fig3_rigid"].endswith(": unexplained")
 
 
 def test_a_missing_threshold_is_a_note_not_a_number():

@@ -73,6 +73,10 @@ BAD = {
     "unknown format": (mutate(("figures", "formats"), ["bmp"]), "figures.formats.0"),
     "figure case not a case": (mutate(("figures", "fig6_case"), "fig9"), "figures.fig6_case"),
     "fraction above one": (mutate(("analysis", "t_star_fraction"), 1.5), "analysis.t_star_fraction"),
+    "window for an unknown stage": (mutate(("analysis", "power_law_windows"), {"middle": [1e-3, 1e-2]}),
+                                    "analysis.power_law_windows"),
+    "one-ended window": (mutate(("analysis", "power_law_windows"), {"early": [1e-3]}),
+                         "analysis.power_law_windows.early"),
 }
 
 

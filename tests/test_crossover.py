@@ -74,3 +74,13 @@ def test_prefactor_interval_is_students_t_on_the_logs():
     assert "1 runs without T' left out" in fit["reason"]
     one = fit_scaling([4.0], [0.25 / 8], -1.5)
     assert one.value == pytest.approx(0.25) and all(math.isnan(v) for v in one.details["ci"])
+
+
+def test_one_case_per_parameters_prefers_the_default_film():
+    from elastocap.analysis.crossover import representative_cases
+
+    runs = pd.DataFrame({"case": ["c_sharp", "c_thin", "c", "d_thin", "e"], "E": [44.0, 44.0, 44.0, 12.0, 5.0],
+                         "B": [2.8, 2.8, 2.8, 2.0, 1.5], "k": [0.002, 0.002, 0.002, 0.01, 0.02],
+                         "delta": [np.nan, 1e-3, 1e-2, 1e-3, 1e-2]})
+    assert representative_cases(runs, 1e-2) == ["c", "d_thin", "e"]
+    assert representative_cases(runs) == ["c_sharp", "d_thin", "e"]

@@ -6,7 +6,6 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from elastocap.analysis import measures as ms
 from elastocap.plotting import figures, style
 
 
@@ -140,14 +139,14 @@ def demo_speed(traj):
 
 
 def test_fig5_collapse(tmp_path):
+    from elastocap.analysis.collapse import alpha_curve
     from elastocap.plotting.power_laws import fig5_collapse
-    from elastocap.rigid import early_prefactor
 
     cases = {f"E{E:g}": demo_case(E, 2.0) for E in (2.0, 6.8, 11.4, 43.9)}
     cases = {c: (demo_speed(t), p) for c, (t, p) in cases.items()}
-    tp = np.geomspace(1e-3, 1e3, 40)
-    alpha = pd.DataFrame({"t_prime": tp, "alpha": early_prefactor(tp)})
-    collapse = pd.DataFrame({"case": list(cases), "T_leave": [1e-4, 2e-4, np.nan, 3e-4], "cause": "gravity"})
+    alpha = alpha_curve(np.geomspace(1e-3, 1e3, 40))
+    collapse = pd.DataFrame({"case": list(cases), "T_leave": [1e-4, 2e-4, np.nan, 3e-4], "cause": "gravity",
+                             "t_prime": [0.5, 0.6, np.nan, 0.7], "zm": [0.01, 0.02, np.nan, 0.03]})
     thresholds = pd.DataFrame({"case": list(cases) * 2, "E": [2.0, 6.8, 11.4, 43.9] * 2,
                                "departure": [0.01] * 4 + [0.05] * 4,
                                "T_prime": 0.25 * np.array([2.0, 6.8, 11.4, 43.9] * 2) ** -1.5})
@@ -155,8 +154,10 @@ def test_fig5_collapse(tmp_path):
                          "ci_high": [0.3, 0.3]})
     cap = fig5_collapse(cases, alpha, collapse, thresholds, fits, tmp_path / "fig5")
     assert_written(tmp_path / "fig5")
-    t065 = float(cap.split("alpha = 0.65 at t' = ")[1].split(")")[0])
-    assert abs(t065 - 0.3731) < 0.01  # read off the 40-point curve; the exact value is 0.3731
+    assert "alpha = 0.65 at t' = 0.3731" in cap     # the marked row of the table, not read off the curve
+    unmarked = fig5_collapse(cases, alpha.drop(columns="at_paper_alpha"), collapse, thresholds, fits,
+                             tmp_path / "fig5u", formats=("png",))
+    assert "does not mark the paper's alpha" in unmarked
     assert "c = 0.25 [0.2, 0.3] at 5 %" in cap and "3 gravity" in cap
 
 

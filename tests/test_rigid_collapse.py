@@ -109,3 +109,11 @@ def test_a_run_on_the_collapse_never_leaves_it():
     m = collapse.departure_from_collapse(table(T, zm), E, 0.0, k, tol=1e-3)
     assert not m.ok and "never leaves the collapse by 0.1 %" in m.reason
     assert m.details["max_deviation"] < 1e-6
+
+
+def test_the_alpha_curve_marks_the_paper_value_where_the_closed_form_gives_it():
+    """The marked t' comes from the ODE's terminal event; alpha there is the closed form's (two methods)."""
+    curve = collapse.alpha_curve()
+    marked = curve[curve["at_paper_alpha"]]
+    assert len(marked) == 1 and len(curve) == 162 and curve["t_prime"].is_monotonic_increasing
+    assert abs(float(marked["alpha"].iloc[0]) - 0.65) < 1e-9

@@ -14,7 +14,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from elastocap.rigid import early_prefactor_ode, rigid_rise
+import pandas as pd
+
+from elastocap import paper
+from elastocap.rigid import early_prefactor, early_prefactor_ode, early_prefactor_time, rigid_rise
 from elastocap.analysis.measures import Measure, _fail, _first_crossing, _trajectory_arrays
 
 
@@ -75,4 +78,14 @@ def departure_from_collapse(trajectory, E, B, k, tol=0.05):
         bending=bending, cause=cause))
 
 
-__all__ = ["collapse_time", "collapse_alpha", "departure_from_collapse"]
+def alpha_curve(t_prime=None):
+    """The exact alpha(t') (``rigid.early_prefactor``) on ``t_prime`` (default 161 points over 1e-4 to 1e4),
+    with the t' of the paper's alpha = 0.65 (``rigid.early_prefactor_time``) inserted and marked in
+    ``at_paper_alpha``, so that the figure reads both from the table."""
+    t = np.geomspace(1e-4, 1e4, 161) if t_prime is None else np.asarray(t_prime, dtype=float)
+    t_paper = early_prefactor_time(paper.ALPHA)
+    t = np.unique(np.append(t, t_paper))
+    return pd.DataFrame({"t_prime": t, "alpha": early_prefactor(t), "at_paper_alpha": t == t_paper})
+
+
+__all__ = ["collapse_time", "collapse_alpha", "departure_from_collapse", "alpha_curve"]

@@ -19,7 +19,7 @@ import pandas as pd
 from elastocap import paper
 from elastocap.analysis.power_laws import TOL as PLATEAU_TOL
 from elastocap.analysis.film_thickness import spread
-from elastocap.analysis.measures import fit_scaling, t_star
+from elastocap.analysis.measures import t_star
 from elastocap.rigid import early_prefactor, early_prefactor_time, rigid_rise
 
 PAPER = paper.REPORTED
@@ -72,6 +72,10 @@ def _tip_force(text):
     return values[0] if values else math.nan
 
 
+STATEMENT_COLUMNS = {"I_upper": "I_for_E_below_10", "coexist": "I_II_coexist_10_to_30", "example": "II_at_12_1p9"}
+"""The fig2_conventions.csv column that says whether a convention reproduces the paper's statement."""
+
+
 def _conventions_reason(conventions, what):
     summary = _conventions_summary(conventions)
     if not summary:
@@ -89,9 +93,15 @@ def _conventions_reason(conventions, what):
             f = _tip_force(r["example_II_tip_force"])
             parts.append(f"{force} contact force: {r['example_regimes']}"
                          + (f" (II tip force {f:.3g})" if math.isfinite(f) else ""))
-    return ("; ".join(parts) + f" (linear statics, fig2_conventions.csv); {good} of {n} admissibility conventions "
-            "give all three of the paper's statements; the paper's nonlinear statics (Kim & Mahadevan 2006) are "
-            "not computed, so the rest is unexplained")
+    holds = conventions[conventions[STATEMENT_COLUMNS[what]].astype(bool)] if what in STATEMENT_COLUMNS else None
+    if holds is not None and len(holds):
+        this = (f"this statement holds under {len(holds)} of {n} conventions (e.g. {holds['convention'].iloc[0]}), "
+                f"but {good} of {n} give all three")
+    else:
+        this = f"no convention reproduces this statement; {good} of {n} give all three"
+    return ("; ".join(parts) + f" (linear statics, fig2_conventions.csv); {this}"
+            + ("" if good else "; the nonlinear free-boundary problem the paper says it solved (Kim & Mahadevan "
+                               "2006, paper section 2) is not computed here, so the rest is unexplained"))
 
 
 def _edge_reason(edge, window, exponent_paper):
@@ -102,11 +112,25 @@ def _edge_reason(edge, window, exponent_paper):
     sel = e[(e["B"] >= lo) & (e["B"] <= hi)]
     if len(sel) < 3:
         return "unexplained"
-    x, y = np.log(sel["B"].to_numpy(float)), np.log(sel["E_edge"].to_numpy(float))
-    slopes = np.gradient(y, x)
-    return (f"the local slope d ln E_I / d ln B runs from {slopes[0]:.3g} to {slopes[-1]:.3g} across "
-            f"{lo:g} <= B <= {hi:g} (regime_I_edge.csv): the edge is curved there, so the fit is not the "
-            f"asymptotic {exponent_paper:g}")
+    B, y = sel["B"].to_numpy(float), np.log(sel["E_edge"].to_numpy(float))
+    slopes = np.gradient(y, np.log(B))
+    text = (f"the local slope d ln E_I / d ln B runs from {slopes.min():.3g} to {slopes.max():.3g} across "
+            f"{lo:g} <= B <= {hi:g} (regime_I_edge.csv)")
+    if slopes.min() <= exponent_paper <= slopes.max():
+        at = float(np.interp(exponent_paper, *(np.array([slopes, B])[:, np.argsort(slopes)])))
+        return text + (f"; it equals {exponent_paper:g} near B = {at:.3g} only, so a fit over the window averages "
+                       "a curved edge")
+    return text + f"; it never reaches {exponent_paper:g} there: unexplained"
+
+
+def _threshold_reason(values, paper_value, spread):
+    """Whether the paper's value lies within the spread of ``values`` over the departure thresholds."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size and v.min() <= paper_value <= v.max():
+        return (f"T' depends on the departure threshold, which the paper does not state, and the paper's "
+                f"{paper_value:g} lies within the spread over thresholds: {spread}")
+    return f"the paper's {paper_value:g} lies outside the spread over departure thresholds ({spread}): unexplained"
 
 
 def _rigid_t_star_over_tau_r(E, B, k, T_end):
@@ -124,11 +148,9 @@ def _stage(power_laws, case, stage, column):
     if row.empty:
         return Computed(math.nan, f"no {stage} row for case {case}")
     r = row.iloc[0]
-    how = f"plateau of n(T) = d ln Zm/d ln T for {r['T_from']:.3g} <= T <= {r['T_to']:.3g}" \
-        if r["status"] == "plateau" else ""
     if r["status"] != "plateau":
         return Computed(math.nan, f"{r['status']} for case {case}", f"{r['status']}: {r['reason']}")
-    return Computed(float(r[column]), how)
+    return Computed(float(r[column]), f"plateau of n(T) = d ln Zm/d ln T for {r['T_from']:.3g} <= T <= {r['T_to']:.3g}")
 
 
 def _post_contact_plateau(power_laws, row, case):
@@ -161,8 +183,8 @@ def _post_contact_plateau(power_laws, row, case):
 
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
-                    film_thickness=None, edge=None, early_window=(1e-5, 1e-3), paper_cases=None,
-                    default_delta=None, touching_case=None):
+                    film_thickness=None, edge=None, early_window=(1e-5, 1e-3),
+                    default_delta=None, touching_case=None, t_prime_departure=0.05):
     """id -> Computed(value, note, reason) for every row of PAPER (module docstring)."""
     out = {}
     nE, nB = regime_map["E"].nunique(), regime_map["B"].nunique()
@@ -212,8 +234,15 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
         rigid = [_rigid_t_star_over_tau_r(r["E"], r["B"], r["k"], 50.0 / (r["B"] ** 2 * r["E"]))
                  for _, r in small.iterrows()]
         rigid0 = [_rigid_t_star_over_tau_r(r["E"], r["B"], 0.0, 50.0 / (r["B"] ** 2 * r["E"])) for _, r in small.iterrows()]
-        reason = (f"the rigid-sheet rise with each run's own Tanner law has t*/tau_r = {np.median(rigid):.3g} "
-                  f"(median; {np.median(rigid0):.3g} with theta_d = 0): the dynamic contact angle sets the difference")
+        computed, with_tanner, without = float(small["t_star_over_tau_r"].median()), np.median(rigid), np.median(rigid0)
+        reason = (f"the rigid-sheet rise with each run's own Tanner law has t*/tau_r = {with_tanner:.3g} "
+                  f"(median; {without:.3g} with theta_d = 0)")
+        if abs(computed / with_tanner - 1) <= FAR and abs(without / paper.T_STAR_RIGID - 1) <= FAR:
+            reason += (f": the runs are within {100 * abs(computed / with_tanner - 1):.2g} % of the rigid rise with "
+                       "their Tanner law, and without it the rigid rise gives the paper's value: the difference is "
+                       "that of the dynamic contact angle")
+        else:
+            reason += ": unexplained"
     else:
         reason = "no run at rest with B^2 E <= 10"
     which = "" if default_delta is None else f" (film at the default delta = {default_delta:g}, and sharp)"
@@ -233,8 +262,7 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                                         reason)
 
     t065 = early_prefactor_time(paper.ALPHA)
-    cases = m if paper_cases is None else m[m["case"].isin(paper_cases)]
-    tk = cases[(cases["k"] > 0)] if "k" in cases else cases.iloc[:0]
+    tk = m[(m["k"] > 0)] if "k" in m else m.iloc[:0]
     if len(tk):
         lo = (early_window[0] / (tk["k"] ** 2 * tk["E"])).min()
         hi = (early_window[1] / (tk["k"] ** 2 * tk["E"])).max()
@@ -248,26 +276,27 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
 
     if t_prime_fits is not None and len(t_prime_fits):
         f = t_prime_fits.set_index("departure")
-        d5 = min(f.index, key=lambda d: abs(d - 0.05))
+        d5 = min(f.index, key=lambda d: abs(d - t_prime_departure))
         spread_c = "; ".join(f"c = {f.loc[d, 'prefactor']:.3g} [{f.loc[d, 'ci_low']:.3g}, {f.loc[d, 'ci_high']:.3g}] "
                              f"at {100 * d:g} %" for d in f.index)
         spread_z = "; ".join(f"{f.loc[d, 'zm_over_lec']:.3g} at {100 * d:g} %" for d in f.index)
         out["fig5_Tprime"] = Computed(float(f.loc[d5, "prefactor"]),
                                       f"geometric mean of T' E^(3/2) over {int(f.loc[d5, 'n_runs'])} runs at a "
                                       f"{100 * d5:g} % departure from the rigid rise with the same Tanner law",
-                                      f"T' depends on the departure threshold, which the paper does not state: {spread_c}")
+                                      _threshold_reason(f["prefactor"], paper.REPORTED["fig5_Tprime"][2], spread_c))
         out["fig5_zm_prime"] = Computed(float(f.loc[d5, "zm_over_lec"]), f"at {100 * d5:g} % departure",
-                                        f"follows the threshold: zm/l_ec = {spread_z}")
+                                        _threshold_reason(f["zm_over_lec"], paper.REPORTED["fig5_zm_prime"][2],
+                                                          f"zm/l_ec = {spread_z}"))
     else:
-        tp = fit_scaling(m["E"], m["t_prime"], -1.5) if "t_prime" in m else None
-        out["fig5_Tprime"] = (Computed(tp.value, f"geometric mean of T' E^(3/2) over {tp.details.get('n_points', 0)} runs")
-                              if tp is not None and not tp.reason else Computed(math.nan, "no T' measured"))
+        out["fig5_Tprime"] = Computed(math.nan, "no T' table")
         out["fig5_zm_prime"] = Computed(math.nan, "no T' table")
     if len(rest):
         top = rest.loc[rest["E"].idxmax()]
         statuses = m.groupby(m.get("contact", pd.Series("sharp", index=m.index)))["run_status"].agg(
             lambda s: ", ".join(f"{v} {c}" for v, c in s.value_counts().sort_index().items()))
-        out["fig5_max_E"] = Computed(float(top["E"]), f"largest E among the {len(rest)} of {len(m)} runs at rest "
+        at_rest = int((m["run_status"] == "equilibrium").sum())
+        out["fig5_max_E"] = Computed(float(top["E"]), f"largest E among the {len(rest)} runs at rest{which} "
+                                     f"({at_rest} of {len(m)} runs at rest in all) "
                                      f"(case {top['case']}, {top.get('contact', '')})",
                                      "statuses by model: " + "; ".join(f"{k}: {v}" for k, v in statuses.items()))
     else:

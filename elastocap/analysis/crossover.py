@@ -54,6 +54,17 @@ def t_prime_thresholds(trajectory, params, departures=DEPARTURES, *, t_min=0.0):
     return pd.DataFrame(rows, columns=THRESHOLD_COLUMNS)
 
 
+def representative_cases(runs, preferred_delta=None):
+    """One case per (E, B, k) of ``runs`` (columns case, E, B, k, delta; delta NaN for sharp runs): the film run
+    at ``preferred_delta`` where there is one, else the first listed. Runs that differ only in the film
+    thickness (or sharp against film) share their rise before contact, so the T' fit counts them once."""
+    keep = []
+    for _, group in runs.groupby(["E", "B", "k"], sort=False):
+        at = group[np.isclose(group["delta"].astype(float), preferred_delta)] if preferred_delta else group.iloc[:0]
+        keep.append((at if len(at) else group).iloc[0]["case"])
+    return keep
+
+
 def t_prime_prefactor(thresholds, *, confidence=0.95):
     """c in T' = c E^(-3/2) (paper Fig. 5 inset, paper value 0.25) at each departure threshold, over the
     runs of ``thresholds`` (concatenated ``t_prime_thresholds`` tables; rows with NaN T' are left out and
@@ -81,4 +92,5 @@ def t_prime_prefactor(thresholds, *, confidence=0.95):
     return pd.DataFrame(rows, columns=PREFACTOR_COLUMNS)
 
 
-__all__ = ["DEPARTURES", "THRESHOLD_COLUMNS", "PREFACTOR_COLUMNS", "t_prime_thresholds", "t_prime_prefactor"]
+__all__ = ["DEPARTURES", "THRESHOLD_COLUMNS", "PREFACTOR_COLUMNS", "t_prime_thresholds", "representative_cases",
+           "t_prime_prefactor"]

@@ -26,6 +26,7 @@ ANALYSIS_DEFAULTS = {
     "t_prime_departure": 0.05,
     "plateau_exponent": 0.05,
     "fits": {},
+    "power_law_windows": {},
     "settled_exponent": 1e-3,
     "exponent_smoothing": 0.0,
     "final_value": "last_row",

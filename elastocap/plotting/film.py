@@ -26,11 +26,12 @@ def film_thickness(study, thickness, out_stem, *, band=2.0, formats=("png", "pdf
             runs = study[np.isclose(study["E"], f["E"]) & np.isclose(study["B"], f["B"]) & np.isclose(study["k"], f["k"])]
             runs = runs[np.isfinite(runs["t_star"].astype(float))].sort_values("delta")
             line, = ax.plot(runs["delta"], runs["t_star"], "o-", ms=4, label=f"E = {f['E']:.3g}, B = {f['B']:.3g}")
-            ax.plot([f["delta_eff"]], [paper.T_STAR_VISCOELASTIC], "*", ms=11, color=line.get_color(), mec="k", mew=0.5)
+            ax.plot([f["delta_eff"]], [f["target"]], "*", ms=11, color=line.get_color(), mec="k", mew=0.5)
             notes.append(f"E = {f['E']:.3g}, B = {f['B']:.3g}: delta_eff = {f['delta_eff']:.3g} h0")
         ax.set(xscale="log", yscale="log", xlabel=r"film thickness $\delta$ / $h_0$",
                ylabel=f"{sym('tstar')} / {sym('tau_ve')}")
         ax.legend(fontsize=7, loc="upper right")
         style.save(fig, out_stem, formats, dpi)
     return ("t*/tau_ve of the touching cases against the film thickness delta (units of h0); grey: the paper's "
-            f"t* ~ tau_ve within a factor {band:g}; stars: delta_eff, where t*/tau_ve = 1. " + "; ".join(notes) + ".")
+            f"t* ~ tau_ve within a factor {band:g}; stars: delta_eff, where t*/tau_ve reaches the matching target "
+            "(film_thickness.csv). " + "; ".join(notes) + ".")

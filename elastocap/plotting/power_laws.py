@@ -13,7 +13,7 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.colors import LogNorm
 
 from elastocap import paper
-from elastocap.analysis.power_laws import exponent_samples
+from elastocap.analysis.power_laws import TOL, exponent_samples
 from elastocap.plotting import style
 from elastocap.plotting.style import math as sym
 
@@ -47,8 +47,8 @@ def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits,
             ax_a.plot(tp, t["zm"] / np.sqrt(2 * E * t["T"]), color=cmap(norm(E)), lw=1.0)
             if case in getattr(leave, "index", []) and math.isfinite(float(leave.loc[case, "T_leave"])):
                 T_l = float(leave.loc[case, "T_leave"])
-                ax_a.plot(T_l / (k * k * E), np.interp(T_l, t["T"], t["zm"]) / math.sqrt(2 * E * T_l), "o",
-                          mfc="none", color=cmap(norm(E)), ms=4)
+                ax_a.plot(float(leave.loc[case, "t_prime"]), float(leave.loc[case, "zm"]) / math.sqrt(2 * E * T_l),
+                          "o", mfc="none", color=cmap(norm(E)), ms=4)
             Tn, n = exponent_samples(traj)
             ax_n.plot(Tn, n, color=cmap(norm(E)), lw=0.9)
         ax_a.plot(alpha_curve["t_prime"], alpha_curve["alpha"], "-", color="k", lw=1.8,
@@ -83,11 +83,13 @@ def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits,
     parts = []
     for _, f in t_prime_fits.iterrows():
         parts.append(f"c = {f['prefactor']:.3g} [{f['ci_low']:.3g}, {f['ci_high']:.3g}] at {100 * f['departure']:g} %")
+    marked = alpha_curve[alpha_curve["at_paper_alpha"]] if "at_paper_alpha" in alpha_curve else alpha_curve.iloc[:0]
+    at_paper = (f"alpha = {paper.ALPHA:g} at t' = {float(marked['t_prime'].iloc[0]):.4g}" if len(marked)
+                else "alpha_curve.csv does not mark the paper's alpha")
     left = collapse[np.isfinite(collapse["T_leave"].astype(float))] if len(collapse) else collapse
     causes = left["cause"].fillna("").value_counts().to_dict() if len(left) else {}
     return (f"(a) Zm / sqrt(2ET) of {len(keys)} runs with Tanner's law against t' = T/(k^2 E), on the exact "
-            f"alpha(t') of the gravity-free rigid rise (alpha = 0.65 at t' = "
-            f"{math.exp(np.interp(paper.ALPHA, alpha_curve['alpha'], np.log(alpha_curve['t_prime']))):.3g}); circles: where "
+            f"alpha(t') of the gravity-free rigid rise ({at_paper}); circles: where "
             f"each run leaves it, by {', '.join(f'{v} {k}' for k, v in causes.items() if k) or 'none'}. (b) n(T). "
             f"(c) T' at each departure threshold with c E^(-3/2) fitted: " + "; ".join(parts) + " (paper 0.25).")
 
@@ -120,7 +122,7 @@ def fig6_power_laws(cases, power_laws, out_stem, *, formats=("png", "pdf"), dpi=
                 xw = np.geomspace(r["T_from"], r["T_to"], 30)
                 top.plot(xw, r["prefactor"] * xw ** r["exponent"], "-", color=colour, lw=1.6,
                          label=rf"{r['stage']}: ${r['prefactor']:.3g}\,T^{{{r['exponent']:.3f}}}$")
-                bottom.fill_between([r["T_from"], r["T_to"]], r["exponent"] - 0.025, r["exponent"] + 0.025,
+                bottom.fill_between([r["T_from"], r["T_to"]], r["exponent"] - TOL, r["exponent"] + TOL,
                                     color=colour, alpha=0.3, lw=0)
                 notes.append(f"{name} {r['stage']}: n = {r['exponent']:.3f} on [{r['T_from']:.3g}, {r['T_to']:.3g}]")
             for stage, (n, _) in paper.STAGES.items():

@@ -47,6 +47,7 @@ rule analysis_tables:
     params:
         cases=CASES,
         analysis=canonical(config["analysis"]),
+        default_delta=config["dynamics"]["solver"]["delta"],
         code=ANALYSIS_CODE,
     log:
         "logs/analysis/analysis_tables.log",
@@ -60,7 +61,7 @@ rule film_thickness:
     output:
         report("results/tables/film_thickness.csv", caption="../report/film_thickness.rst", category="Analysis"),
     params:
-        target=1.0,
+        target=paper.T_STAR_VISCOELASTIC,
         h0=config["figures"]["family_h0"],
         code=ANALYSIS_CODE,
     log:
@@ -88,6 +89,7 @@ rule paper_comparison:
     params:
         figures=canonical({k: config["figures"][k] for k in ("fig4_cases", "fig6_case", "fig6_touching_case")}),
         default_delta=config["dynamics"]["solver"]["delta"],
+        t_prime_departure=config["analysis"]["t_prime_departure"],
         examples=config["statics"]["examples"],
         early_window=config["analysis"]["fits"].get("early", [1.0e-5, 1.0e-3]),
         code=ANALYSIS_CODE,

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import elastocap
 from elastocap.config import resolve_case
+from elastocap import paper
 
 WORKFLOW_LIB = os.path.join(os.path.abspath(workflow.basedir), "workflow", "lib")
 if WORKFLOW_LIB not in sys.path:

@@ -213,10 +213,22 @@ properties:
                     description: "override: the tips count as touching when H(0) is below this (default: the
                       regime labels of the run, dynamics.solver.film_contact_factor for film runs)"}
       t_prime_t_min: {type: number, minimum: 0, default: 0.0}
+      power_law_windows:
+        type: object
+        default: {}
+        description: "override: a fixed window [T0, T1] (units of tau_ve) for a stage (early, wedge, late) of
+          power_laws.csv instead of the plateau of n(T)"
+        propertyNames: {enum: [early, wedge, late]}
+        additionalProperties:
+          type: array
+          items: {$ref: "#/$defs/positive"}
+          minItems: 2
+          maxItems: 2
       fits:
         type: object
         default: {early: [1.0e-5, 1.0e-3], wedge: [1.0e-2, 1.0e-1], late: [0.3, 3.0]}
-        description: power-law fit windows [T0, T1] in units of tau_ve, per named law
+        description: fixed-window power-law fits [T0, T1] in units of tau_ve, per named law (the fit_* columns of
+          dynamics_measures; the stage exponents of power_laws.csv come from n(T))
         additionalProperties:
           type: array
           items: {$ref: "#/$defs/positive"}

@@ -2,23 +2,24 @@ import numpy as np
 import pandas as pd
 
 from _common import setup_log
-from elastocap.analysis.collapse import departure_from_collapse
-from elastocap.analysis.crossover import t_prime_prefactor, t_prime_thresholds
+from elastocap.analysis.collapse import alpha_curve, departure_from_collapse
+from elastocap.analysis.crossover import DEPARTURES, representative_cases, t_prime_prefactor, t_prime_thresholds
+from elastocap.analysis.measures import ANALYSIS_DEFAULTS
 from elastocap.analysis.power_laws import power_law_table
 from elastocap.io import read_json, read_table, write_table
-from elastocap.rigid import early_prefactor
 
 log = setup_log(snakemake)
-cfg = snakemake.params.analysis
-laws, thresholds, collapse = [], [], []
+cfg = {**ANALYSIS_DEFAULTS, **snakemake.params.analysis}
+departures = sorted(set(DEPARTURES) | {cfg["t_prime_departure"]})
+laws, thresholds, collapse, runs = [], [], [], []
 for case, traj_path, result_path in zip(snakemake.params.cases, snakemake.input.trajectories,
                                          snakemake.input.results):
     trajectory = read_table(traj_path)
     run = read_json(result_path)["run"]
     E, B, k = run["E"], run["B"], run["k"]
-    laws.append(power_law_table(trajectory, E, case=case))
-    t = t_prime_thresholds(trajectory, {**run, "case": case})
-    thresholds.append(t)
+    laws.append(power_law_table(trajectory, E, case=case, windows=cfg["power_law_windows"]))
+    thresholds.append(t_prime_thresholds(trajectory, {**run, "case": case}, departures, t_min=cfg["t_prime_t_min"]))
+    runs.append({"case": case, "E": E, "B": B, "k": k, "delta": run["delta"] if run["contact"] == "film" else np.nan})
     d = departure_from_collapse(trajectory, E, B, k, tol=cfg["t_prime_departure"])
     collapse.append({"case": case, "E": E, "B": B, "k": k, "T_leave": d.value, "reason": d.reason,
                      **{key: d.details.get(key) for key in ("t_prime", "zm", "B_zm", "E_zm", "gravity", "bending", "cause",
@@ -27,7 +28,7 @@ laws = pd.concat(laws, ignore_index=True)
 thresholds = pd.concat(thresholds, ignore_index=True)
 write_table(laws, snakemake.output.power_laws)
 write_table(thresholds, snakemake.output.t_prime)
-write_table(t_prime_prefactor(thresholds), snakemake.output.t_prime_fits)
+distinct = representative_cases(pd.DataFrame(runs), snakemake.params.default_delta)
+write_table(t_prime_prefactor(thresholds[thresholds["case"].isin(distinct)]), snakemake.output.t_prime_fits)
 write_table(pd.DataFrame(collapse), snakemake.output.collapse)
-t_prime = np.geomspace(1e-4, 1e4, 161)
-write_table(pd.DataFrame({"t_prime": t_prime, "alpha": early_prefactor(t_prime)}), snakemake.output.alpha_curve)
+write_table(alpha_curve(), snakemake.output.alpha_curve)
