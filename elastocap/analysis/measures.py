@@ -155,8 +155,8 @@ def t_star(trajectory, *, fraction=0.99, zm_final=None, settled_exponent=1e-3, s
 
     The final value is ``zm_final`` when given (e.g. the static equilibrium the run settles on);
     otherwise the run's own last row, which is accepted only if the run has settled, i.e. its final
-    local exponent |d ln Zm/d ln T| is at most ``settled_exponent``. Linear interpolation in T between
-    samples.
+    local exponent |d ln Zm/d ln T| is at most ``settled_exponent``. Between samples: the cubic Hermite
+    interpolant on the solver's speed dzm_dT where the trajectory has it (``_first_crossing``), else linear.
     """
     _, T, zm, speed = _trajectory_arrays(trajectory)
     if T.size == 0:
