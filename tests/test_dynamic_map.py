@@ -2,6 +2,7 @@
 
 import numpy as np
 import pandas as pd
+import pytest
 
 from elastocap.dynamic_map import COLUMNS, map_points, run_chunk, summary
 from elastocap.dynamics.options import SolverOptions
@@ -63,3 +64,25 @@ def test_a_film_touching_down_flat_keeps_its_step_size():
     flat = run.events[run.events["kind"] == "I->III"]["T"].iloc[0]
     row = run.trajectory[run.trajectory["T"] == flat]
     assert list(row["source"]) == ["interpolated"] and list(row["regime"]) == ["III"]
+
+
+@pytest.mark.parametrize("n_nodes", [41, 81])
+def test_selection_among_coexisting_branches_and_a_film_label_the_statics_lack(n_nodes):
+    """Two map points (README, dynamic regime map): at E = 11.9, B = 8 the statics have I (stable), I
+    (unstable) and II, and the run settles on the stable I ('selected'); at E = 25.1, B = 1.2 the statics
+    have only I, whose tips are open by less than the film's contact gap 1.5 delta, so the film run at rest
+    on it is labelled II ('not_static') at the same Zm. Same relations at 41 and 81 nodes."""
+    E_grid, B_grid = np.geomspace(1.0, 300.0, 24), np.geomspace(1.2, 8.0, 16)
+    points = pd.DataFrame({"point": [0, 1], "E": [E_grid[10], E_grid[13]], "B": [B_grid[15], B_grid[0]]})
+    points["k"] = [tanner_constant(E, 0.0072, 60.0) for E in points["E"]]
+    points["contact"], points["delta"] = "film", 0.01
+    selected, edge = (row for _, row in run_chunk(points, SolverOptions(n_nodes=n_nodes, rtol=1e-5)).iterrows())
+    branches = equilibria_at(selected["E"], selected["B"])
+    assert sorted(b["regime"] for b in branches) == ["I", "I", "II"]
+    stable_I = [b for b in branches if b["regime"] == "I" and b["stable"]]
+    assert selected["relation"] == "selected" and selected["final_regime"] == "I"
+    assert len(stable_I) == 1 and abs(selected["zm_end"] - stable_I[0]["zm"]) < 1e-3
+    (only,) = equilibria_at(edge["E"], edge["B"])
+    assert only["regime"] == "I" and only["h_tip"] < 1.5 * 0.01
+    assert edge["relation"] == "not_static" and edge["final_regime"] == "II"
+    assert abs(edge["zm_end"] - only["zm"]) < 1e-3

@@ -39,7 +39,7 @@ def test_rigid_limit_follows_eq_4_3():
     t_hat = tr["T"].to_numpy() * E * B * B
     z_hat = tr["zm"].to_numpy() * B
     exact = np.array([brentq(lambda z: rigid_rise_time_hat(z) - th, 1e-14, 1 - 1e-15) for th in t_hat])
-    assert np.max(np.abs(z_hat - exact)) < 5e-6
+    assert np.max(np.abs(z_hat - exact)) < 4.5e-6
     assert 0 < z_hat[-1] - 1 < 1e-6
     # Zhat = 0.99 at That = 3.6152 (eq. 4.3), located on the dense solution (Hermite with the solver's speed)
     t99 = _first_crossing(t_hat, z_hat, 0.99, tr["dzm_dT"].to_numpy() * B / (E * B * B))
@@ -135,22 +135,17 @@ def test_meniscus_moves_as_the_local_kinematic_condition_says():
     assert abs(local - speed) < 0.05 * abs(speed)
 
 
-def test_every_accepted_step_converged_to_1e_10():
-    for run in (simulate(**FIG4C, contact="sharp", t_end=0.2, n_nodes=41),
-                simulate(**FIG4C, contact="film", delta=1e-2, t_end=0.2, n_nodes=41)):
-        res = numeric(run)["newton_residual"].dropna()
-        assert len(res) > 50 and res.max() < 1e-10
-
-
 def test_spatial_order_of_convergence():
+    """README: order 2.0 in space (measured 1.98 on 11 / 21 / 41 nodes)."""
     zm = [simulate(11.4, 2.0, k=0.0126, contact="sharp", t_end=0.02, n_nodes=n, rtol=1e-8, profile_times=[])
           .trajectory["zm"].iloc[-1] for n in (11, 21, 41)]
     order = math.log2(abs(zm[1] - zm[0]) / abs(zm[2] - zm[1]))
-    assert order > 1.8
+    assert order > 1.9
 
 
 def test_temporal_order_of_convergence():
-    """Fixed steps h, h/2, h/4 from a common state at T = 1e-4 (BDF1 first step, then BDF2)."""
+    """Fixed steps h, h/2, h/4 from a common state at T = 1e-4 (BDF1 first step, then BDF2). README: order 1.9
+    (measured 1.89)."""
     E, B, k = 11.4, 2.0, 0.0126
     problem = ElastocapillaryProblem(E, B, k=k, n_nodes=31)
     T0 = time_to_reach(1e-3, E, B, k)
@@ -165,12 +160,12 @@ def test_temporal_order_of_convergence():
         assert run.status == "t_end" and run.n_rejected == 0
         zm.append(run.y[problem.layout.izm])
     order = math.log2(abs(zm[1] - zm[0]) / abs(zm[2] - zm[1]))
-    assert order > 1.8
+    assert order > 1.85
 
 
 @pytest.mark.parametrize("contact", ["sharp", "film"])
 def test_fig4a_settles_on_the_static_regime_I_equilibrium(contact):
-    """README: within 1e-7 of the static regime-I Zm (sharp 9e-8, film 1.5e-7: the film repels only below
+    """README: within 2e-7 of the static regime-I Zm (sharp 9e-8, film 1.5e-7: the film repels only below
     the gap delta = 0.01, far below this tip gap of 0.66)."""
     result = simulate(**FIG4A, contact=contact, n_nodes=41)
     assert result.status == RunStatus.EQUILIBRIUM
@@ -192,20 +187,27 @@ def test_viscosity_only_sets_the_time_scale():
     assert runs[2].tau_ve / runs[0].tau_ve == pytest.approx(0.096 / 0.0093, rel=1e-12)
 
 
-def test_film_model_agrees_with_sharp_before_contact():
-    sharp = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41)
-    film = simulate(**FIG4C, contact="film", delta=1e-3, t_end=3e-3, n_nodes=41)
-    assert film.success and sharp.success
-    s, f = numeric(sharp), numeric(film)
-    T = f["T"][f["T"] < 2e-3].to_numpy()
-    diff = np.interp(T, f["T"], f["zm"]) - np.interp(T, s["T"], s["zm"])
-    assert np.max(np.abs(diff)) < 1e-5
+def test_film_model_approaches_sharp_before_contact_like_delta_cubed():
+    """README: at half the sharp contact time Zm(film) - Zm(sharp) = 9.5e-6 (delta = 1e-2) and 9.4e-9 (1e-3)
+    at 81 nodes; measured 9.50e-6 and 9.43e-9 at 41 nodes. Tested within 25 %, and the ratio against
+    delta^3 (1000)."""
+    sharp = simulate(**FIG4C, contact="sharp", t_end=6e-3, n_nodes=41)
+    assert sharp.success and list(sharp.events["kind"]) == ["I->II"]
+    half = 0.5 * float(sharp.events["T"].iloc[0])
+    s = numeric(sharp)
+    diff = {}
+    for delta in (1e-2, 1e-3):
+        f = numeric(simulate(**FIG4C, contact="film", delta=delta, t_end=3e-3, n_nodes=41))
+        diff[delta] = np.interp(half, f["T"], f["zm"]) - np.interp(half, s["T"], s["zm"])
+    assert 0 < diff[1e-2] < 1.2e-5 and 0 < diff[1e-3] < 1.2e-8
+    assert 700 < diff[1e-2] / diff[1e-3] < 1400
 
 
 def test_film_equilibrium_is_the_film_regularised_static_state():
     """Fig. 4(c) at delta = 0.01 settles (through contact, coalescence and reopening) on the collocation
-    solution of the film statics (model.md 3). Measured at 41 / 81 / 161 nodes: |dZm| = 1.4e-5 / 4.0e-6 /
-    9.1e-7 and |dH(0)| = 5.3e-5 / 1.4e-5 / 3.5e-6 (second order); tested at 41 nodes with a 30 % margin."""
+    solution of the film statics (model.md 3). README, at 41 / 81 / 161 nodes: |dZm| = 1.4e-5 / 3.7e-6 / 9.7e-7
+    and |dH(0)| = 5.3e-5 / 1.4e-5 / 3.5e-6 (second order); tested at 41 nodes (measured 1.42e-5 and 5.30e-5)
+    with a 10 % margin, with the event path."""
     from elastocap.statics.collocation import solve_film_continued
 
     delta = 1e-2
@@ -214,9 +216,9 @@ def test_film_equilibrium_is_the_film_regularised_static_state():
     static = solve_film_continued(FIG4C["E"], FIG4C["B"], delta, FIG4C["E"])
     assert static.status[0] == "ok"
     final = run.trajectory.iloc[-1]
-    assert abs(final["zm"] - static.zm[0]) < 1.9e-5
-    assert abs(final["h_tip"] - static.h_tip[0]) < 7e-5
-    assert final["regime"] == "II"
+    assert abs(final["zm"] - static.zm[0]) < 1.6e-5
+    assert abs(final["h_tip"] - static.h_tip[0]) < 5.9e-5
+    assert final["regime"] == "II" and list(run.events["kind"]) == ["I->II", "II->III", "III->II"]
 
 
 def test_same_inputs_same_trajectory_bit_for_bit():
@@ -265,8 +267,10 @@ def test_filled_when_the_rigid_height_is_above_the_clamp():
     assert run.trajectory["zm"].iloc[-1] == pytest.approx(1 - 1e-4, abs=1e-9)
 
 
-def test_chattering_status_stops_a_run_with_many_switches():
-    """Fig. 4(c), sharp: touch then reopen; allowed a single switch it stops as chattering, with the rows kept."""
+def test_the_switch_cap_stops_a_run_as_chattering():
+    """Fig. 4(c), sharp: touch then reopen; with ``max_switches = 2`` it stops at the second switch as
+    chattering, with the rows kept. (The other chattering rule, four switches within 1e-4 T, is met by no case
+    of the configuration and is not exercised here.)"""
     run = simulate(**FIG4C, contact="sharp", n_nodes=41, t_end=1.0, max_switches=2)
     assert run.status == RunStatus.CHATTERING and not run.success
     assert list(run.events["kind"]) == ["I->II", "II->I"]

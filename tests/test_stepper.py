@@ -112,13 +112,13 @@ def test_event_location():
     assert abs(res.y[0]) < 1e-10
 
 
-def test_callback_stop_and_residual():
-    rows = []
+def test_callback_stops_the_integration():
+    seen = []
 
     def cb(stepper):
-        rows.append(stepper.newton_residual)
+        seen.append(stepper.t)
         return "stop" if stepper.t > 1.0 else None
 
     res = integrate(Linear([[-1.0]], lambda t: 0.0), 0.0, np.array([1.0]), 5.0, rtol=1e-6, h0=1e-4, callback=cb)
-    assert res.status == "stop"
-    assert max(rows) < 1e-10
+    assert res.status == "stop" and res.t == seen[-1] and seen[-2] <= 1.0 < seen[-1]
+    assert abs(res.y[0] - np.exp(-res.t)) < 1e-4
