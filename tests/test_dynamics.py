@@ -269,12 +269,21 @@ def test_filled_when_the_rigid_height_is_above_the_clamp():
 
 def test_the_switch_cap_stops_a_run_as_chattering():
     """Fig. 4(c), sharp: touch then reopen; with ``max_switches = 2`` it stops at the second switch as
-    chattering, with the rows kept. (The other chattering rule, four switches within 1e-4 T, is met by no case
-    of the configuration and is not exercised here.)"""
+    chattering, with the rows kept (the other rule, four switches within 1e-4 T, is
+    ``test_four_switches_within_1e_4_T_are_chattering``; no configured case meets it)."""
     run = simulate(**FIG4C, contact="sharp", n_nodes=41, t_end=1.0, max_switches=2)
     assert run.status == RunStatus.CHATTERING and not run.success
     assert list(run.events["kind"]) == ["I->II", "II->I"]
     assert run.trajectory["status"].iloc[-1] == "chattering"
+
+
+def test_four_switches_within_1e_4_T_are_chattering():
+    from elastocap.dynamics.simulate import rapid_switching
+
+    T = 10.0
+    assert rapid_switching([1.0, 9.9995, 9.9996, 9.9998, 9.9999], T)       # the last four span 4e-4 <= 1e-3
+    assert not rapid_switching([9.9995, 9.9996, 9.9998], T)                 # three switches only
+    assert not rapid_switching([9.990, 9.9996, 9.9998, 9.9999], T)          # span 9.9e-3 > 1e-4 T
 
 
 def test_run_status_vocabulary():

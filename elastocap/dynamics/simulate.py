@@ -38,6 +38,13 @@ CHATTER_SWITCHES, CHATTER_SPAN = 4, 1e-4
 """Four regime switches within 1e-4 T of each other (close, reopen, close, reopen) stop a run as chattering: no
 regime is consistent there (a tip at zero gap with zero reaction that neither opens nor stays shut)."""
 
+
+def rapid_switching(switch_times, T):
+    """The chattering rule: the last ``CHATTER_SWITCHES`` regime switches (their times, in order) lie within
+    ``CHATTER_SPAN`` T of each other at the current time T."""
+    recent = list(switch_times)[-CHATTER_SWITCHES:]
+    return len(recent) == CHATTER_SWITCHES and recent[-1] - recent[0] <= CHATTER_SPAN * T
+
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
 EVENT_COLUMNS = ["T", "kind", "zm", "zc", "h_tip", "tip_force"]
@@ -281,9 +288,7 @@ class Run:
                     self._count(stepper)
                     return RunStatus(target), f"{event.name} at T={T:.6g}"
                 switches += 1
-                recent = [e["T"] for e in self.events[-CHATTER_SWITCHES:]]
-                rapid = len(recent) == CHATTER_SWITCHES and recent[-1] - recent[0] <= CHATTER_SPAN * T
-                if switches >= o.max_switches or rapid:
+                if switches >= o.max_switches or rapid_switching([e["T"] for e in self.events], T):
                     self._count(stepper)
                     return RunStatus.CHATTERING, f"{switches} regime switches; last {event.name} at T={T:.6g}"
                 self._count(stepper)
