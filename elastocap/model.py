@@ -32,7 +32,7 @@ def early_profile(Z, zm, E):
 
 
 def tanner_angle(speed, k):
-    """Tanner's law made dimensionless (paper eq. 3.4): theta_d = (k dZm/dT)^(1/3), capped at pi/2.
+    """Tanner's law made dimensionless (paper eq. 3.3): theta_d = (k dZm/dT)^(1/3), capped at pi/2.
 
     A receding meniscus (speed < 0) is given theta_d = 0: the law describes advancing wetting only.
     """

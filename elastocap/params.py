@@ -98,7 +98,7 @@ def viscoelastic_time(length, h0, stiffness, viscosity):
 
 
 def tanner_constant(E, aspect, tanner_gamma=TANNER_GAMMA):
-    """k = Gamma h0 / (3 E l), so that theta_d^3 = k dZm/dT (paper eq. 3.4 made dimensionless)."""
+    """k = Gamma h0 / (3 E l), so that theta_d^3 = k dZm/dT (paper eq. 3.3 made dimensionless)."""
     return tanner_gamma * aspect / (3.0 * E)
 
 

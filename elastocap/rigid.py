@@ -3,7 +3,7 @@
 In the dimensionless variables of the elastic problem (Zm = zm/l, T = t/tau_ve) the rigid-sheet rise of
 paper eq. 4.2, dZhat/dThat = cos(theta_d)/Zhat - 1 with Zhat = Zm B and That = T E B^2, reads
 
-    dZm/dT = E cos(theta_d) / Zm - E B,          theta_d^3 = k dZm/dT    (Tanner, paper eq. 3.4).
+    dZm/dT = E cos(theta_d) / Zm - E B,          theta_d^3 = k dZm/dT    (Tanner, paper eq. 3.3).
 
 The speed relation is implicit; for 0 < Zm < 1/B it has exactly one root with 0 < theta_d < pi/2, since
 theta^3 - k E (cos(theta)/Zm - B) increases strictly in theta from a negative value at 0 to a positive one
@@ -49,7 +49,7 @@ def meniscus_speed(zm, E, B, k):
 
 
 def dynamic_angle(zm, E, B, k):
-    """theta_d of the rigid-sheet rise at height Zm, consistent with ``model.tanner_angle`` (eq. 3.4)."""
+    """theta_d of the rigid-sheet rise at height Zm, consistent with ``model.tanner_angle`` (eq. 3.3)."""
     return float(tanner_angle(meniscus_speed(zm, E, B, k), k))
 
 
@@ -204,7 +204,7 @@ def _collapse_ode(tau_min, tau_max, rtol, t_eval=None, events=None):
 
 def early_prefactor_ode(tau, rtol=1e-12):
     """alpha(tau) of Zm = alpha sqrt(2 E T), tau = T / (k^2 E), from the gravity-free, bending-free rise
-    integrated as an ODE (paper eqs. 3.4 and 4.2 with B = 0; the collapse of Fig. 5), independent of the
+    integrated as an ODE (paper eqs. 3.3 and 4.2 with B = 0; the collapse of Fig. 5), independent of the
     closed form of ``gravity_free_rise`` / ``early_prefactor``.
 
     The ODE is zeta dzeta/dtau = cos(theta), theta^3 = dzeta/dtau (module docstring), i.e.

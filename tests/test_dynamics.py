@@ -117,7 +117,7 @@ def test_volume_balance_while_open():
 
 
 def test_meniscus_moves_as_the_local_kinematic_condition_says():
-    """The scheme's meniscus speed comes from global mass conservation; paper eq. 3.9 gives it locally,
+    """The scheme's meniscus speed comes from global mass conservation; paper eq. 3.8 gives it locally,
     dZm/dT = -H^2 (P_Z + E B) at Zm. The two agree to O(dZ) (one-sided P_Z over the last interval)."""
     E, B, k = FIG4A["E"], FIG4A["B"], FIG4A["k"]
     problem = ElastocapillaryProblem(E, B, k=k, n_nodes=81)

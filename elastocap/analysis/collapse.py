@@ -1,6 +1,6 @@
 """The exact early collapse of paper Fig. 5 and where a run leaves it.
 
-With Tanner's law (paper eq. 3.4) and neither gravity nor bending, the rise between rigid sheets is
+With Tanner's law (paper eq. 3.3) and neither gravity nor bending, the rise between rigid sheets is
 Zm / sqrt(2 E T) = alpha(t') with t' = T / (k^2 E) (``rigid.early_prefactor_ode``, ``rigid`` module
 docstring): the paper's "alpha = 0.65" (Figs. 5, 6) is one value of this function, not a constant. A run
 leaves the curve because of gravity (the rigid rise with gravity, paper eq. 4.2, leaves it; measure B Zm)

@@ -16,7 +16,7 @@ of ``elastocap.dynamics.stepper``:
 * mass ``H_T + Q_Z = 0``, ``Q = -H^3 (P_Z + E B)``, by vertex-centred finite volumes on the moving grid: the
   content ``L w_i H_i`` of cell ``i = 1..N`` (``L = Zm - Zc``) changes by the fluxes through its faces relative
   to the moving faces, ``F = Q - (dZ_face/dT) H``. The face at the meniscus carries ``F = 0`` (the kinematic
-  condition, paper eq. 3.9), so the meniscus speed is the one that conserves mass. The mobility of a face is
+  condition, paper eq. 3.8), so the meniscus speed is the one that conserves mass. The mobility of a face is
   ``2 H_a^2 H_b^2 / (H_a + H_b)``, the exact value of ``(int dZ / H^3)^-1`` for a gap linear between its nodes:
   it chokes a closing neck at the tips as the continuum does, and equals ``H^3`` to second order elsewhere;
 * Laplace ``P(Zm) = -E cos(theta_d) / H(Zm)`` and Tanner ``theta_d^3 = k dZm/dT`` (written for
