@@ -21,7 +21,7 @@ call), single-threaded (BLAS/OpenMP threads 1):
     extrapolated cost of a per-point map. It is reported with how often it converged and how often its root
     is one of the exact branches (|dzm| < 1e-6) - it finds at most one root per regime and guess;
   * unless --quick or --no-large: the 1.2-million-point grid (1200 x 1000, same ranges) in 16 chunks of
-    ``elastocap.config.chunk_bounds``, one fresh process per chunk, time and peak memory each.
+    ``elastocap.grids.chunk_bounds``, one fresh process per chunk, time and peak memory each.
 Also printed: the steps of the chain timed one by one (enumeration; verification cold, i.e. with the CasADi
 build, and warm; the map). --quick: an 80 x 60 grid, 3 sample points, no 1.2-million grid.
 """
@@ -50,7 +50,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT))
 
-from elastocap.config import chunk_bounds, grid_points  # noqa: E402
+from elastocap.grids import chunk_bounds, grid_points  # noqa: E402
 
 N_LARGE = (1200, 1000)
 CHUNKS_LARGE = 16

@@ -7,8 +7,11 @@ import json
 import math
 import sys
 
-from . import equilibria, parameters, params, simulate
+from . import params
+from .dynamics.api import simulate
 from .dynamics.options import DEFAULTS
+from .params import parameters
+from .statics.api import equilibria
 
 
 class _Parser(argparse.ArgumentParser):
@@ -90,7 +93,7 @@ def _cmd_params(args) -> int:
 
 
 def _cmd_equilibria(args) -> int:
-    from .config import MAX_STATICS_E
+    from .statics.exact import MAX_STATICS_E
 
     if args.E > MAX_STATICS_E:
         return _fail(args, f"argument --E: {args.E:g} is above the largest supported E ({MAX_STATICS_E:g})")

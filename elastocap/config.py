@@ -12,12 +12,12 @@ import math
 import numpy as np
 import yaml
 
-from . import parameters, params
+from . import params
 from .dynamics.options import DEFAULTS
+from .grids import chunk_bounds, grid_axis, grid_points  # noqa: F401 (chunk_bounds, grid_points: former home)
+from .statics.exact import MAX_STATICS_E
 
 MAX_GRID_POINTS = 10**8
-MAX_STATICS_E = 1.0e8
-"""Beyond this the exact polynomial roots lose their accuracy in double precision (E ~ 1e11 and up)."""
 FIGURE_CASES = {"fig4_cases": ["fig4a", "fig4b", "fig4c"], "fig6_case": "fig4b"}
 
 
@@ -159,32 +159,13 @@ def check_config(config, schema) -> list[str]:
     return errors
 
 
-def grid_axis(axis: dict) -> np.ndarray:
-    """The values of one grid axis {min, max, n, spacing}."""
-    if axis.get("spacing", "log") == "log":
-        return np.geomspace(axis["min"], axis["max"], axis["n"])
-    return np.linspace(axis["min"], axis["max"], axis["n"])
-
-
-def grid_points(grid: dict) -> tuple[np.ndarray, np.ndarray]:
-    """Flattened (E, B) of the statics grid, E varying fastest."""
-    E, B = np.meshgrid(grid_axis(grid["E"]), grid_axis(grid["B"]), indexing="xy")
-    return E.ravel(), B.ravel()
-
-
-def chunk_bounds(n_points: int, chunks: int, index: int) -> tuple[int, int]:
-    """[start, stop) of chunk `index` of `chunks` near-equal contiguous pieces of the flattened grid."""
-    edges = np.linspace(0, n_points, chunks + 1).round().astype(int)
-    return int(edges[index]), int(edges[index + 1])
-
-
 def resolve_case(case: dict, solver: dict) -> dict:
     """One dynamic case as the numbers a run needs: E, B, k, contact settings, and the scales if known.
 
     Settings a case does not give come from ``solver`` (the ``dynamics.solver`` section), then from
     ``elastocap.dynamics.options.DEFAULTS``; ``delta`` and ``film_amplitude`` are None for sharp runs.
 
-    Dimensional cases go through `elastocap.parameters`; a dimensionless case has k given, or
+    Dimensional cases go through `elastocap.params.parameters`; a dimensionless case has k given, or
     k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.
     """
     contact = case.get("contact", solver.get("contact", DEFAULTS.contact))
@@ -199,7 +180,7 @@ def resolve_case(case: dict, solver: dict) -> dict:
     if "dimensional" in case:
         d = dict(case["dimensional"])
         fluid = params.resolve_fluid(d.get("fluid"), d.get("viscosity"), d.get("density"), d.get("surface_tension"))
-        dims = parameters(d["length"], d["h0"], stiffness=d.get("stiffness"), fluid=fluid,
+        dims = params.parameters(d["length"], d["h0"], stiffness=d.get("stiffness"), fluid=fluid,
                           tanner_gamma=d.get("tanner_gamma"))
         run.update(dims.as_dict())
         run.update(fluid=d.get("fluid"), viscosity=fluid.viscosity)

@@ -1,4 +1,5 @@
-"""Dimensional inputs to the paper's dimensionless numbers (Duprat et al. 2011, section 2.1).
+"""Dimensional inputs to the paper's dimensionless numbers (Duprat et al. 2011, section 2.1), and the public
+:func:`parameters` (``elastocap.parameters``, the CLI's ``params``).
 
 All inputs are SI: lengths in metres, stiffness per unit width ``Bs`` in N·m, viscosity in Pa·s,
 density in kg/m^3, surface tension in N/m.
@@ -142,3 +143,30 @@ def dimensionless(length, h0, stiffness, viscosity, density, surface_tension,
         tau_ve=viscoelastic_time(length, h0, stiffness, viscosity),
         length=length, h0=h0,
     )
+
+
+def parameters(length, h0, *, stiffness=None, fluid=None, viscosity=None, density=None, surface_tension=None,
+               tanner_gamma=None):
+    """The dimensionless numbers and scales of one dimensional set-up (SI units), as a ``Dimensionless``.
+
+    Paper section 2.1, eqs. (2.1)-(2.2), and model.md section 1:
+    ``l_cg = gamma/(rho g h0)``, ``l_ec = (Bs h0^2/gamma)^(1/4)``, ``l_eg = (Bs h0/(rho g))^(1/5)``;
+    ``B = l/l_cg``, ``E = (l/l_ec)^4``, ``G = B E``; the rigid rise time ``tau_r = 3 mu gamma/(h0^3 (rho g)^2)``
+    and the visco-elastic time ``tau_ve = 3 mu l^6/(Bs h0^3) = B^2 E tau_r`` (paper section 2.3); and the
+    Tanner constant ``k = Gamma h0/(3 E l)`` of Tanner's law (paper eq. 3.3) made dimensionless,
+    ``theta_d^3 = k dZm/dT``.
+
+    ``length`` is the sheet length l, ``h0`` half the clamped gap (m). ``stiffness`` is the bending stiffness
+    per unit width Bs (N m; default the paper's glass, ``GLASS``). The liquid is either ``fluid``, a
+    preset name (``"V10"``, ``"V50"``, ``"V100"``, paper section 2.1) or a ``Fluid``, or all three of
+    ``viscosity`` (Pa s), ``density`` (kg/m^3), ``surface_tension`` (N/m). ``tanner_gamma`` is Tanner's
+    Gamma (default ``TANNER_GAMMA`` = 60; 0 for no dynamic contact angle).
+
+    Returns the frozen ``Dimensionless`` record (fields E, B, G, k, l_cg, l_ec, l_eg, tau_r, tau_ve, length,
+    h0; ``.as_dict()`` is what ``elastocap params --json`` prints). Raises ``ValueError`` for a non-positive
+    or non-finite input, an unknown fluid, or a liquid given both ways or incompletely.
+    """
+    liquid = resolve_fluid(fluid, viscosity, density, surface_tension)
+    return dimensionless(
+        length, h0, GLASS.stiffness if stiffness is None else stiffness, liquid.viscosity,
+        liquid.density, liquid.surface_tension, TANNER_GAMMA if tanner_gamma is None else tanner_gamma)

@@ -117,3 +117,26 @@ def test_simulate_returns_the_solver_result_with_the_default_settings():
 def test_simulate_refuses_an_unknown_setting():
     with pytest.raises(TypeError, match="frobnicate"):
         elastocap.simulate(11.4, 2.0, frobnicate=3)
+
+
+def test_no_module_imports_the_public_names_from_the_package_top():
+    """The package top only re-exports: no module of elastocap takes parameters, equilibria, simulate (or the
+    other public names) from ``elastocap`` itself, so there is no import loop through ``__init__``."""
+    import ast
+    from pathlib import Path
+
+    package = Path(elastocap.__file__).parent
+    public = set(elastocap.__all__)
+    offenders = []
+    for path in sorted(package.rglob("*.py")):
+        tree = ast.parse(path.read_text())
+        depth = len(path.relative_to(package).parts) - 1
+        for node in ast.walk(tree):
+            if isinstance(node, ast.ImportFrom):
+                top = (node.module == "elastocap" and node.level == 0) or (node.level == depth + 1 and not node.module)
+                if top and public & {alias.name for alias in node.names}:
+                    offenders.append(f"{path.relative_to(package)}:{node.lineno}")
+    assert offenders == []
+    init = ast.parse((package / "__init__.py").read_text())
+    assert not [n for n in ast.walk(init) if isinstance(n, (ast.Import, ast.ImportFrom)) and
+                getattr(n, "module", None) != "importlib" and not any(a.name == "importlib" for a in n.names)]

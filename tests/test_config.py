@@ -7,7 +7,8 @@ import pytest
 import yaml
 
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
-from elastocap.config import check_config, chunk_bounds, grid_axis, load_schema, resolve_case
+from elastocap.config import check_config, load_schema, resolve_case
+from elastocap.grids import chunk_bounds, grid_axis
 
 SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
 SMOKE = yaml.safe_load((ROOT / "config/smoke.yaml").read_text())

@@ -24,7 +24,8 @@ import pytest
 import yaml
 
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
-from elastocap.config import check_config, grid_points, load_schema
+from elastocap.config import check_config, load_schema
+from elastocap.grids import grid_points
 from rerun_params import canonical, code_hash
 from test_config import BAD, WORKFLOW_BAD
 from test_workflow import planned

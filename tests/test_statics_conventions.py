@@ -8,7 +8,7 @@ import pandas as pd
 import pytest
 
 import independent_statics as independent
-from elastocap.config import grid_points
+from elastocap.grids import grid_points
 from elastocap.statics import conventions as cv
 from elastocap.statics import exact, grid
 from elastocap.statics.branch import combination

@@ -1,7 +1,7 @@
 """All measures of one dynamic case: the row of the measures table (``measures.summarise``) completed with the
 run's status and events, the static branches at its (E, B) and, for film runs at rest, the film statics.
 
-Uses the statics (``elastocap.equilibria``, ``statics.collocation.solve_film_continued``) beside the trajectory;
+Uses the statics (``statics.api.equilibria``, ``statics.collocation.solve_film_continued``) beside the trajectory;
 the workflow reruns it when the statics, dynamics or analysis code changes.
 """
 
@@ -22,7 +22,7 @@ def event_sequence(events: pd.DataFrame) -> str:
 def case_measures(trajectory: pd.DataFrame, result: dict, events: pd.DataFrame, analysis: dict,
                   *, case: str, allow_tensile: bool = False) -> dict:
     """The measures row of one case (``result`` is the run's result.json: status, message, run)."""
-    from elastocap import equilibria
+    from elastocap.statics.api import equilibria
     from elastocap.statics.collocation import solve_film_continued
 
     run = result["run"]

@@ -1,5 +1,5 @@
 from _common import setup_log
-from elastocap.config import chunk_bounds
+from elastocap.grids import chunk_bounds
 from elastocap.dynamic_map import map_points, run_chunk
 from elastocap.dynamics.options import SolverOptions
 from elastocap.io import write_table

@@ -1,5 +1,5 @@
 from _common import setup_log
-from elastocap.config import chunk_bounds
+from elastocap.grids import chunk_bounds
 from elastocap.io import read_table, write_table
 from elastocap.statics.grid import solve_points
 

@@ -1,5 +1,5 @@
 from _common import setup_log
-from elastocap.config import grid_points
+from elastocap.grids import grid_points
 from elastocap.io import write_table
 from elastocap.statics.conventions import convention_table
 

@@ -1,7 +1,7 @@
 import pandas as pd
 
 from _common import setup_log
-from elastocap.config import grid_axis
+from elastocap.grids import grid_axis
 from elastocap.io import write_table
 from elastocap.statics.edge import fit_exponent, regime_I_upper_edge
 

@@ -1,7 +1,7 @@
 import pandas as pd
 
 from _common import setup_log
-from elastocap.config import grid_points
+from elastocap.grids import grid_points
 from elastocap.io import write_table
 
 log = setup_log(snakemake)

@@ -1,0 +1,36 @@
+"""The public entry point of the dynamics: :func:`simulate` (``elastocap.simulate``, the CLI's ``simulate``).
+
+Importing this module loads no solver; the call imports ``elastocap.dynamics.simulate`` (CasADi, scipy,
+pandas) and forwards to it.
+"""
+
+from __future__ import annotations
+
+
+def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, options=None, **settings):
+    """One dynamic run at (E, B, k) from ``Zm = zm0`` to rest, a terminal event or ``t_end``: a
+    ``SimulationResult`` (``elastocap.dynamics.simulate``, which this forwards to). It never raises for a failed run; the result
+    says why it stopped.
+
+    The free-boundary problem of model.md section 3: the lubrication equation ``H_T + Q_Z = 0``,
+    ``Q = -H^3 (P_Z + E B)`` with the plate ``P = H_ZZZZ`` (paper eq. 3.9), the meniscus speed
+    ``dZm/dT = -H^2 (H_ZZZZZ + E B)`` at ``Z = Zm`` (eq. 3.8), the boundary conditions of Table 1 with the
+    Laplace condition ``P(Zm) = -E cos(theta_d) / H(Zm)``, and Tanner's law ``theta_d^3 = k dZm/dT``
+    (eq. 3.3; ``k = 0`` for theta_d = 0). It starts from the early-time state (eqs. 4.1-4.2) at ``zm0``.
+    ``contact`` is ``"sharp"`` (regimes I/II/III with switches both ways) or ``"film"`` (a residual film of
+    thickness ``delta`` in units of h0 with the disjoining pressure ``A[(delta/H)^9 - (delta/H)^3]``,
+    ``A = film_amplitude``, default E).
+
+    Settings not given come from ``options`` (a ``SolverOptions``), default
+    ``elastocap.dynamics.options.DEFAULTS``; keyword ``settings`` override it by name (``n_nodes``,
+    ``rtol``, ``t_end``, ``zm0``, ``steady_tol``, ``max_steps``, ...), and ``profile_times`` asks for the
+    sheet profiles at given times. Raises ``TypeError`` for an unknown setting.
+
+    The result: ``status`` (a ``RunStatus``), ``success``, ``message``, ``trajectory`` (one row per accepted
+    step: T, zm, zc, h_tip, regime, tip_force, theta_d, volume, ...), ``profiles`` (T, Z, H, wet) and
+    ``events`` as DataFrames, ``parameters`` and the solver counters.
+    """
+    from .simulate import simulate as run
+
+    return run(E, B, k=k, contact=contact, delta=delta, film_amplitude=film_amplitude, options=options,
+               **settings)

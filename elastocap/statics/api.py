@@ -1,0 +1,42 @@
+"""The public entry point of the statics: :func:`equilibria` (``elastocap.equilibria``, the CLI's
+``equilibria``). Importing this module loads no solver; the call does.
+"""
+
+from __future__ import annotations
+
+
+def equilibria(E, B, *, allow_tensile=False, collocation_only=False, n_nodes=None):
+    """Every admissible static equilibrium at one (E, B): a DataFrame with one row per branch.
+
+    The statics of model.md section 2 (paper section 3 with the hydrostatic load, Table 1): in the wet region
+    ``0 < Z < Zm`` the plate obeys ``H'''' = -G Z`` (eq. 3.2 with ``p = -rho g z``), the dry region is
+    eliminated by the clamp ``H(1) = 1, H'(1) = 0`` (the matching conditions of Table 1), and the Laplace
+    condition ``H''''(Zm) = -E / H(Zm)`` reads ``Zm H(Zm) = 1/B``. The lower end is open in regime I
+    (``H'' = H''' = 0``), touching in II (``H = H'' = 0``), coalesced on ``0 <= Z <= Zc`` in III; "filled"
+    when the liquid reaches the clamp. By default the branches are the exact polynomial roots of each regime,
+    each verified by the CasADi collocation of the BVP; ``collocation_only`` finds them by collocation alone
+    from a sweep of guesses (the independent check; ``stable`` is then None). ``allow_tensile`` accepts
+    tensile tip and edge contact forces (the default admits only compressive ones, ``H'''(0) >= 0``).
+    ``n_nodes``: collocation nodes per region.
+
+    Columns, in order, as ``elastocap equilibria --json`` prints them: regime, zm, zc, h_tip, tip_force,
+    slope_tip, stable (R(s) = 1 - B s H(s) changes sign from + to -), residual, method, status. No
+    admissible branch: an empty frame with these columns. Raises ``ValueError`` for E or B not positive and
+    finite, or E above the largest supported (``statics.exact.MAX_STATICS_E``).
+    """
+    import math
+    from numbers import Real
+
+    import pandas as pd
+
+    from .branch import JSON_FIELDS
+    from .exact import MAX_STATICS_E
+    from .search import equilibria_at
+
+    for name, value in (("E", E), ("B", B)):
+        if not (isinstance(value, Real) and math.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    if E > MAX_STATICS_E:
+        raise ValueError(f"E = {E:g} is above the largest supported E ({MAX_STATICS_E:g})")
+    rows = equilibria_at(E, B, allow_tensile=allow_tensile, collocation_only=collocation_only, n_nodes=n_nodes)
+    return pd.DataFrame(rows, columns=list(JSON_FIELDS))
