@@ -11,7 +11,7 @@ from . import params
 from .dynamics.api import simulate
 from .dynamics.options import DEFAULTS
 from .params import parameters
-from .statics.api import equilibria
+from .statics.api import COLLOCATION_NODES, equilibria
 
 
 class _Parser(argparse.ArgumentParser):
@@ -54,7 +54,7 @@ def integer_between(lo: int, hi: int):
     return parse
 
 
-node_count = integer_between(4, 4000)
+node_count = integer_between(*COLLOCATION_NODES)
 dynamic_node_count = integer_between(8, 4000)
 step_count = integer_between(1, 10_000_000)
 

@@ -49,8 +49,8 @@ def map_points(cfg: dict) -> pd.DataFrame:
         k = np.full(E.size, float(cfg["k"]))
     else:
         k = np.array([tanner_constant(e, cfg["aspect"], cfg["tanner_gamma"]) for e in E])
-    film = cfg.get("contact", "film") == "film"
-    return pd.DataFrame({"point": np.arange(E.size), "E": E, "B": B, "k": k, "contact": cfg.get("contact", "film"),
+    film = cfg["contact"] == "film"
+    return pd.DataFrame({"point": np.arange(E.size), "E": E, "B": B, "k": k, "contact": cfg["contact"],
                          "delta": cfg["delta"] if film else math.nan})
 
 

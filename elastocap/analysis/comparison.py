@@ -183,7 +183,7 @@ def _post_contact_plateau(power_laws, row, case):
 
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
-                    film_thickness=None, edge=None, early_window=(1e-5, 1e-3),
+                    film_thickness=None, edge=None, early_window=None,
                     default_delta=None, touching_case=None, t_prime_departure=0.05):
     """id -> Computed(value, note, reason) for every row of PAPER (module docstring)."""
     out = {}
@@ -263,7 +263,7 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
 
     t065 = early_prefactor_time(paper.ALPHA)
     tk = m[(m["k"] > 0)] if "k" in m else m.iloc[:0]
-    if len(tk):
+    if len(tk) and early_window is not None:
         lo = (early_window[0] / (tk["k"] ** 2 * tk["E"])).min()
         hi = (early_window[1] / (tk["k"] ** 2 * tk["E"])).max()
         a_lo, a_hi = early_prefactor(np.array([lo, hi]))

@@ -25,7 +25,7 @@ ANALYSIS_DEFAULTS = {
     "t_star_fraction": 0.99,
     "t_prime_departure": 0.05,
     "plateau_exponent": 0.05,
-    "fits": {},
+    "fits": {"early": [1.0e-5, 1.0e-3], "wedge": [1.0e-2, 1.0e-1], "late": [0.3, 3.0]},
     "power_law_windows": {},
     "settled_exponent": 1e-3,
     "exponent_smoothing": 0.0,

@@ -4,6 +4,10 @@
 
 from __future__ import annotations
 
+COLLOCATION_NODES = (4, 200)
+"""The collocation node counts per region that the statics accept: the CLI's ``equilibria --n-nodes`` and the
+configuration's ``statics.collocation.n_nodes`` (tested against the schema)."""
+
 
 def equilibria(E, B, *, allow_tensile=False, collocation_only=False, n_nodes=None):
     """Every admissible static equilibrium at one (E, B): a DataFrame with one row per branch.

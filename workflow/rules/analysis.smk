@@ -91,7 +91,7 @@ rule paper_comparison:
         default_delta=config["dynamics"]["solver"]["delta"],
         t_prime_departure=config["analysis"]["t_prime_departure"],
         examples=config["statics"]["examples"],
-        early_window=config["analysis"]["fits"].get("early", [1.0e-5, 1.0e-3]),
+        early_window=config["analysis"]["fits"].get("early"),
         code=ANALYSIS_CODE,
     log:
         "logs/analysis/paper_comparison.log",

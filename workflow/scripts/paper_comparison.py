@@ -12,7 +12,7 @@ values = computed_values(regime_map=read_table(inp.regime_map), example_profiles
                          contact_threshold=read_table(inp.contact_threshold),
                          conventions=read_table(inp.conventions), power_laws=read_table(inp.power_laws),
                          t_prime_fits=read_table(inp.t_prime_fits), film_thickness=read_table(inp.film_thickness),
-                         early_window=tuple(snakemake.params.early_window),
+                         early_window=snakemake.params.early_window,
                          default_delta=snakemake.params.default_delta, touching_case=figures["fig6_touching_case"],
                          t_prime_departure=snakemake.params.t_prime_departure)
 table = comparison_table(values)
