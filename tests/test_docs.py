@@ -1,30 +1,81 @@
-"""The README's generated blocks and figures are the committed docs/ assets (refreshed by `make docs`)."""
+"""The documentation: docs/results.md's generated blocks are the committed docs/ assets (refreshed by
+`make docs`), every image and relative link of the README and docs/*.md resolves, and the README stays short."""
 
 import re
+import unicodedata
 
 import pytest
 
 from conftest import ROOT
 
+RESULTS = ROOT / "docs" / "results.md"
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+BLOCKS = ["paper_comparison", "dynamics_summary", "analysis_summary"]
 
-@pytest.mark.parametrize("name", ["paper_comparison", "dynamics_summary", "analysis_summary"])
-def test_readme_block_is_the_docs_file(name):
-    readme = (ROOT / "README.md").read_text()
-    block = re.search(rf"<!-- BEGIN {name} -->\n(.*?)<!-- END {name} -->", readme, re.S)
-    assert block, f"README.md lacks the {name} block"
+
+def slug(heading: str) -> str:
+    """The anchor GitHub gives a heading: lower case, punctuation dropped, spaces to hyphens."""
+    text = heading.strip().lower()
+    text = "".join(c for c in text if c in " -_" or unicodedata.category(c)[0] in "LN")
+    return text.replace(" ", "-")
+
+
+def anchors(path) -> set[str]:
+    text = re.sub(r"^```.*?^```", "", path.read_text(), flags=re.S | re.M)
+    return {slug(h) for h in re.findall(r"^#{1,6} (.+)$", text, re.M)}
+
+
+@pytest.mark.parametrize("name", BLOCKS)
+def test_results_block_is_the_docs_file(name):
+    text = RESULTS.read_text()
+    block = re.search(rf"<!-- BEGIN {name} -->\n(.*?)<!-- END {name} -->", text, re.S)
+    assert block, f"docs/results.md lacks the {name} block"
     assert block.group(1).rstrip("\n") == (ROOT / "docs" / f"{name}.md").read_text().rstrip("\n")
 
 
-def test_every_readme_image_exists():
+def test_the_readme_has_no_generated_block_and_stays_short():
     readme = (ROOT / "README.md").read_text()
-    images = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", readme)
-    assert images
-    for path in images:
-        assert (ROOT / path).is_file(), path
+    assert "<!-- BEGIN" not in readme
+    assert len(readme.splitlines()) <= 260
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_every_image_and_relative_link_resolves(page):
+    text = re.sub(r"^```.*?^```", "", page.read_text(), flags=re.S | re.M)
+    targets = re.findall(r"\]\(([^)\s]+)\)", text)
+    broken = []
+    for target in targets:
+        if re.match(r"[a-z]+:", target):
+            continue
+        path, _, anchor = target.partition("#")
+        file = (page.parent / path).resolve() if path else page
+        if not file.exists():
+            broken.append(target)
+        elif anchor and file.suffix == ".md" and anchor not in anchors(file):
+            broken.append(target)
+    assert not broken, broken
 
 
 def test_docs_figures_are_the_rule_outputs():
     rule = (ROOT / "workflow" / "rules" / "docs.smk").read_text()
     stems = re.search(r"DOC_FIGURES = \[(.*?)\]", rule, re.S).group(1)
-    for stem in re.findall(r'"([^"]+)"', stems):
+    figures = re.findall(r'"([^"]+)"', stems)
+    assert figures
+    for stem in figures:
         assert (ROOT / "docs" / "figures" / f"{stem}.png").is_file(), stem
+    shown = "".join(p.read_text() for p in PAGES)
+    assert [s for s in figures if f"figures/{s}.png" not in shown] == []
+
+
+def test_splice_rewrites_results_md_only(tmp_path, monkeypatch):
+    """splice_readme.py fills each block of docs/results.md from its docs file and refuses a missing block."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("splice", ROOT / "workflow" / "scripts" / "splice_readme.py")
+    splice = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(splice)
+    assert splice.TARGET == RESULTS and set(splice.BLOCKS) == set(BLOCKS)
+    text = "a\n<!-- BEGIN x -->\nold\n<!-- END x -->\nb\n"
+    assert splice.splice(text, "x", "new\n") == "a\n<!-- BEGIN x -->\nnew\n<!-- END x -->\nb\n"
+    with pytest.raises(SystemExit):
+        splice.splice("no block", "x", "new")

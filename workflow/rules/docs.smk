@@ -1,5 +1,6 @@
-# README assets: small copies of the key figures and the comparison tables under docs/, spliced into the
-# README between its markers. Not part of `all`: `make docs` runs it after a full reproduction.
+# Documentation assets: small copies of the key figures and the result tables under docs/, spliced into
+# docs/results.md between its markers (workflow/scripts/splice_readme.py). Not part of `all`: `make docs` runs
+# it after a full reproduction.
 DOC_FIGURES = ["fig2_regime_map", "fig2_profiles", "fig3_equilibrium_time", "fig4_regimes", "fig5_collapse",
                "fig6_power_laws", "regime_map_dynamics", "dynamic_regime_map", "film_thickness"]
 
