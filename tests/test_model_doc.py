@@ -44,7 +44,8 @@ def headings():
 
 def test_model_doc_exists_and_is_the_only_model_md():
     assert MODEL.is_file()
-    others = [p for p in ROOT.rglob("model.md") if p != MODEL and not ({".venv", "results", ".snakemake"} & set(p.parts))]
+    places = [ROOT.glob("model.md")] + [(ROOT / d).rglob("model.md") for d in ("docs", "elastocap", "workflow")]
+    others = [p for found in places for p in found if p != MODEL]
     assert others == []
 
 

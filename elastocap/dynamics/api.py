@@ -9,8 +9,8 @@ from __future__ import annotations
 
 def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, options=None, **settings):
     """One dynamic run at (E, B, k) from ``Zm = zm0`` to rest, a terminal event or ``t_end``: a
-    ``SimulationResult`` (``elastocap.dynamics.simulate``, which this forwards to). It never raises for a failed run; the result
-    says why it stopped.
+    ``SimulationResult`` (``elastocap.dynamics.simulate``, which this forwards to). It never raises for a
+    failed run; the result says why it stopped.
 
     The free-boundary problem of model.md section 3: the lubrication equation ``H_T + Q_Z = 0``,
     ``Q = -H^3 (P_Z + E B)`` with the plate ``P = H_ZZZZ`` (paper eq. 3.9), the meniscus speed
