@@ -469,3 +469,31 @@ def shape_at(regime, E, B, zm, *, allow_tensile=False) -> QuasiStaticShape:
         raise ValueError(f"unknown regime {regime!r}")
     return QuasiStaticShape(regime=regime, zm=float(zm), zc=zc, h_zm=h, R=1.0 - B * zm * h, dR_ds=dR,
                             admissible=ok)
+
+
+def shape_admissibility(regime, G, zm, zc=None, *, allow_tensile=False, require_tip_slope=True):
+    """The model.md table's conditions on the ``regime`` shape with the meniscus at zm (no Laplace
+    condition; used at folds and on the admissibility edges), one entry per (G, zm[, zc]).
+
+    Returns (admissible, the tip fields h_tip, tip_force, slope_tip as in the branch record, dry_positive).
+    """
+    G, zm = np.broadcast_arrays(np.atleast_1d(np.asarray(G, float)), np.atleast_1d(np.asarray(zm, float)))
+    if zc is not None:
+        zc = np.broadcast_to(np.asarray(zc, float), G.shape)
+    wet, (h, _, moment, shear) = _at_meniscus(regime, G, zm, zc)
+    dry = _dry_positive(h, moment, shear, zm)
+    if regime == "III":
+        f = edge_force(G, zc, zm)
+        zero = np.zeros(len(G))
+        return (f > 0) & dry, dict(h_tip=zero, tip_force=f, slope_tip=zero), dry
+    ok, tip = _lower_end_I_II(regime, wet, allow_tensile, require_tip_slope)
+    return ok & dry & (zm > 0) & (zm < 1), tip, dry
+
+
+def branches_I_II(E, B, *, allow_tensile=False, require_tip_slope=True) -> Branches:
+    """The admissible regime I and II branches of :func:`enumerate_equilibria` alone (no III sweep, no
+    filled state): the same records, for callers that need only these two regimes."""
+    E = np.atleast_1d(np.asarray(E, dtype=float))
+    B = np.atleast_1d(np.asarray(B, dtype=float))
+    parts = [_regime_I_II(r, E, B, allow_tensile, require_tip_slope) for r in ("I", "II")]
+    return Branches.concatenate(parts).sorted()
