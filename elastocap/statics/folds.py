@@ -219,21 +219,18 @@ def _III_image(c, s):
 
 
 def fold_curve_III(zc):
-    """(zm, E, B) on the regime III fold curve F2(zc, zm) = 0 at each zc (one root of the quartic in zm
-    in (zc, 1) with p, u > 0 per zc where it exists; NaN elsewhere)."""
-    zc = np.atleast_1d(np.asarray(zc, float))
-    zm = np.full(zc.shape, np.nan)
-    for i, c in enumerate(zc):
-        coefs = npoly.polyval(c, _F2)  # ascending in s
-        roots = _real_roots_in(coefs, c, 1.0)
+    """The regime III fold curve F2(zc, zm) = 0 at each zc: every root zm of the quartic in (zc, 1) with
+    p, u > 0, as a DataFrame (zc, zm, E, B, branch), branch 0 for the largest zm. The curve has two
+    branches over 0 < zc < 0.03 that join at a turning point in zc: one from zc = 0 (the II/III edge, B =
+    617) and one hugging zm = zc (wet length ~ zc^2, B -> infinity)."""
+    rows = []
+    for c in np.atleast_1d(np.asarray(zc, float)):
+        roots = _real_roots_in(npoly.polyval(c, _F2), c, 1.0)
         E, B = _III_image(np.full(len(roots), c), roots)
-        good = roots[np.isfinite(B) & (B > 0) & (E > 0)]
-        if len(good) > 1:
-            raise ValueError(f"{len(good)} regime III fold roots at zc = {c}")
-        if len(good):
-            zm[i] = good[0]
-    E, B = _III_image(zc, zm)
-    return zm, E, B
+        good = np.isfinite(B) & (B > 0) & (E > 0)
+        for k, (s, e, b) in enumerate(zip(roots[good][::-1], E[good][::-1], B[good][::-1])):
+            rows.append((c, s, e, b, k))
+    return pd.DataFrame(rows, columns=["zc", "zm", "E", "B", "branch"])
 
 
 def III_fold_start():
@@ -247,18 +244,23 @@ def III_fold_start():
     return {"zm": float(s[keep][0]), "E": float(E[keep][0]), "B": float(B[keep][0])}
 
 
-def folds_III_at(B, n_zc=2001):
-    """Folds of regime III at Bond number B: zc where the fold curve's B(zc) crosses B (sampled on n_zc
-    points of zc in [0, 1), solved by brentq), zm from F2 = 0, then Newton on (P1, P2, F2) in (zc, zm, G).
-    Returns DataFrame zc, zm, E, residual."""
-    zc = np.linspace(0.0, 1.0, n_zc, endpoint=False)
-    _, _, Bc = fold_curve_III(zc)
+def folds_III_at(B, n_zc=4001):
+    """Folds of regime III at Bond number B: on each branch of fold_curve_III sampled on n_zc points of
+    zc in [0, 0.1), the zc where its B crosses B, solved by brentq on B(zc) (zm from F2 = 0, exact to the
+    quartic's root). A crossing within one sample of the branches' turning point in zc can be missed.
+    Returns DataFrame zc, zm, E."""
+    curve = fold_curve_III(np.linspace(0.0, 0.1, n_zc, endpoint=False))
     rows = []
-    f = lambda c: fold_curve_III([c])[2][0] - B  # noqa: E731
-    for k in np.flatnonzero(np.isfinite(Bc[:-1]) & np.isfinite(Bc[1:]) & (np.sign(Bc[:-1] - B) != np.sign(Bc[1:] - B))):
-        c = brentq(f, zc[k], zc[k + 1], xtol=1e-15, rtol=1e-15)
-        s, E, _ = fold_curve_III([c])
-        rows.append({"zc": c, "zm": s[0], "E": E[0]})
+    for k, branch in curve.groupby("branch"):
+        c, b = branch["zc"].to_numpy(), branch["B"].to_numpy()
+        def f(x, k=k):
+            on = fold_curve_III([x])
+            return on.loc[on["branch"] == k, "B"].iloc[0] - B
+        for i in np.flatnonzero(np.sign(b[:-1] - B) != np.sign(b[1:] - B)):
+            x = brentq(f, c[i], c[i + 1], xtol=1e-15, rtol=1e-15)
+            on = fold_curve_III([x])
+            on = on[on["branch"] == k].iloc[0]
+            rows.append({"zc": x, "zm": on.zm, "E": on.E})
     return pd.DataFrame(rows, columns=["zc", "zm", "E"])
 
 
