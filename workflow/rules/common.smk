@@ -45,6 +45,9 @@ def all_outputs():
     outputs += expand("results/dynamics/{case}/parameters.json", case=CASES)
     outputs += figure_files("cases_EB") + figure_files("fig2_regime_map") + figure_files("fig2_profiles")
     outputs += figure_files("fig2_regime_map_other_convention")
+    outputs += ["results/tables/folds.csv", "results/tables/fold_curves.csv", "results/tables/fold_points.csv",
+                "results/tables/coexistence_I_I_II.csv", "results/statics/branch_diagrams.parquet"]
+    outputs += figure_files("branch_diagrams")
     outputs += expand("results/dynamics/{case}/{name}", case=CASES,
                       name=["trajectory.parquet", "profiles.parquet", "events.csv", "result.json",
                             "measures.json"])

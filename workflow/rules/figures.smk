@@ -176,3 +176,23 @@ rule figure_film_thickness:
         "logs/figures/film_thickness.log",
     script:
         "../scripts/figure_film_thickness.py"
+
+
+def branch_diagram_inputs(wildcards):
+    inputs = {"diagrams": "results/statics/branch_diagrams.parquet", "folds": "results/tables/folds.csv"}
+    if config["dynamics"]["map"]["enabled"]:
+        inputs["map"] = "results/dynamics/map.parquet"
+    return inputs
+
+
+rule figure_branch_diagrams:
+    input:
+        unpack(branch_diagram_inputs),
+    output:
+        report(figure_files("branch_diagrams"), caption="../report/branch_diagrams.rst", category="Statics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/branch_diagrams.log",
+    script:
+        "../scripts/figure_branch_diagrams.py"

@@ -95,3 +95,31 @@ rule statics_conventions:
         "logs/statics/conventions.log",
     script:
         "../scripts/statics_conventions.py"
+
+
+rule statics_folds:
+    output:
+        folds="results/tables/folds.csv",
+        curves="results/tables/fold_curves.csv",
+        points="results/tables/fold_points.csv",
+        coexistence="results/tables/coexistence_I_I_II.csv",
+    params:
+        folds=canonical(config["statics"]["folds"]),
+        allow_tensile=config["statics"]["allow_tensile"],
+        code=STATICS_CODE,
+    log:
+        "logs/statics/folds.log",
+    script:
+        "../scripts/statics_folds.py"
+
+
+rule statics_branch_diagrams:
+    output:
+        "results/statics/branch_diagrams.parquet",
+    params:
+        diagrams=canonical(config["statics"]["branch_diagrams"]),
+        code=STATICS_CODE,
+    log:
+        "logs/statics/branch_diagrams.log",
+    script:
+        "../scripts/statics_branch_diagrams.py"

@@ -102,6 +102,33 @@ properties:
             type: object
             default: {small_B: [1.1, 3.0], large_B: [100.0, 1000.0]}
             additionalProperties: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2}
+      folds:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          results/tables/folds.csv (every fold of I, II, III at each B of the axis and of B_extra),
+          fold_curves.csv, fold_points.csv (cusps, the lowest B of I + I + II coexistence) and
+          coexistence_I_I_II.csv (its E interval at each B of the axis above that lowest B);
+          elastocap.statics.folds
+        properties:
+          B: {$ref: "#/$defs/axis", default: {min: 1.0, max: 10.0, n: 91, spacing: log}}
+          B_extra: {type: array, items: {$ref: "#/$defs/positive"}, default: [2.0, 5.0, 7.5, 10.0]}
+          E_range: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, default: [0.1, 1000.0]}
+          curve_points: {type: integer, minimum: 10, maximum: 1000000, default: 4001,
+                         description: zm samples of each fold and edge curve in fold_curves.csv}
+          coexistence_bracket: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2,
+                                default: [6.72, 6.8],
+                                description: B with no and with I + I + II coexistence, bracketing its lowest B}
+      branch_diagrams:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: results/statics/branch_diagrams.parquet, every static branch of I, II, III against E
+        properties:
+          B: {type: array, items: {$ref: "#/$defs/positive"}, default: [2.0, 5.0, 7.5]}
+          E_range: {type: array, items: {$ref: "#/$defs/positive"}, minItems: 2, maxItems: 2, default: [1.0, 300.0]}
+          n_zm: {type: integer, minimum: 10, maximum: 1000000, default: 2001}
       conventions:
         type: object
         additionalProperties: false
