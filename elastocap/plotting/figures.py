@@ -79,8 +79,42 @@ def _log_edges(values):
     return np.concatenate(([v[0] ** 2 / mid[0]], mid, [v[-1] ** 2 / mid[-1]]))
 
 
+FOLD_STYLE = {"fold_I": dict(color="k", lw=1.3), "fold_II": dict(color="k", lw=1.3),
+              "edge_h_tip": dict(color="0.15", lw=0.8, ls=":"), "edge_slope_tip": dict(color="0.15", lw=0.8, ls="-.")}
+"""How fig2_regime_map draws each curve of results/tables/fold_curves.csv (edge_tip_force is edge_h_tip)."""
+
+
+def _fold_overlay(ax, fold_curves, fold_points):
+    """The exact fold curves (solid where the fold shape is admissible, dashed where not), the lower-end
+    edges, the cusps and the lowest B of I + I + II coexistence; returns legend handles."""
+    handles = []
+    for curve, look in FOLD_STYLE.items():
+        part = fold_curves[fold_curves["curve"] == curve]
+        for _, seg in part.groupby("segment", sort=True):
+            seg = seg.sort_values("zm")
+            ok = seg["admissible"].to_numpy(bool)
+            E, B = seg["E"].to_numpy(), seg["B"].to_numpy()
+            change = np.flatnonzero(ok[1:] != ok[:-1]) + 1
+            for a, b in zip(np.concatenate([[0], change]), np.concatenate([change, [len(ok)]])):
+                sl = slice(max(a - 1, 0), b)
+                ax.plot(E[sl], B[sl], **{**look, "ls": look.get("ls", "-" if ok[a] else "--")}, zorder=4)
+    handles += [Line2D([], [], color="k", lw=1.3, label="fold of I / II (exact; dashed: inadmissible)"),
+                Line2D([], [], **FOLD_STYLE["edge_h_tip"], label="edge H(0) = 0 = tip force"),
+                Line2D([], [], **FOLD_STYLE["edge_slope_tip"], label="edge H'(0) = 0 (II)")]
+    if fold_points is not None:
+        cusp = fold_points[fold_points["kind"] == "cusp"]
+        ax.plot(cusp["E"], cusp["B"], "o", ms=5, mfc="w", mec="k", zorder=5)
+        handles.append(Line2D([], [], ls="", marker="o", mfc="w", mec="k", label="cusp"))
+        low = fold_points[fold_points["kind"] == "coexistence_lowest_B"]
+        ax.plot(low["E"], low["B"], "*", ms=9, mfc="y", mec="k", zorder=5)
+        handles += [Line2D([], [], ls="", marker="*", ms=9, mfc="y", mec="k",
+                           label=f"lowest B of I+I+II: {low['B'].iloc[0]:.6f}" if len(low) else "lowest B of I+I+II")]
+    return handles
+
+
 def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=None, stable_only=False,
-                    examples=paper.EXAMPLES, boundaries=paper.BOUNDARIES, formats=("png", "pdf"), dpi=150):
+                    examples=paper.EXAMPLES, boundaries=paper.BOUNDARIES, fold_curves=None, fold_points=None,
+                    formats=("png", "pdf"), dpi=150):
     """Paper Fig. 2: the static regimes and their coexistence in the (E, B) plane, on log axes.
 
     ``dynamic_finals`` (optional; columns E, B, final_regime, optionally run_status) overlays the final
@@ -88,6 +122,8 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
     and hollow magenta when it stopped otherwise: the 'regime map with dynamic final states'.
     ``examples``: (E, B, regime) markers, the paper's regime of each (None: a configured point the paper does
     not place; ``paper.example_regimes``).
+    ``fold_curves``, ``fold_points`` (optional; results/tables/fold_curves.csv and fold_points.csv): the
+    exact fold curves, admissibility edges, cusps and lowest coexistence B drawn over the pixels.
     """
     labels = regime_labels(regime_map, equilibria, stable_only)
     cats = sorted(labels.unique(), key=_order_key)
@@ -125,6 +161,8 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
         handles += [Line2D([], [], ls="", marker=_marker(r), color="k", mec="w",
                            label=f"paper example {r} ({E:g}, {B:g})" if r else f"example ({E:g}, {B:g})")
                     for E, B, r in examples]
+        if fold_curves is not None:
+            handles += _fold_overlay(ax, fold_curves, fold_points)
         n_dyn = 0
         if dynamic_finals is not None and len(dynamic_finals):
             finals = dynamic_finals.assign(
@@ -157,6 +195,12 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
                + ", ".join(f"{b:g}" for b in boundaries)
                + "; black markers: the examples "
                + ", ".join(f"({E:g}, {B:g}) {r or '(not in the paper)'}" for E, B, r in examples) + ".")
+    if fold_curves is not None:
+        caption += (" Black curves: the exact fold curves of regimes I and II (solid where the fold shape is"
+                    " admissible under the model.md table, dashed where not), starting at their cusps (circles);"
+                    " dotted: the edge H(0) = 0 of I, which is the zero-tip-force edge of II; dash-dotted: the"
+                    " edge H'(0) = 0 of II. The I + I + II region lies between the dotted edge and the admissible"
+                    " I fold above the star (its lowest B).")
     if n_dyn:
         caption += f" Open markers: final states of {n_dyn} dynamic runs, by final regime."
     return caption

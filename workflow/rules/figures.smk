@@ -18,6 +18,8 @@ rule figure_fig2_regime_map:
     input:
         regime_map="results/statics/regime_map.parquet",
         equilibria="results/statics/equilibria.parquet",
+        fold_curves="results/tables/fold_curves.csv",
+        fold_points="results/tables/fold_points.csv",
     output:
         report(figure_files("fig2_regime_map"), caption="../report/fig2_regime_map.rst", category="Statics"),
     params:
@@ -46,6 +48,8 @@ rule figure_fig2_regime_map_other_convention:
     input:
         regime_map="results/statics/other_convention/regime_map.parquet",
         equilibria="results/statics/other_convention/equilibria.parquet",
+        fold_curves="results/tables/fold_curves.csv",
+        fold_points="results/tables/fold_points.csv",
     output:
         report(figure_files("fig2_regime_map_other_convention"), caption="../report/fig2_regime_map_other_convention.rst",
                category="Statics"),
