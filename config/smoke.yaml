@@ -8,6 +8,8 @@ statics:
     grid:
       E: {min: 0.1, max: 1000.0, n: 40, spacing: log}
       B: {min: 1.0, max: 10.0, n: 10, spacing: linear}
+  folds: {B: {min: 1.0, max: 10.0, n: 11, spacing: log}, curve_points: 401}
+  branch_diagrams: {n_zm: 201}
 
 dynamics:
   solver:

@@ -182,3 +182,43 @@ def test_coexistence_boundary_counts_change_across_each_edge(B):
 def test_fold_table_contract(table):
     assert list(table.columns[:7]) == ["B", "E", "zm", "zc", "regime", "admissible", "stability_change"]
     assert table["B"].is_monotonic_increasing
+
+
+@pytest.fixture(scope="module")
+def diagram():
+    from elastocap.statics.branch_diagram import branch_diagram
+
+    return branch_diagram([2.0, 7.5], (1.0, 300.0), n_zm=401)
+
+
+def test_branch_diagram_admissible_points_are_the_enumerated_branches(diagram):
+    """Each admissible diagram point is an equilibrium of exact.enumerate_equilibria at its (E, B), with
+    the same stability; each inadmissible one is not among its branches."""
+    rng = np.random.default_rng(16)
+    pick = diagram.iloc[np.sort(rng.choice(len(diagram), 120, replace=False))]
+    br = exact.enumerate_equilibria(pick["E"].to_numpy(), pick["B"].to_numpy())
+    for i, row in enumerate(pick.itertuples()):
+        sel = (br.point == i) & (br.regime == row.regime) & (np.abs(br.zm - row.zm) < 1e-8)
+        assert sel.sum() == (1 if row.admissible else 0), row
+        if row.admissible:
+            assert bool(br.stable[sel][0]) == row.stable, row
+
+
+def test_branch_diagram_figure_and_fig2_overlay_draw(tmp_path, diagram):
+    import pandas as pd
+
+    from elastocap.plotting.branch_diagrams import branch_diagrams
+    from elastocap.plotting.figures import fig2_regime_map
+    from elastocap.statics.conventions import Convention, regime_map
+
+    table = folds.fold_table([2.0, 7.5])
+    dyn = pd.DataFrame({"E": [5.0, 12.0], "B": [2.1, 7.0], "final_regime": ["I", "II"], "zm_end": [0.5, 0.3],
+                        "h_tip_end": [0.6, 0.0], "run_status": ["equilibrium", "max_steps"]})
+    caption = branch_diagrams(diagram, table, tmp_path / "bd", dynamic_map=dyn, formats=("png",))
+    assert (tmp_path / "bd.png").stat().st_size > 0
+    assert "row B = 2.1" in caption and "row B = 7" in caption and "2 folds" in caption
+    E, B = np.meshgrid(np.geomspace(1, 100, 12), np.geomspace(1, 10, 8))
+    m = regime_map(E.ravel(), B.ravel(), Convention())
+    points = pd.DataFrame({"kind": ["cusp"], "E": [12.0], "B": [6.72]})
+    fig2_regime_map(m, tmp_path / "fig2", fold_curves=folds.curves(n=201), fold_points=points, formats=("png",))
+    assert (tmp_path / "fig2.png").stat().st_size > 0
