@@ -222,3 +222,17 @@ def test_branch_diagram_figure_and_fig2_overlay_draw(tmp_path, diagram):
     points = pd.DataFrame({"kind": ["cusp"], "E": [12.0], "B": [6.72]})
     fig2_regime_map(m, tmp_path / "fig2", fold_curves=folds.curves(n=201), fold_points=points, formats=("png",))
     assert (tmp_path / "fig2.png").stat().st_size > 0
+
+
+@pytest.mark.parametrize("dB", [1e-6, 1e-5, 1e-4])
+def test_enumeration_has_the_three_I_roots_next_to_the_cusp(dB):
+    """Within 1e-3 of the cusp in B the three regime-I roots share one cell of the bracketing grid of
+    exact.py (spread < 0.01); the enumeration splits such a cell at both extrema of p
+    (roots._split_two_extrema) and finds all three, as the independent exact count does."""
+    (cusp,) = folds.cusps("I").itertuples()
+    B = cusp.B * (1 + dB)
+    E = float(folds.folds_at("I", B)["E"].mean())
+    ref = independent.equilibria(E, B)
+    assert [r["regime"] for r in ref] == ["I"] * 3
+    br = exact.enumerate_equilibria(np.array([E]), np.array([B]))
+    assert independent.mismatches(np.array([E]), np.array([B]), br, [ref], zm_tol=1e-9, zc_tol=1e-9) == []

@@ -6,7 +6,8 @@ powers. The finders return ``(row, root)``: the row of each root found and the r
 root, with roots closer than ``DEDUP_TOL`` within one row merged.
 
   bracketed_roots_in  sign changes on a grid, every cell where p' changes sign split at its interior
-                      extremum, then bisection and Newton kept inside each bracket;
+                      extremum (and a cell with two extrema at both), then bisection and Newton kept
+                      inside each bracket;
   companion_roots_in  batched companion-matrix eigenvalues polished by Newton (slower; a cross-check).
 
 A root is kept when |p(x)| <= RESIDUAL_TOL times the sum of the magnitudes of the coefficients (the
@@ -71,12 +72,53 @@ def companion_roots_in(coefs, lo, hi):
     return _dedup(row[ok], x[ok])
 
 
+def _bisect_monotone(ct, a, b, sign_a, steps=40):
+    """The root in [a, b] of the polynomials ``ct`` (one column each), monotone there with sign sign_a at a."""
+    for _ in range(steps):
+        mid = 0.5 * (a + b)
+        same = (horner(ct, mid)[0] >= 0) == sign_a
+        a, b = np.where(same, mid, a), np.where(same, b, mid)
+    return 0.5 * (a + b)
+
+
+def _split_two_extrema(coefs, dcoefs, grid, V, pos, dpos, start, rows, left, right):
+    """Brackets in the grid cells where p' has the same sign at both ends but two roots inside (p has two
+    extrema there, as next to a triple root, where three roots of p can share a cell): p'' changes sign in
+    the cell at an inflection x_i where p' has the other sign; the extrema are bisected on p' in (a, x_i)
+    and (x_i, b), where p' is monotone, and every sign change of p between the cell ends and the extrema
+    is a bracket. Appends to rows, left, right."""
+    m = coefs.shape[1]
+    if m < 4:
+        return
+    d2coefs = dcoefs[:, 1:] * np.arange(1, m - 1)
+    d2pos = (d2coefs @ V[:, : m - 2].T) >= 0
+    dflip = dpos[:, 1:] != dpos[:, :-1]
+    r, k = np.nonzero((d2pos[:, 1:] != d2pos[:, :-1]) & ~dflip)
+    if len(r) == 0:
+        return
+    a, b = grid[k], grid[k + 1]
+    xi = _bisect_monotone(np.ascontiguousarray(d2coefs[r].T), a, b, d2pos[r, k])
+    dct = np.ascontiguousarray(dcoefs[r].T)
+    two = (horner(dct, xi)[0] >= 0) != dpos[r, k]
+    r, k, a, b, xi, dct = r[two], k[two], a[two], b[two], xi[two], dct[:, two]
+    e1 = _bisect_monotone(dct, a, xi, dpos[r, k])
+    e2 = _bisect_monotone(dct, xi, b, ~dpos[r, k])
+    ct = np.ascontiguousarray(coefs[r].T)
+    p1, p2 = horner(ct, e1)[0] >= 0, horner(ct, e2)[0] >= 0
+    for lo_, hi_, s_lo, s_hi in ((a, e1, pos[r, k], p1), (e1, e2, p1, p2), (e2, b, p2, pos[r, k + 1])):
+        sel = s_lo != s_hi
+        rows.append(r[sel] + start)
+        left.append(lo_[sel])
+        right.append(hi_[sel])
+
+
 def bracketed_roots_in(coefs, lo, hi, n_grid=100, chunk=16384):
     """Real roots in (lo, hi) of each row's polynomial by sign changes on a grid of n_grid points, then
     bisection and Newton kept inside the bracket.
 
     Two roots inside one grid cell are caught by splitting every cell where p' changes sign at its
-    interior extremum (Newton on p'); only a cell holding two extrema of p can hide a pair of roots.
+    interior extremum (Newton on p'); a cell holding two extrema of p (three roots next to a triple root)
+    is split at both (_split_two_extrema); only a cell holding three or more can hide a pair of roots.
     Returns (row, root).
     """
     n, m = coefs.shape
@@ -107,6 +149,7 @@ def bracketed_roots_in(coefs, lo, hi, n_grid=100, chunk=16384):
         rows += [r[first] + start, r[second] + start]
         left += [a[first], x[second]]
         right += [x[first], b[second]]
+        _split_two_extrema(coefs[sl], dcoefs[sl], grid, V, pos, dpos, start, rows, left, right)
     row, a, b = np.concatenate(rows), np.concatenate(left), np.concatenate(right)
     ct = np.ascontiguousarray(coefs[row].T)
     fa, _ = horner(ct, a)
