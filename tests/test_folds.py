@@ -236,3 +236,22 @@ def test_enumeration_has_the_three_I_roots_next_to_the_cusp(dB):
     assert [r["regime"] for r in ref] == ["I"] * 3
     br = exact.enumerate_equilibria(np.array([E]), np.array([B]))
     assert independent.mismatches(np.array([E]), np.array([B]), br, [ref], zm_tol=1e-9, zc_tol=1e-9) == []
+
+
+def test_the_map_grid_points_of_coexistence_are_those_inside_the_exact_intervals():
+    """On the default 400 x 300 grid's rows above the cusp, a point has I + I + II in the enumeration iff
+    its E lies in the exact interval at its B: 178 points, the README's count, the first at B = 7.126."""
+    Eg, Bg = np.geomspace(0.1, 1000.0, 400), np.geomspace(1.0, 10.0, 300)
+    rows = Bg[Bg > 6.72]
+    E, B = np.meshgrid(Eg, rows)
+    br = exact.branches_I_II(E.ravel(), B.ravel())
+    n_I = np.bincount(br.point[br.regime == "I"], minlength=E.size)
+    n_II = np.bincount(br.point[br.regime == "II"], minlength=E.size)
+    found = ((n_I >= 2) & (n_II >= 1)).reshape(E.shape)
+    exact_inside = np.zeros_like(found)
+    for i, b in enumerate(rows):
+        for r in folds.coexistence_at(b).itertuples():
+            exact_inside[i] |= (Eg > r.E_lo) & (Eg < r.E_hi)
+    assert np.array_equal(found, exact_inside)
+    assert found.sum() == 178
+    assert abs(rows[np.flatnonzero(found.any(axis=1))[0]] - 7.126) < 1e-3
