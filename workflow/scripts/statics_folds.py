@@ -12,7 +12,11 @@ B = np.unique(np.concatenate([grid_axis(cfg["B"]), cfg["B_extra"]]))
 write_table(folds.fold_table(B, allow_tensile=tensile), snakemake.output.folds)
 write_table(folds.curves((cfg["B"]["min"], cfg["B"]["max"]), cfg["curve_points"], allow_tensile=tensile),
             snakemake.output.curves)
-points = folds.special_points(cfg["coexistence_bracket"], cfg["E_range"], allow_tensile=tensile)
+try:
+    points = folds.special_points(cfg["coexistence_bracket"], cfg["E_range"], allow_tensile=tensile)
+except ValueError as err:
+    log.error("statics.folds.coexistence_bracket: %s", err)
+    raise SystemExit(f"statics.folds.coexistence_bracket: {err}")
 write_table(points, snakemake.output.points)
 low = points.loc[points["kind"] == "coexistence_lowest_B", "B"].iloc[0]
 rows = np.concatenate([[low * (1 + 1e-9)], B[B > low]])
