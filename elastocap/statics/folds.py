@@ -18,7 +18,7 @@ p ~ B^2 q (E - E_f) + p''/2 (s - s_f)^2, so the pair exists on the side sign(E -
 Regime III (two unknowns, zc = c and zm = s): with G = 360/p(c, s), B = (1-c)^2 p/u the Jacobian of
 (P1, P2) in (c, s) vanishes where D = (1-c)(p_c u_s - p_s u_c) - 2 p_s u = 0, and
 D = -5 (s-c)^5 F1(c, s) F2(c, s) with F1 > 0 on 0 < c < s < 1 (test_folds re-derives this), so the
-regime III folds are the curve F2 = 0, which starts at c = 0 (the II/III edge) at B = 620.9 and rises:
+regime III folds are the curve F2 = 0, which starts at c = 0 (the II/III edge) at B = 617.4 and rises:
 none in the Fig. 2 domain.
 
 The admissibility edges of the lower end (model.md table) are the curves on which a condition holds with
