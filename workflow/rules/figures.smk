@@ -18,6 +18,8 @@ rule figure_fig2_regime_map:
     input:
         regime_map="results/statics/regime_map.parquet",
         equilibria="results/statics/equilibria.parquet",
+        fold_curves="results/tables/fold_curves.csv",
+        fold_points="results/tables/fold_points.csv",
     output:
         report(figure_files("fig2_regime_map"), caption="../report/fig2_regime_map.rst", category="Statics"),
     params:
@@ -46,6 +48,8 @@ rule figure_fig2_regime_map_other_convention:
     input:
         regime_map="results/statics/other_convention/regime_map.parquet",
         equilibria="results/statics/other_convention/equilibria.parquet",
+        fold_curves="results/tables/fold_curves.csv",
+        fold_points="results/tables/fold_points.csv",
     output:
         report(figure_files("fig2_regime_map_other_convention"), caption="../report/fig2_regime_map_other_convention.rst",
                category="Statics"),
@@ -176,3 +180,23 @@ rule figure_film_thickness:
         "logs/figures/film_thickness.log",
     script:
         "../scripts/figure_film_thickness.py"
+
+
+def branch_diagram_inputs(wildcards):
+    inputs = {"diagrams": "results/statics/branch_diagrams.parquet", "folds": "results/tables/folds.csv"}
+    if config["dynamics"]["map"]["enabled"]:
+        inputs["map"] = "results/dynamics/map.parquet"
+    return inputs
+
+
+rule figure_branch_diagrams:
+    input:
+        unpack(branch_diagram_inputs),
+    output:
+        report(figure_files("branch_diagrams"), caption="../report/branch_diagrams.rst", category="Statics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/branch_diagrams.log",
+    script:
+        "../scripts/figure_branch_diagrams.py"
