@@ -13,7 +13,8 @@ dynamics:
   solver:
     n_nodes: 41
     rtol: 1.0e-5
-  contact_threshold: {B: 2.0, E_range: [5.0, 40.0], rel_tol: 0.5, t_end: 0.3, n_nodes: 21}
+  contact_threshold: {extra_B: [2.0], E_range: [5.0, 40.0], rel_tol: 0.1, bracket_width: 0.1, n_nodes: 21,
+                      rtol: 1.0e-5, check: {B: [2.0], n_nodes: 41}}
   map:
     grid:
       E: {min: 2.0, max: 60.0, n: 2, spacing: log}

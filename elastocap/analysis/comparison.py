@@ -181,6 +181,16 @@ def _post_contact_plateau(power_laws, row, case):
                     f"{stage} (power_laws.csv)")
 
 
+def _threshold_row_at_B(table, B):
+    """The row of a per-B table (contact_threshold.csv) whose B is nearest to ``B`` in ln B; its only row when
+    it has no B column; None for no table."""
+    if table is None or not len(table):
+        return None
+    if "B" not in table.columns:
+        return table.iloc[0]
+    return table.iloc[int(np.argmin(np.abs(np.log(table["B"].to_numpy(dtype=float) / B))))]
+
+
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
                     film_thickness=None, edge=None, early_window=(1e-5, 1e-3),
@@ -308,7 +318,7 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
     out["fig6_touching_late"] = _post_contact_plateau(power_laws, _case(m, touching_case) if touching_case else None,
                                                       touching_case)
     r6 = _case(m, fig6_case)
-    thr = contact_threshold.iloc[0] if contact_threshold is not None and len(contact_threshold) else None
+    thr = _threshold_row_at_B(contact_threshold, 2.0)
     thr_text = (f"the contact threshold at B = 2 is E = {float(thr['E_threshold']):.4g}" if thr is not None
                 and thr.get("status", "") == "ok" else "no contact threshold computed")
     if r6 is None:

@@ -1,4 +1,6 @@
 DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py")
+THRESHOLD_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py",
+                           PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "contact_threshold.py")
 MAP_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
                      PACKAGE / "analysis" / "measures.py", PACKAGE / "dynamic_map.py")
 
@@ -29,10 +31,13 @@ rule dynamics_contact_threshold:
         runs="results/tables/contact_threshold_runs.csv",
     params:
         threshold=canonical(config["dynamics"]["contact_threshold"]),
-        rtol=config["dynamics"]["solver"]["rtol"],
-        code=DYNAMICS_CODE,
+        map_B=canonical(config["dynamics"]["map"]["grid"]["B"]),
+        solver=canonical(config["dynamics"]["solver"]),
+        code=THRESHOLD_CODE,
     log:
         "logs/dynamics/contact_threshold.log",
+    benchmark:
+        "logs/benchmarks/dynamics_contact_threshold.tsv"
     script:
         "../scripts/dynamics_contact_threshold.py"
 

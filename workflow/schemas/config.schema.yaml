@@ -148,10 +148,14 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        description: bisection in E for the smallest E whose sharp-model run touches, at fixed B and h0/l
+        description: >
+          results/tables/contact_threshold.csv: E_c(B) of the sharp model, the E above which the run touches on
+          the way, bisected in ln E on every B row of dynamics.map.grid (and extra_B), each run to rest
+          (dynamics.solver.t_end is only a safety bound), Tanner with tanner_gamma and aspect = h0/l
         properties:
           enabled: {type: boolean, default: true}
-          B: {$ref: "#/$defs/positive", default: 2.0}
+          extra_B: {type: array, items: {$ref: "#/$defs/positive"}, default: [2.0, 4.0],
+                    description: rows beside the map's B rows (B = 2 is the paper's Fig. 4(b) and 6 row)}
           aspect: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.0072, description: h0 / l (Fig. 4b)}
           tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60}
           E_range:
@@ -160,9 +164,22 @@ properties:
             minItems: 2
             maxItems: 2
             default: [5.0, 40.0]
-          rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
-          t_end: {$ref: "#/$defs/positive", default: 5.0}
+            description: the first row's bracket, and the bounds of every row's search
+          rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3,
+                    description: bisection until E_above / E_below <= 1 + rel_tol}
+          bracket_width: {type: number, exclusiveMinimum: 0, maximum: 10, default: 5.0e-3,
+                          description: "each next row starts from the curve extrapolated from the rows done,
+                            times (1 + bracket_width)^(-1, +1), widened until it holds"}
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
+          check:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: the final bracket of the rows nearest these B values run again at n_nodes (check_status)
+            properties:
+              B: {type: array, items: {$ref: "#/$defs/positive"}, default: [1.2, 2.0, 8.0]}
+              n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 81}
       map:
         type: object
         additionalProperties: false

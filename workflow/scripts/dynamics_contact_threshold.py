@@ -1,19 +1,27 @@
 import pandas as pd
 
 from _common import setup_log
-from elastocap.dynamics.survey import contact_threshold
+from elastocap.config import grid_axis
+from elastocap.dynamics.options import SolverOptions
 from elastocap.io import write_table
+from elastocap.studies.contact_threshold import RUN_COLUMNS, THRESHOLD_COLUMNS, contact_threshold_curve
 
 log = setup_log(snakemake)
 cfg = snakemake.params.threshold
+map_B = [float(b) for b in grid_axis(snakemake.params.map_B)]
+extra = [float(b) for b in cfg["extra_B"] if all(abs(b / m - 1) > 1e-12 for m in map_B)]
 if cfg["enabled"]:
-    summary, runs = contact_threshold(cfg["B"], cfg["aspect"], tanner_gamma=cfg["tanner_gamma"],
-                                      E_lo=cfg["E_range"][0], E_hi=cfg["E_range"][1], rel_tol=cfg["rel_tol"],
-                                      t_end=cfg["t_end"], n_nodes=cfg["n_nodes"], rtol=snakemake.params.rtol)
+    options = SolverOptions(**snakemake.params.solver).updated(n_nodes=cfg["n_nodes"], rtol=cfg["rtol"])
+    thresholds, runs = contact_threshold_curve(
+        map_B + extra, sources=["map"] * len(map_B) + ["extra"] * len(extra), aspect=cfg["aspect"],
+        tanner_gamma=cfg["tanner_gamma"], E_range=cfg["E_range"], rel_tol=cfg["rel_tol"],
+        bracket_width=cfg["bracket_width"], options=options, check_B=cfg["check"]["B"],
+        check_n_nodes=cfg["check"]["n_nodes"])
 else:
-    summary = dict(B=cfg["B"], aspect=cfg["aspect"], status="disabled",
-                   reason="dynamics.contact_threshold.enabled is false")
-    runs = pd.DataFrame(columns=["E", "B", "k", "touched", "h_tip_min", "T_mark", "run_status"])
-write_table(pd.DataFrame([summary]), snakemake.output.summary)
+    thresholds = pd.DataFrame([dict(B=b, status="disabled", reason="dynamics.contact_threshold.enabled is false")
+                               for b in map_B + extra], columns=THRESHOLD_COLUMNS)
+    runs = pd.DataFrame(columns=RUN_COLUMNS)
+write_table(thresholds, snakemake.output.summary)
 write_table(runs, snakemake.output.runs)
-log.info("contact threshold: %s", summary)
+log.info("contact threshold on %d rows, %d runs: %s", len(thresholds), len(runs),
+         thresholds["status"].value_counts().to_dict())

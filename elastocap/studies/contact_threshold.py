@@ -1,0 +1,250 @@
+"""The contact threshold E_c(B): the E above which the rising liquid brings the tips into contact on the way.
+
+At fixed Bond number B and aspect ratio h0/l, varying E means varying the stiffness; the Tanner constant follows
+as k = Gamma (h0/l) / (3 E) (paper eq. 3.4, ``params.tanner_constant``). A run *touches* when its trajectory
+reaches a contact regime (II or III: the sharp model's I -> II switch, or the film's labels,
+``contact.film_regime``) or ends in an interior contact (docs/model.md section 3).
+
+Near the threshold the contact comes late (at B = 2 the sharp run at E = 11.87 touches at T = 0.67), so every run
+goes to rest (``SolverOptions.t_end`` is only a safety bound): "no contact" is decided by a run at rest without
+contact, never by an end time. A run that ends otherwise without touching (a solver failure, the step budget, the
+safety bound) decides nothing: the bisection of its row stops there, with the run's status as the reason.
+
+Each B row is bisected in ln E until E_above / E_below <= 1 + rel_tol. The first row starts from the configured
+bracket; each next row from a narrow bracket around the curve extrapolated from the rows already done (widened
+until it holds, within the configured bracket), which is what makes a fine curve affordable. On the check rows
+the final bracket is run again at a second resolution (``check_n_nodes``): the threshold counts as found only
+where both resolutions give the same bracket.
+
+Where E_c(B) lies above the static regime-I edge (large B), the run just below E_c does not come to rest open:
+its tip gap closes like H(0) ~ 1/T towards the static regime-II state and the run stops by the rest test with
+H(0) ~ 1e-5 (``h_tip_end_below``). There E_c is the threshold of contact in finite time.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+
+from elastocap.analysis.measures import closest_approach, t_contact
+from elastocap.dynamics.options import SolverOptions
+from elastocap.dynamics.simulate import simulate
+from elastocap.dynamics.status import RunStatus
+from elastocap.params import tanner_constant
+
+AT_REST = (RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.STALLED_SEALED)
+"""End states of a run at rest (or filled): a run ending so without contact never touches."""
+
+RUN_COLUMNS = ["B", "E", "k", "contact", "delta", "n_nodes", "rtol", "touched", "decided", "t_contact",
+               "h_tip_min", "T_h_tip_min", "h_tip_end", "run_status", "T_end", "zm_end", "n_steps", "role"]
+
+THRESHOLD_COLUMNS = ["B", "source", "aspect", "tanner_gamma", "contact", "n_nodes", "rtol", "E_below", "E_above",
+                     "E_threshold", "bracket", "n_runs", "t_contact_above", "h_tip_min_below", "h_tip_end_below",
+                     "T_end_below", "status_below",
+                     "status_above", "check_n_nodes", "check_status", "check_reason", "status", "reason"]
+
+
+@dataclass(frozen=True)
+class Bracket:
+    """A bisection's result: [E_below, E_above] with the outcomes at its ends (None where no run holds
+    them), ``status`` ``ok`` / ``bracket_failed`` / ``run_failed`` with its ``reason``, every run made."""
+
+    E_below: float
+    E_above: float
+    below: "Outcome | None"
+    above: "Outcome | None"
+    status: str
+    reason: str
+    runs: tuple
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """How one run at (E, B) relates to contact: ``touched``; ``decided`` when it touched or came to rest
+    without touching; the first contact time (NaN without contact), the closest approach min H(0) and its time,
+    the end status and time."""
+
+    B: float
+    E: float
+    k: float
+    contact: str
+    delta: float
+    n_nodes: int
+    rtol: float
+    touched: bool
+    decided: bool
+    t_contact: float
+    h_tip_min: float
+    T_h_tip_min: float
+    h_tip_end: float
+    run_status: str
+    T_end: float
+    zm_end: float
+    n_steps: int
+
+
+def contact_outcome(run) -> dict:
+    """(touched, decided, t_contact, h_tip_min, T_h_tip_min) of one ``SimulationResult``."""
+    tr = run.trajectory
+    status = RunStatus(run.status)
+    first = t_contact(tr)
+    touched = first.ok or status == RunStatus.INTERIOR_CONTACT
+    when = first.value
+    if not first.ok and touched:
+        hit = run.events[run.events["kind"] == "interior_contact"]
+        when = float(hit["T"].iloc[0]) if len(hit) else float(tr["T"].iloc[-1])
+    approach = closest_approach(tr)
+    return dict(touched=bool(touched), decided=bool(touched or status in AT_REST), t_contact=float(when),
+                h_tip_min=float(approach.value), T_h_tip_min=float(approach.details.get("T", math.nan)))
+
+
+def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="sharp", delta=None) -> Outcome:
+    """One run to rest at (E, B) with k = Gamma (h0/l) / (3 E), reduced to its ``Outcome``."""
+    k = tanner_constant(E, aspect, tanner_gamma)
+    run = simulate(E, B, k=k, contact=contact, delta=delta, options=options, profile_times=[])
+    tr = run.trajectory
+    return Outcome(B=float(B), E=float(E), k=float(k), contact=contact,
+                   delta=float(delta) if contact == "film" and delta is not None else math.nan,
+                   n_nodes=options.n_nodes, rtol=options.rtol, **contact_outcome(run),
+                   h_tip_end=float(tr["h_tip"].iloc[-1]) if len(tr) else math.nan,
+                   run_status=str(run.status), T_end=float(tr["T"].iloc[-1]) if len(tr) else math.nan,
+                   zm_end=float(tr["zm"].iloc[-1]) if len(tr) else math.nan, n_steps=int(run.n_steps))
+
+
+class _Undecided(Exception):
+    def __init__(self, outcome: Outcome):
+        super().__init__(f"the run at E = {outcome.E:.8g} ended {outcome.run_status} at T = {outcome.T_end:.6g} "
+                         "without contact and not at rest")
+        self.outcome = outcome
+
+
+def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
+    """Bracket [E_below, E_above] of the contact threshold, E_above / E_below <= 1 + rel_tol, bisected in ln E.
+
+    ``probe(E)`` returns an ``Outcome``. Without ``guess`` the bracket starts as [E_lo, E_hi]; with it as
+    guess * (1 + width)^(-1, +1), each end moved out (its log-width doubling) until it holds, never past
+    [E_lo, E_hi]. Returns a ``Bracket``: status ``ok``, ``bracket_failed`` (contact at E_lo, or none at
+    E_hi; the ends NaN) or ``run_failed`` (a run decided nothing; the ends the last bracket that held).
+    """
+    cache = {}
+
+    def at(E):
+        if E not in cache:
+            cache[E] = probe(E)
+        out = cache[E]
+        if not out.decided:
+            raise _Undecided(out)
+        return out
+
+    def result(lo, hi, below, above, status="ok", reason=""):
+        return Bracket(lo, hi, below, above, status, reason, tuple(cache.values()))
+
+    E_lo, E_hi = float(E_lo), float(E_hi)
+    guess = None if guess is None else min(max(float(guess), E_lo), E_hi)
+    lo, hi = (E_lo, E_hi) if guess is None else (max(guess / (1 + width), E_lo), min(guess * (1 + width), E_hi))
+    try:
+        step = math.log1p(width)
+        below = at(lo)
+        while below.touched:
+            if lo <= E_lo:
+                return result(math.nan, math.nan, None, below, "bracket_failed",
+                              f"the run at E_lo = {E_lo:g} already touches")
+            step *= 2
+            hi, lo = lo, max(lo * math.exp(-step), E_lo)
+            below = at(lo)
+        step = math.log1p(width)
+        above = at(hi)
+        while not above.touched:
+            if hi >= E_hi:
+                return result(math.nan, math.nan, below, None, "bracket_failed",
+                              f"the run at E_hi = {E_hi:g} does not touch")
+            step *= 2
+            lo, below = hi, above
+            hi = min(hi * math.exp(step), E_hi)
+            above = at(hi)
+        while hi / lo > 1 + rel_tol:
+            mid = math.sqrt(lo * hi)
+            out = at(mid)
+            if out.touched:
+                hi, above = mid, out
+            else:
+                lo, below = mid, out
+    except _Undecided as exc:
+        return result(lo, hi, None, None, "run_failed", str(exc))
+    return result(lo, hi, below, above)
+
+
+def _guess(done, B):
+    """E_c at B from the rows done: linear in (ln B, ln E) through the last two, else the last row's."""
+    ok = [(b, E) for b, E in done if math.isfinite(E)]
+    if not ok:
+        return None
+    if len(ok) == 1 or ok[-1][0] == ok[-2][0]:
+        return ok[-1][1]
+    (B0, E0), (B1, E1) = ok[-2], ok[-1]
+    return E1 * math.exp(math.log(E1 / E0) * math.log(B / B1) / math.log(B1 / B0))
+
+
+def _check_rows(B_values, check_B):
+    """Indices of the rows nearest (in ln B) to each value of ``check_B``."""
+    lnB = np.log(np.asarray(B_values, dtype=float))
+    return sorted({int(np.argmin(np.abs(lnB - math.log(b)))) for b in check_B})
+
+
+def contact_threshold_curve(B_rows, *, aspect, tanner_gamma, E_range, rel_tol, options: SolverOptions,
+                            bracket_width=0.02, contact="sharp", delta=None, check_B=(), check_n_nodes=81,
+                            sources=None):
+    """E_c(B) on every row of ``B_rows`` (module docstring). Returns (thresholds, runs): one row per B
+    (``THRESHOLD_COLUMNS``) and one per run (``RUN_COLUMNS``, ``role`` ``bisection`` or ``check``)."""
+    B_rows = [float(b) for b in B_rows]
+    sources = list(sources) if sources is not None else ["map"] * len(B_rows)
+    order = sorted(range(len(B_rows)), key=lambda i: B_rows[i])
+    checked = {order[j] for j in _check_rows([B_rows[i] for i in order], check_B)} if check_B else set()
+    check_options = options.updated(n_nodes=check_n_nodes)
+    rows, runs, done = [], [], []
+    for i in order:
+        B = B_rows[i]
+
+        def probe(E, B=B, opts=options):
+            return run_outcome(E, B, aspect=aspect, tanner_gamma=tanner_gamma, options=opts, contact=contact,
+                               delta=delta)
+
+        b = bisect_threshold(probe, E_lo=E_range[0], E_hi=E_range[1], rel_tol=rel_tol, guess=_guess(done, B),
+                             width=bracket_width)
+        lo, hi, below, above, status, reason = b.E_below, b.E_above, b.below, b.above, b.status, b.reason
+        runs += [dict(asdict(o), role="bisection") for o in b.runs]
+        E_c = math.sqrt(lo * hi) if status == "ok" else math.nan
+        done.append((B, E_c))
+        row = dict(B=B, source=sources[i], aspect=float(aspect), tanner_gamma=float(tanner_gamma), contact=contact,
+                   n_nodes=options.n_nodes, rtol=options.rtol, E_below=lo, E_above=hi, E_threshold=E_c,
+                   bracket=hi / lo - 1 if status == "ok" else math.nan, n_runs=len(b.runs),
+                   t_contact_above=above.t_contact if above else math.nan,
+                   h_tip_min_below=below.h_tip_min if below else math.nan,
+                   h_tip_end_below=below.h_tip_end if below else math.nan,
+                   T_end_below=below.T_end if below else math.nan,
+                   status_below=below.run_status if below else "", status_above=above.run_status if above else "",
+                   check_n_nodes=math.nan, check_status="not_checked", check_reason="", status=status, reason=reason)
+        if i in checked and status == "ok":
+            row.update(_check(probe, lo, hi, check_options, runs))
+        rows.append(row)
+    return (pd.DataFrame(rows, columns=THRESHOLD_COLUMNS),
+            pd.DataFrame(runs, columns=RUN_COLUMNS).sort_values(["B", "n_nodes", "E"], kind="stable")
+            .reset_index(drop=True))
+
+
+def _check(probe, lo, hi, options, runs):
+    """The bracket [lo, hi] run again with ``options``: ``same`` when lo does not touch and hi does."""
+    below, above = probe(lo, opts=options), probe(hi, opts=options)
+    runs += [dict(asdict(o), role="check") for o in (below, above)]
+    out = dict(check_n_nodes=options.n_nodes)
+    if not (below.decided and above.decided):
+        bad = below if not below.decided else above
+        return out | dict(check_status="run_failed", check_reason=f"E = {bad.E:.8g}: {bad.run_status}")
+    if not below.touched and above.touched:
+        return out | dict(check_status="same", check_reason="")
+    said = f"at {options.n_nodes} nodes E = {lo:.8g} {'touches' if below.touched else 'does not touch'}, " \
+           f"E = {hi:.8g} {'touches' if above.touched else 'does not touch'}"
+    return out | dict(check_status="differs", check_reason=said)

@@ -1,0 +1,67 @@
+"""The contact threshold E_c(B) (elastocap.studies.contact_threshold) and the study near it
+(elastocap.studies.threshold_scaling)."""
+
+import math
+
+import pytest
+
+from elastocap.dynamics.options import DEFAULTS
+from elastocap.studies.contact_threshold import Outcome, bisect_threshold, contact_threshold_curve
+
+
+def fake(E_c, undecided=()):
+    """A probe with a sharp threshold at E_c; runs at the E values in ``undecided`` decide nothing."""
+    calls = []
+
+    def probe(E):
+        calls.append(E)
+        decided = not any(math.isclose(E, u) for u in undecided)
+        return Outcome(B=2.0, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
+                       touched=decided and E > E_c, decided=decided, t_contact=math.nan, h_tip_min=0.1,
+                       T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps", T_end=10.0,
+                       zm_end=0.5, n_steps=1)
+
+    probe.calls = calls
+    return probe
+
+
+@pytest.mark.parametrize("guess", [None, 7.3, 5.2, 9.9, 1e3])
+def test_bisection_brackets_the_threshold_to_rel_tol(guess):
+    """From the configured bracket or from a guess on either side (widened until it holds)."""
+    probe = fake(7.3)
+    b = bisect_threshold(probe, E_lo=5.0, E_hi=40.0, rel_tol=1e-3, guess=guess, width=0.005)
+    assert b.status == "ok" and b.E_below <= 7.3 < b.E_above <= b.E_below * (1 + 1e-3)
+    assert not b.below.touched and b.above.touched
+    assert len(b.runs) == len(set(probe.calls)) == len(probe.calls)
+
+
+def test_a_narrow_guess_costs_fewer_runs_than_the_full_bracket():
+    full = bisect_threshold(fake(7.3), E_lo=5.0, E_hi=40.0, rel_tol=1e-3)
+    near = bisect_threshold(fake(7.3), E_lo=5.0, E_hi=40.0, rel_tol=1e-3, guess=7.31, width=0.005)
+    assert len(near.runs) < len(full.runs) - 3
+
+
+@pytest.mark.parametrize("E_c, reason", [(4.0, "already touches"), (50.0, "does not touch")])
+def test_a_bracket_that_does_not_hold_is_a_status_not_a_number(E_c, reason):
+    b = bisect_threshold(fake(E_c), E_lo=5.0, E_hi=40.0, rel_tol=1e-3, guess=7.0)
+    assert b.status == "bracket_failed" and reason in b.reason
+    assert math.isnan(b.E_below) and math.isnan(b.E_above)
+
+
+def test_a_run_that_decides_nothing_stops_the_row_with_its_status():
+    """The first bisection midpoint sqrt(5 * 40) ends without contact and not at rest."""
+    b = bisect_threshold(fake(7.3, undecided=[math.sqrt(200.0)]), E_lo=5.0, E_hi=40.0, rel_tol=1e-3)
+    assert b.status == "run_failed" and "max_steps" in b.reason
+    assert (b.E_below, b.E_above) == (5.0, 40.0)
+
+
+def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():
+    """The 0.1 % bracket found at 41 nodes, every run to rest, holds at 81 nodes (check_status "same")."""
+    table, runs = contact_threshold_curve([2.0], aspect=0.0072, tanner_gamma=60.0, E_range=[11.5, 12.5],
+                                          rel_tol=1e-3, options=DEFAULTS.updated(n_nodes=41, rtol=1e-6),
+                                          check_B=[2.0], check_n_nodes=81)
+    row = table.iloc[0]
+    assert row["status"] == "ok" and row["E_above"] / row["E_below"] <= 1.001
+    assert row["check_status"] == "same", row["check_reason"]
+    assert set(runs["run_status"]) <= {"equilibrium", "stalled_sealed", "interior_contact"}
+    assert set(runs["n_nodes"]) == {41, 81}
