@@ -15,6 +15,14 @@ dynamics:
     rtol: 1.0e-5
   contact_threshold: {extra_B: [2.0], E_range: [5.0, 40.0], rel_tol: 0.1, bracket_width: 0.1, n_nodes: 21,
                       rtol: 1.0e-5, check: {B: [2.0], n_nodes: 41}}
+  threshold_scaling:
+    n_nodes: [21]
+    rtol: 1.0e-5
+    threshold_rel_tol: 1.0e-2
+    eps: {min: 0.01, max: 0.3, n: 2}
+    models:
+      - {name: sharp, contact: sharp, sides: [below]}
+      - {name: film_1e-2, contact: film, delta: 1.0e-2, sides: [above]}
   map:
     grid:
       E: {min: 2.0, max: 60.0, n: 2, spacing: log}

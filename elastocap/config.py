@@ -116,6 +116,23 @@ def _conventions_errors(statics):
                f"Fig. 2 statements are read (nearest {B[np.argmin(np.abs(np.log(B / PAPER['B'])))]:.4g})")
 
 
+def _scaling_errors(scaling):
+    """dynamics.threshold_scaling: an eps ladder that rises, model names that name one model each."""
+    if not isinstance(scaling, dict):
+        return []
+    errors = []
+    eps = scaling.get("eps", {})
+    lo, hi = (eps.get("min"), eps.get("max")) if isinstance(eps, dict) else (None, None)
+    if isinstance(lo, (int, float)) and isinstance(hi, (int, float)) and not lo < hi:
+        errors.append(f"dynamics.threshold_scaling.eps: min ({lo}) must be below max ({hi})")
+    models = scaling.get("models", [])
+    names = [m.get("name") for m in models if isinstance(m, dict)] if isinstance(models, list) else []
+    twice = sorted({n for n in names if isinstance(n, str) and names.count(n) > 1})
+    if twice:
+        errors.append(f"dynamics.threshold_scaling.models: the name(s) {', '.join(twice)} appear more than once")
+    return errors
+
+
 def check_config(config, schema) -> list[str]:
     """Every problem with `config`, one message each, naming the offending key; [] when it is valid."""
     if not isinstance(config, dict):
@@ -142,6 +159,7 @@ def check_config(config, schema) -> list[str]:
             and not E_range[0] < E_range[1]:
         errors.append(f"dynamics.contact_threshold.E_range: the lower end ({E_range[0]}) must be below the "
                       f"upper ({E_range[1]})")
+    errors += _scaling_errors(dynamics.get("threshold_scaling", {}))
     cases = dynamics.get("cases", {})
     if isinstance(cases, dict):
         for name, case in cases.items():

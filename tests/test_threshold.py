@@ -65,3 +65,49 @@ def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():
     assert row["check_status"] == "same", row["check_reason"]
     assert set(runs["run_status"]) <= {"equilibrium", "stalled_sealed", "interior_contact"}
     assert set(runs["n_nodes"]) == {41, 81}
+
+
+def ladder(values_of, sides=("below",), eps=(1e-4, 0.3), n=9):
+    import numpy as np
+    import pandas as pd
+
+    from elastocap.studies.threshold_scaling import SCALING_COLUMNS
+
+    rows = [dict(model="m", n_nodes=41, side=side, eps=(-1 if side == "below" else 1) * a, t_star=values_of(a),
+                 t_contact=math.nan, h_tip_min=math.nan, tau_wait=0.0)
+            for side in sides for a in np.geomspace(*eps, n)]
+    return pd.DataFrame(rows, columns=SCALING_COLUMNS)
+
+
+def law(table, **kw):
+    from elastocap.studies.threshold_scaling import fit_laws
+
+    laws = fit_laws(table, **kw).set_index(["side", "quantity"])
+    return laws.loc[("below", "t_star")]
+
+
+def test_a_power_law_is_found_with_its_exponent_and_prefactor():
+    r = law(ladder(lambda a: 0.7 * a ** -0.45))
+    assert r["verdict"] == "power_law" and r["plateau_points"] == 9
+    assert math.isclose(r["exponent"], -0.45, rel_tol=1e-9) and math.isclose(r["prefactor"], 0.7, rel_tol=1e-9)
+    assert math.isclose(r["exponent_min"], -0.45, rel_tol=1e-9) and math.isclose(r["exponent_max"], -0.45,
+                                                                                   rel_tol=1e-9)
+
+
+def test_a_logarithm_is_told_from_a_power_law():
+    r = law(ladder(lambda a: 1.0 - 0.5 * math.log(a)))
+    assert r["verdict"] == "logarithm" and r["plateau_points"] == 9
+    assert math.isclose(r["slope"], -0.5, rel_tol=1e-9) and math.isclose(r["offset"], 1.0, rel_tol=1e-9)
+    assert r["exponent_max"] - r["exponent_min"] > 0.15
+
+
+def test_neither_when_exponent_and_slope_both_wander():
+    r = law(ladder(lambda a: math.exp(math.sin(3 * math.log(a)))))
+    assert r["verdict"] == "neither" and "no 4 consecutive values" in r["reason"]
+
+
+def test_a_plateau_over_part_of_the_range_is_fitted_there_only():
+    """t* = |eps|^-1 up to |eps| = 1e-2, flat above: the power law over the five points below only."""
+    r = law(ladder(lambda a: min(a, 1e-2) ** -1.0))
+    assert r["verdict"] == "power_law" and math.isclose(r["exponent"], -1.0, rel_tol=1e-9)
+    assert r["eps_from"] == pytest.approx(1e-4) and r["eps_to"] <= 1e-2 and r["plateau_points"] == 5

@@ -53,9 +53,10 @@ def all_outputs():
                 "results/tables/film_delta_fits.csv", "results/tables/power_laws.csv",
                 "results/tables/t_prime.csv", "results/tables/t_prime_fits.csv",
                 "results/tables/early_collapse.csv", "results/tables/film_thickness.csv",
-                "results/tables/contact_threshold.csv"]
+                "results/tables/contact_threshold.csv", "results/tables/threshold_scaling.csv",
+                "results/tables/threshold_scaling_laws.csv"]
     for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
-                 "regime_map_dynamics", "film_thickness"):
+                 "regime_map_dynamics", "film_thickness", "threshold_scaling"):
         outputs += figure_files(stem)
     if config["dynamics"]["map"]["enabled"]:
         outputs += ["results/dynamics/map.parquet", "results/tables/dynamic_map_summary.csv"]

@@ -1,6 +1,9 @@
 DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py")
 THRESHOLD_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py",
                            PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "contact_threshold.py")
+SCALING_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py",
+                         PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "contact_threshold.py",
+                         PACKAGE / "studies" / "threshold_scaling.py")
 MAP_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
                      PACKAGE / "analysis" / "measures.py", PACKAGE / "dynamic_map.py")
 
@@ -71,3 +74,43 @@ rule dynamics_map_merge:
         "logs/dynamics/map/merge.log",
     script:
         "../scripts/dynamics_map_merge.py"
+
+
+SCALING = config["dynamics"]["threshold_scaling"]
+SCALING_MODELS = [m["name"] for m in SCALING["models"]]
+
+
+def scaling_params(wildcards):
+    model = next(m for m in SCALING["models"] if m["name"] == wildcards.model)
+    return canonical({k: v for k, v in SCALING.items() if k not in ("models", "laws")} | {"model": model})
+
+
+rule dynamics_threshold_scaling_model:
+    output:
+        "results/dynamics/threshold_scaling/{model}.csv",
+    params:
+        scaling=scaling_params,
+        solver=canonical(config["dynamics"]["solver"]),
+        code=SCALING_CODE,
+    log:
+        "logs/dynamics/threshold_scaling/{model}.log",
+    benchmark:
+        "logs/benchmarks/dynamics_threshold_scaling/{model}.tsv"
+    script:
+        "../scripts/dynamics_threshold_scaling_model.py"
+
+
+rule dynamics_threshold_scaling:
+    input:
+        expand("results/dynamics/threshold_scaling/{model}.csv", model=SCALING_MODELS),
+    output:
+        table=report("results/tables/threshold_scaling.csv", caption="../report/threshold_scaling.rst",
+                     category="Dynamics"),
+        laws="results/tables/threshold_scaling_laws.csv",
+    params:
+        laws=canonical(SCALING["laws"]),
+        code=SCALING_CODE,
+    log:
+        "logs/dynamics/threshold_scaling/merge.log",
+    script:
+        "../scripts/dynamics_threshold_scaling.py"

@@ -176,3 +176,17 @@ rule figure_film_thickness:
         "logs/figures/film_thickness.log",
     script:
         "../scripts/figure_film_thickness.py"
+
+
+rule figure_threshold_scaling:
+    input:
+        table="results/tables/threshold_scaling.csv",
+        laws="results/tables/threshold_scaling_laws.csv",
+    output:
+        report(figure_files("threshold_scaling"), caption="../report/threshold_scaling.rst", category="Dynamics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/threshold_scaling.log",
+    script:
+        "../scripts/figure_threshold_scaling.py"

@@ -180,6 +180,59 @@ properties:
             properties:
               B: {type: array, items: {$ref: "#/$defs/positive"}, default: [1.2, 2.0, 8.0]}
               n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 81}
+      threshold_scaling:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          results/tables/threshold_scaling.csv: t*, tau_wait, min H(0) and the contact time against
+          eps = (E - E_c) / E_c at fixed B, each model about its own threshold E_c (bisected, runs to rest), at
+          every resolution of n_nodes; threshold_scaling_laws.csv: local exponents, plateaux and verdicts
+        properties:
+          enabled: {type: boolean, default: true}
+          B: {$ref: "#/$defs/positive", default: 2.0}
+          aspect: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.0072}
+          tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60}
+          E_guess: {$ref: "#/$defs/positive", default: 11.85,
+                    description: "each model's bisection starts from E_guess (1 + bracket_width)^(-1, +1)"}
+          bracket_width: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.05}
+          threshold_rel_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 2.0e-6}
+          eps:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: "|eps| from min to max, n values evenly spaced in ln |eps|, on each side asked for"
+            properties:
+              min: {$ref: "#/$defs/positive", default: 1.0e-4}
+              max: {$ref: "#/$defs/positive", default: 0.3}
+              n: {type: integer, minimum: 2, maximum: 200, default: 9}
+          n_nodes: {type: array, items: {type: integer, minimum: 8, maximum: 4000}, minItems: 1, default: [41, 81]}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
+          models:
+            type: array
+            minItems: 1
+            default:
+              - {name: sharp, contact: sharp, sides: [below]}
+              - {name: film_1e-2, contact: film, delta: 1.0e-2, sides: [below, above]}
+              - {name: film_1e-3, contact: film, delta: 1.0e-3, sides: [below, above]}
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, contact, sides]
+              properties:
+                name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
+                contact: {type: string, enum: [sharp, film]}
+                delta: {$ref: "#/$defs/positive"}
+                sides: {type: array, minItems: 1, uniqueItems: true, items: {type: string, enum: [below, above]}}
+          laws:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              tolerance: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.05,
+                          description: "a plateau: local exponents within this of their mean (local slopes within
+                            this fraction, for a logarithm)"}
+              min_points: {type: integer, minimum: 3, maximum: 100, default: 4}
       map:
         type: object
         additionalProperties: false
