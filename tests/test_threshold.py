@@ -111,3 +111,14 @@ def test_a_plateau_over_part_of_the_range_is_fitted_there_only():
     r = law(ladder(lambda a: min(a, 1e-2) ** -1.0))
     assert r["verdict"] == "power_law" and math.isclose(r["exponent"], -1.0, rel_tol=1e-9)
     assert r["eps_from"] == pytest.approx(1e-4) and r["eps_to"] <= 1e-2 and r["plateau_points"] == 5
+
+
+def test_threshold_scaling_figure_and_caption(tmp_path):
+    from elastocap.plotting.threshold import threshold_scaling
+    from elastocap.studies.threshold_scaling import fit_laws
+
+    table = ladder(lambda a: 0.7 * a ** -0.45, sides=("below", "above")).assign(E_c=11.85, h_tip_min=0.01,
+                                                                                t_contact=1.0)
+    caption = threshold_scaling(table, fit_laws(table), str(tmp_path / "threshold_scaling"), formats=("png",), dpi=40)
+    assert (tmp_path / "threshold_scaling.png").stat().st_size > 0
+    assert "E_c = 11.85" in caption and "power_law (0.7 |eps|^-0.45" in caption

@@ -77,32 +77,35 @@ rule dynamics_map_merge:
 
 
 SCALING = config["dynamics"]["threshold_scaling"]
-SCALING_MODELS = [m["name"] for m in SCALING["models"]]
+SCALING_JOBS = [f"{m['name']}_N{n}" for m in SCALING["models"] for n in SCALING["n_nodes"]]
 
 
 def scaling_params(wildcards):
     model = next(m for m in SCALING["models"] if m["name"] == wildcards.model)
-    return canonical({k: v for k, v in SCALING.items() if k not in ("models", "laws")} | {"model": model})
+    return canonical({k: v for k, v in SCALING.items() if k not in ("models", "laws", "n_nodes")}
+                     | {"model": model, "n_nodes": int(wildcards.n)})
 
 
 rule dynamics_threshold_scaling_model:
     output:
-        "results/dynamics/threshold_scaling/{model}.csv",
+        "results/dynamics/threshold_scaling/{model}_N{n}.csv",
+    wildcard_constraints:
+        n="[0-9]+",
     params:
         scaling=scaling_params,
         solver=canonical(config["dynamics"]["solver"]),
         code=SCALING_CODE,
     log:
-        "logs/dynamics/threshold_scaling/{model}.log",
+        "logs/dynamics/threshold_scaling/{model}_N{n}.log",
     benchmark:
-        "logs/benchmarks/dynamics_threshold_scaling/{model}.tsv"
+        "logs/benchmarks/dynamics_threshold_scaling/{model}_N{n}.tsv"
     script:
         "../scripts/dynamics_threshold_scaling_model.py"
 
 
 rule dynamics_threshold_scaling:
     input:
-        expand("results/dynamics/threshold_scaling/{model}.csv", model=SCALING_MODELS),
+        expand("results/dynamics/threshold_scaling/{job}.csv", job=SCALING_JOBS),
     output:
         table=report("results/tables/threshold_scaling.csv", caption="../report/threshold_scaling.rst",
                      category="Dynamics"),

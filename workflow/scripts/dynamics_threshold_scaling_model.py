@@ -8,7 +8,7 @@ cfg = snakemake.params.scaling
 options = SolverOptions(**snakemake.params.solver).updated(rtol=cfg["rtol"])
 if cfg["enabled"]:
     rows, _ = threshold_scaling([cfg["model"]], cfg["B"], aspect=cfg["aspect"], tanner_gamma=cfg["tanner_gamma"],
-                                options=options, n_nodes=cfg["n_nodes"], eps_min=cfg["eps"]["min"],
+                                options=options, n_nodes=[cfg["n_nodes"]], eps_min=cfg["eps"]["min"],
                                 eps_max=cfg["eps"]["max"], n_eps=cfg["eps"]["n"], E_guess=cfg["E_guess"],
                                 bracket_width=cfg["bracket_width"], threshold_rel_tol=cfg["threshold_rel_tol"])
 else:
@@ -16,5 +16,5 @@ else:
 
     rows = disabled_rows(cfg["model"], "dynamics.threshold_scaling.enabled is false")
 write_table(rows, snakemake.output[0])
-log.info("threshold scaling, model %s: %d rows, statuses %s", cfg["model"]["name"], len(rows),
-         rows["run_status"].value_counts().to_dict())
+log.info("threshold scaling, model %s at %d nodes: %d rows, statuses %s", cfg["model"]["name"], cfg["n_nodes"],
+         len(rows), rows["run_status"].value_counts().to_dict())
