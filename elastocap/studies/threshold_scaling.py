@@ -139,7 +139,8 @@ def fit_laws(rows: pd.DataFrame, *, tolerance=0.05, min_points=4) -> pd.DataFram
                 row.update(exponent=float(p), prefactor=float(math.exp(c)), law=f"{math.exp(c):.4g} |eps|^{p:.4g}")
             else:
                 s, c = np.polyfit(la[sl], v[sl], 1)
-                row.update(slope=float(s), offset=float(c), law=f"{c:.4g} {'+' if s >= 0 else '-'} {abs(s):.4g} ln|eps|")
+                sign = "+" if s >= 0 else "-"
+                row.update(slope=float(s), offset=float(c), law=f"{c:.4g} {sign} {abs(s):.4g} ln|eps|")
             both = power is not None and log is not None
             row.update(verdict=kind, eps_from=float(a[i]), eps_to=float(a[j]), plateau_points=j - i + 1,
                        reason="a plateau of both; the wider wins" if both else "")
