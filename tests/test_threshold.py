@@ -122,3 +122,34 @@ def test_threshold_scaling_figure_and_caption(tmp_path):
     caption = threshold_scaling(table, fit_laws(table), str(tmp_path / "threshold_scaling"), formats=("png",), dpi=40)
     assert (tmp_path / "threshold_scaling.png").stat().st_size > 0
     assert "E_c = 11.85" in caption and "power_law (0.7 |eps|^-0.45" in caption
+
+
+@pytest.mark.parametrize("scaling, key", [
+    ({"eps": {"min": 0.3, "max": 1e-4}}, "dynamics.threshold_scaling.eps"),
+    ({"models": [{"name": "a", "contact": "sharp", "sides": ["below"]},
+                 {"name": "a", "contact": "film", "delta": 0.01, "sides": ["above"]}]},
+     "dynamics.threshold_scaling.models"),
+    ({"models": [{"name": "a", "contact": "sharp", "sides": ["middle"]}]}, "dynamics.threshold_scaling.models"),
+    ({"n_nodes": []}, "dynamics.threshold_scaling.n_nodes"),
+])
+def test_bad_threshold_scaling_config_names_the_key(root, scaling, key):
+    import yaml
+
+    from elastocap.config import check_config, load_schema
+
+    config = yaml.safe_load((root / "config/config.yaml").read_text())
+    config["dynamics"]["threshold_scaling"] = scaling
+    errors = check_config(config, load_schema(root / "workflow/schemas/config.schema.yaml"))
+    assert any(e.startswith(key) for e in errors), errors
+
+
+def test_removed_contact_threshold_keys_are_refused(root):
+    """contact_threshold.t_end is gone (runs go to rest) and .B too (the rows are the map's and extra_B)."""
+    import yaml
+
+    from elastocap.config import check_config, load_schema
+
+    config = yaml.safe_load((root / "config/config.yaml").read_text())
+    config["dynamics"]["contact_threshold"] = {"t_end": 2.0}
+    errors = check_config(config, load_schema(root / "workflow/schemas/config.schema.yaml"))
+    assert any("contact_threshold" in e and "t_end" in e for e in errors), errors
