@@ -212,7 +212,7 @@ properties:
             type: array
             minItems: 1
             default:
-              - {name: sharp, contact: sharp, sides: [below]}
+              - {name: sharp, contact: sharp, sides: [below, above]}
               - {name: film_1e-2, contact: film, delta: 1.0e-2, sides: [below, above]}
               - {name: film_1e-3, contact: film, delta: 1.0e-3, sides: [below, above]}
             items:
