@@ -45,7 +45,7 @@ def threshold_scaling(rows, laws, out_stem, *, formats=("png", "pdf"), dpi=150):
         ax_n.axhline(0.0, color="0.6", lw=0.6)
         ax_n.set(xscale="log", xlabel=r"$|\epsilon|$", ylabel=r"$d \ln t^* / d \ln |\epsilon|$")
         ax_h.set(xscale="log", yscale="log", xlabel=r"$|\epsilon|$",
-                 ylabel=r"min $H(0)$ (open, below) ; $T$ of contact (filled, above)")
+                 ylabel=r"min $H(0)$ (o, below); $T$ of contact (s, above)")
         ax_t.legend(fontsize=6, loc="best")
         style.save(fig, out_stem, formats, dpi)
     return caption(rows, laws)
