@@ -51,6 +51,9 @@ localrules:
     figure_dynamic_regime_map,
     figure_film_thickness,
     dynamics_map_merge,
+    dynamics_threshold_scaling,
+    figure_threshold_scaling,
+    figure_branch_diagrams,
 
 
 rule all:

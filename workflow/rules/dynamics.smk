@@ -1,4 +1,9 @@
 DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py")
+THRESHOLD_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py",
+                           PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "contact_threshold.py")
+SCALING_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py",
+                         PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "contact_threshold.py",
+                         PACKAGE / "studies" / "threshold_scaling.py")
 MAP_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
                      PACKAGE / "analysis" / "measures.py", PACKAGE / "dynamic_map.py")
 
@@ -29,10 +34,13 @@ rule dynamics_contact_threshold:
         runs="results/tables/contact_threshold_runs.csv",
     params:
         threshold=canonical(config["dynamics"]["contact_threshold"]),
-        rtol=config["dynamics"]["solver"]["rtol"],
-        code=DYNAMICS_CODE,
+        map_B=canonical(config["dynamics"]["map"]["grid"]["B"]),
+        solver=canonical(config["dynamics"]["solver"]),
+        code=THRESHOLD_CODE,
     log:
         "logs/dynamics/contact_threshold.log",
+    benchmark:
+        "logs/benchmarks/dynamics_contact_threshold.tsv"
     script:
         "../scripts/dynamics_contact_threshold.py"
 
@@ -66,3 +74,46 @@ rule dynamics_map_merge:
         "logs/dynamics/map/merge.log",
     script:
         "../scripts/dynamics_map_merge.py"
+
+
+SCALING = config["dynamics"]["threshold_scaling"]
+SCALING_JOBS = [f"{m['name']}_N{n}" for m in SCALING["models"] for n in SCALING["n_nodes"]]
+
+
+def scaling_params(wildcards):
+    model = next(m for m in SCALING["models"] if m["name"] == wildcards.model)
+    return canonical({k: v for k, v in SCALING.items() if k not in ("models", "laws", "n_nodes")}
+                     | {"model": model, "n_nodes": int(wildcards.n)})
+
+
+rule dynamics_threshold_scaling_model:
+    output:
+        "results/dynamics/threshold_scaling/{model}_N{n}.csv",
+    wildcard_constraints:
+        n="[0-9]+",
+    params:
+        scaling=scaling_params,
+        solver=canonical(config["dynamics"]["solver"]),
+        code=SCALING_CODE,
+    log:
+        "logs/dynamics/threshold_scaling/{model}_N{n}.log",
+    benchmark:
+        "logs/benchmarks/dynamics_threshold_scaling/{model}_N{n}.tsv"
+    script:
+        "../scripts/dynamics_threshold_scaling_model.py"
+
+
+rule dynamics_threshold_scaling:
+    input:
+        expand("results/dynamics/threshold_scaling/{job}.csv", job=SCALING_JOBS),
+    output:
+        table=report("results/tables/threshold_scaling.csv", caption="../report/threshold_scaling.rst",
+                     category="Dynamics"),
+        laws="results/tables/threshold_scaling_laws.csv",
+    params:
+        laws=canonical(SCALING["laws"]),
+        code=SCALING_CODE,
+    log:
+        "logs/dynamics/threshold_scaling/merge.log",
+    script:
+        "../scripts/dynamics_threshold_scaling.py"

@@ -200,3 +200,17 @@ rule figure_branch_diagrams:
         "logs/figures/branch_diagrams.log",
     script:
         "../scripts/figure_branch_diagrams.py"
+
+
+rule figure_threshold_scaling:
+    input:
+        table="results/tables/threshold_scaling.csv",
+        laws="results/tables/threshold_scaling_laws.csv",
+    output:
+        report(figure_files("threshold_scaling"), caption="../report/threshold_scaling.rst", category="Dynamics"),
+    params:
+        figures=FIGURES,
+    log:
+        "logs/figures/threshold_scaling.log",
+    script:
+        "../scripts/figure_threshold_scaling.py"

@@ -175,10 +175,14 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        description: bisection in E for the smallest E whose sharp-model run touches, at fixed B and h0/l
+        description: >
+          results/tables/contact_threshold.csv: E_c(B) of the sharp model, the E above which the run touches on
+          the way, bisected in ln E on every B row of dynamics.map.grid (and extra_B), each run to rest
+          (dynamics.solver.t_end is only a safety bound), Tanner with tanner_gamma and aspect = h0/l
         properties:
           enabled: {type: boolean, default: true}
-          B: {$ref: "#/$defs/positive", default: 2.0}
+          extra_B: {type: array, items: {$ref: "#/$defs/positive"}, default: [2.0, 4.0],
+                    description: rows beside the map's B rows (B = 2 is the paper's Fig. 4(b) and 6 row)}
           aspect: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.0072, description: h0 / l (Fig. 4b)}
           tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60}
           E_range:
@@ -187,9 +191,75 @@ properties:
             minItems: 2
             maxItems: 2
             default: [5.0, 40.0]
-          rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
-          t_end: {$ref: "#/$defs/positive", default: 5.0}
+            description: the first row's bracket, and the bounds of every row's search
+          rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3,
+                    description: bisection until E_above / E_below <= 1 + rel_tol}
+          bracket_width: {type: number, exclusiveMinimum: 0, maximum: 10, default: 5.0e-3,
+                          description: "each next row starts from the curve extrapolated from the rows done,
+                            times (1 + bracket_width)^(-1, +1), widened until it holds"}
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
+          check:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: the final bracket of the rows nearest these B values run again at n_nodes (check_status)
+            properties:
+              B: {type: array, items: {$ref: "#/$defs/positive"}, default: [1.2, 2.0, 8.0]}
+              n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 81}
+      threshold_scaling:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          results/tables/threshold_scaling.csv: t*, tau_wait, min H(0) and the contact time against
+          eps = (E - E_c) / E_c at fixed B, each model about its own threshold E_c (bisected, runs to rest), at
+          every resolution of n_nodes; threshold_scaling_laws.csv: local exponents, plateaux and verdicts
+        properties:
+          enabled: {type: boolean, default: true}
+          B: {$ref: "#/$defs/positive", default: 2.0}
+          aspect: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.0072}
+          tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60}
+          E_guess: {$ref: "#/$defs/positive", default: 11.85,
+                    description: "each model's bisection starts from E_guess (1 + bracket_width)^(-1, +1)"}
+          bracket_width: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.05}
+          threshold_rel_tol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 2.0e-6}
+          eps:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: "|eps| from min to max, n values evenly spaced in ln |eps|, on each side asked for"
+            properties:
+              min: {$ref: "#/$defs/positive", default: 1.0e-4}
+              max: {$ref: "#/$defs/positive", default: 0.3}
+              n: {type: integer, minimum: 2, maximum: 200, default: 9}
+          n_nodes: {type: array, items: {type: integer, minimum: 8, maximum: 4000}, minItems: 1, default: [41, 81]}
+          rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
+          models:
+            type: array
+            minItems: 1
+            default:
+              - {name: sharp, contact: sharp, sides: [below, above]}
+              - {name: film_1e-2, contact: film, delta: 1.0e-2, sides: [below, above]}
+              - {name: film_1e-3, contact: film, delta: 1.0e-3, sides: [below, above]}
+            items:
+              type: object
+              additionalProperties: false
+              required: [name, contact, sides]
+              properties:
+                name: {type: string, pattern: "^[A-Za-z0-9_.-]+$"}
+                contact: {type: string, enum: [sharp, film]}
+                delta: {$ref: "#/$defs/positive"}
+                sides: {type: array, minItems: 1, uniqueItems: true, items: {type: string, enum: [below, above]}}
+          laws:
+            type: object
+            additionalProperties: false
+            default: {}
+            properties:
+              tolerance: {type: number, exclusiveMinimum: 0, maximum: 10, default: 0.05,
+                          description: "a plateau: local exponents within this of their mean (local slopes within
+                            this fraction, for a logarithm)"}
+              min_points: {type: integer, minimum: 3, maximum: 100, default: 4}
       map:
         type: object
         additionalProperties: false

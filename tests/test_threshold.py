@@ -1,0 +1,155 @@
+"""The contact threshold E_c(B) (elastocap.studies.contact_threshold) and the study near it
+(elastocap.studies.threshold_scaling)."""
+
+import math
+
+import pytest
+
+from elastocap.dynamics.options import DEFAULTS
+from elastocap.studies.contact_threshold import Outcome, bisect_threshold, contact_threshold_curve
+
+
+def fake(E_c, undecided=()):
+    """A probe with a sharp threshold at E_c; runs at the E values in ``undecided`` decide nothing."""
+    calls = []
+
+    def probe(E):
+        calls.append(E)
+        decided = not any(math.isclose(E, u) for u in undecided)
+        return Outcome(B=2.0, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
+                       touched=decided and E > E_c, decided=decided, t_contact=math.nan, h_tip_min=0.1,
+                       T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps", T_end=10.0,
+                       zm_end=0.5, n_steps=1)
+
+    probe.calls = calls
+    return probe
+
+
+@pytest.mark.parametrize("guess", [None, 7.3, 5.2, 9.9, 1e3])
+def test_bisection_brackets_the_threshold_to_rel_tol(guess):
+    """From the configured bracket or from a guess on either side (widened until it holds)."""
+    probe = fake(7.3)
+    b = bisect_threshold(probe, E_lo=5.0, E_hi=40.0, rel_tol=1e-3, guess=guess, width=0.005)
+    assert b.status == "ok" and b.E_below <= 7.3 < b.E_above <= b.E_below * (1 + 1e-3)
+    assert not b.below.touched and b.above.touched
+    assert len(b.runs) == len(set(probe.calls)) == len(probe.calls)
+
+
+def test_a_narrow_guess_costs_fewer_runs_than_the_full_bracket():
+    full = bisect_threshold(fake(7.3), E_lo=5.0, E_hi=40.0, rel_tol=1e-3)
+    near = bisect_threshold(fake(7.3), E_lo=5.0, E_hi=40.0, rel_tol=1e-3, guess=7.31, width=0.005)
+    assert len(near.runs) < len(full.runs) - 3
+
+
+@pytest.mark.parametrize("E_c, reason", [(4.0, "already touches"), (50.0, "does not touch")])
+def test_a_bracket_that_does_not_hold_is_a_status_not_a_number(E_c, reason):
+    b = bisect_threshold(fake(E_c), E_lo=5.0, E_hi=40.0, rel_tol=1e-3, guess=7.0)
+    assert b.status == "bracket_failed" and reason in b.reason
+    assert math.isnan(b.E_below) and math.isnan(b.E_above)
+
+
+def test_a_run_that_decides_nothing_stops_the_row_with_its_status():
+    """The first bisection midpoint sqrt(5 * 40) ends without contact and not at rest."""
+    b = bisect_threshold(fake(7.3, undecided=[math.sqrt(200.0)]), E_lo=5.0, E_hi=40.0, rel_tol=1e-3)
+    assert b.status == "run_failed" and "max_steps" in b.reason
+    assert (b.E_below, b.E_above) == (5.0, 40.0)
+
+
+def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():
+    """The 0.1 % bracket found at 41 nodes, every run to rest, holds at 81 nodes (check_status "same")."""
+    table, runs = contact_threshold_curve([2.0], aspect=0.0072, tanner_gamma=60.0, E_range=[11.5, 12.5],
+                                          rel_tol=1e-3, options=DEFAULTS.updated(n_nodes=41, rtol=1e-6),
+                                          check_B=[2.0], check_n_nodes=81)
+    row = table.iloc[0]
+    assert row["status"] == "ok" and row["E_above"] / row["E_below"] <= 1.001
+    assert row["check_status"] == "same", row["check_reason"]
+    assert set(runs["run_status"]) <= {"equilibrium", "stalled_sealed", "interior_contact"}
+    assert set(runs["n_nodes"]) == {41, 81}
+
+
+def ladder(values_of, sides=("below",), eps=(1e-4, 0.3), n=9):
+    import numpy as np
+    import pandas as pd
+
+    from elastocap.studies.threshold_scaling import SCALING_COLUMNS
+
+    rows = [dict(model="m", n_nodes=41, side=side, eps=(-1 if side == "below" else 1) * a, t_star=values_of(a),
+                 t_contact=math.nan, h_tip_min=math.nan, tau_wait=0.0)
+            for side in sides for a in np.geomspace(*eps, n)]
+    return pd.DataFrame(rows, columns=SCALING_COLUMNS)
+
+
+def law(table, **kw):
+    from elastocap.studies.threshold_scaling import fit_laws
+
+    laws = fit_laws(table, **kw).set_index(["side", "quantity"])
+    return laws.loc[("below", "t_star")]
+
+
+def test_a_power_law_is_found_with_its_exponent_and_prefactor():
+    r = law(ladder(lambda a: 0.7 * a ** -0.45))
+    assert r["verdict"] == "power_law" and r["plateau_points"] == 9
+    assert math.isclose(r["exponent"], -0.45, rel_tol=1e-9) and math.isclose(r["prefactor"], 0.7, rel_tol=1e-9)
+    assert math.isclose(r["exponent_min"], -0.45, rel_tol=1e-9) and math.isclose(r["exponent_max"], -0.45,
+                                                                                   rel_tol=1e-9)
+
+
+def test_a_logarithm_is_told_from_a_power_law():
+    r = law(ladder(lambda a: 1.0 - 0.5 * math.log(a)))
+    assert r["verdict"] == "logarithm" and r["plateau_points"] == 9
+    assert math.isclose(r["slope"], -0.5, rel_tol=1e-9) and math.isclose(r["offset"], 1.0, rel_tol=1e-9)
+    assert r["exponent_max"] - r["exponent_min"] > 0.15
+
+
+def test_neither_when_exponent_and_slope_both_wander():
+    r = law(ladder(lambda a: math.exp(math.sin(3 * math.log(a)))))
+    assert r["verdict"] == "neither" and "no 4 consecutive values" in r["reason"]
+
+
+def test_a_plateau_over_part_of_the_range_is_fitted_there_only():
+    """t* = |eps|^-1 up to |eps| = 1e-2, flat above: the power law over the five points below only."""
+    r = law(ladder(lambda a: min(a, 1e-2) ** -1.0))
+    assert r["verdict"] == "power_law" and math.isclose(r["exponent"], -1.0, rel_tol=1e-9)
+    assert r["eps_from"] == pytest.approx(1e-4) and r["eps_to"] <= 1e-2 and r["plateau_points"] == 5
+
+
+def test_threshold_scaling_figure_and_caption(tmp_path):
+    from elastocap.plotting.threshold import threshold_scaling
+    from elastocap.studies.threshold_scaling import fit_laws
+
+    table = ladder(lambda a: 0.7 * a ** -0.45, sides=("below", "above")).assign(E_c=11.85, h_tip_min=0.01,
+                                                                                t_contact=1.0)
+    caption = threshold_scaling(table, fit_laws(table), str(tmp_path / "threshold_scaling"), formats=("png",), dpi=40)
+    assert (tmp_path / "threshold_scaling.png").stat().st_size > 0
+    assert "E_c = 11.85" in caption and "power_law (0.7 |eps|^-0.45" in caption
+
+
+@pytest.mark.parametrize("scaling, key", [
+    ({"eps": {"min": 0.3, "max": 1e-4}}, "dynamics.threshold_scaling.eps"),
+    ({"models": [{"name": "a", "contact": "sharp", "sides": ["below"]},
+                 {"name": "a", "contact": "film", "delta": 0.01, "sides": ["above"]}]},
+     "dynamics.threshold_scaling.models"),
+    ({"models": [{"name": "a", "contact": "sharp", "sides": ["middle"]}]}, "dynamics.threshold_scaling.models"),
+    ({"n_nodes": []}, "dynamics.threshold_scaling.n_nodes"),
+])
+def test_bad_threshold_scaling_config_names_the_key(root, scaling, key):
+    import yaml
+
+    from elastocap.config import check_config, load_schema
+
+    config = yaml.safe_load((root / "config/config.yaml").read_text())
+    config["dynamics"]["threshold_scaling"] = scaling
+    errors = check_config(config, load_schema(root / "workflow/schemas/config.schema.yaml"))
+    assert any(e.startswith(key) for e in errors), errors
+
+
+def test_removed_contact_threshold_keys_are_refused(root):
+    """contact_threshold.t_end is gone (runs go to rest) and .B too (the rows are the map's and extra_B)."""
+    import yaml
+
+    from elastocap.config import check_config, load_schema
+
+    config = yaml.safe_load((root / "config/config.yaml").read_text())
+    config["dynamics"]["contact_threshold"] = {"t_end": 2.0}
+    errors = check_config(config, load_schema(root / "workflow/schemas/config.schema.yaml"))
+    assert any("contact_threshold" in e and "t_end" in e for e in errors), errors
