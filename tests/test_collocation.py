@@ -260,9 +260,16 @@ def test_threads_do_not_change_results():
     np.testing.assert_array_equal(one.status, two.status)
 
 
-def test_film_load_identity_used_by_the_solver():
-    # collocation.py evaluates Pi symbolically as Pi(1; delta/H, A); this guards that identity
+def test_disjoining_pressure_is_the_formula_written_out():
+    """Pi(H) = A[(delta/H)^9 - (delta/H)^3] (model.md), evaluated here by hand, its zero at H = delta, its
+    sign on either side; and the identity Pi(H; delta, A) = Pi(1; delta/H, A) that collocation.py uses."""
     from elastocap.model import disjoining_pressure
-    H = np.array([0.003, 0.01, 0.05, 0.7])
-    np.testing.assert_allclose(disjoining_pressure(1.0, 0.01 / H, 20.0), disjoining_pressure(H, 0.01, 20.0),
-                               rtol=1e-14)
+
+    delta, A = 0.01, 20.0
+    H = np.array([0.003, 0.007, 0.01, 0.0125, 0.05, 0.7])
+    by_hand = np.array([A * ((delta / h) ** 9 - (delta / h) ** 3) for h in H.tolist()])
+    np.testing.assert_allclose(disjoining_pressure(H, delta, A), by_hand, rtol=1e-14, atol=0)
+    assert disjoining_pressure(delta, delta, A) == 0.0
+    assert disjoining_pressure(0.5 * delta, delta, A) == pytest.approx(A * (2**9 - 2**3), rel=1e-14)
+    assert disjoining_pressure(2 * delta, delta, A) == pytest.approx(A * (2**-9 - 2**-3), rel=1e-14)
+    np.testing.assert_allclose(disjoining_pressure(1.0, delta / H, A), by_hand, rtol=1e-14, atol=0)

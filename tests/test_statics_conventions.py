@@ -63,14 +63,29 @@ def test_E_I_upper_brackets_the_bisected_regime_I_edge(small):
 
 
 def test_default_convention_is_the_workflows_map(small):
-    """Bit for bit the map of grid.solve_points (results/statics/regime_map.parquet's route, with the
-    collocation check), on every point of the small grid."""
+    """Wiring only: both sides call exact.enumerate_equilibria with the same defaults, so this checks that
+    the convention table reads the map the workflow writes (grid.solve_points, the route of
+    results/statics/regime_map.parquet), bit for bit on every point of the small grid; that the map itself is
+    right is the next test's, against the independent enumeration."""
     E, B, _ = small
     _, today = grid.solve_points(np.arange(E.size), E, B)
     assert (today["status"] == "ok").all()
     mine = cv.regime_map(E, B, cv.Convention())
     pd.testing.assert_frame_equal(mine, today[cv.MAP_COLUMNS])
     assert {"I", "II", "III", "filled", "I+I+II"} <= set(mine["combination"])
+
+
+def test_default_convention_map_is_the_independent_enumeration(small):
+    """The default convention's combination on the small grid above B = 1 (where the liquid fills, a state
+    the independent enumeration does not list) at every twelfth point and every point with two or more
+    branches, against the exact-arithmetic enumeration of independent_statics."""
+    E, B, _ = small
+    mine = cv.regime_map(E, B, cv.Convention())
+    pick = np.union1d(np.arange(0, E.size, 12), np.flatnonzero(mine["n_branches"].to_numpy() >= 2))
+    pick = pick[B[pick] > 1.0]
+    assert pick.size >= 40 and mine["combination"].iloc[pick].str.contains("I+I", regex=False).any()
+    expected = [_independent_combination(E[i], B[i], cv.Convention()) for i in pick]
+    assert mine["combination"].iloc[pick].tolist() == expected
 
 
 def _independent_combination(E, B, convention):

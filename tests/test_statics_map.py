@@ -10,6 +10,7 @@ import pytest
 
 import independent_statics as independent
 from conftest import subprocess_env
+from helpers import rounds_to
 from elastocap.statics import edge, exact, grid
 
 
@@ -22,8 +23,24 @@ def test_one_row_per_point_and_zero_disagreements():
     assert regime_map["point"].tolist() == points.tolist()
     assert (regime_map["n_branches"] == equilibria.groupby("point").size().reindex(points, fill_value=0).values).all()
     assert (equilibria["status"] == "ok").all()
-    assert equilibria["dzm"].max() < 1e-10 and equilibria["dzc"].max() < 1e-9
+    # README: max |dzm| 8.7e-13, max |dzc| 6.4e-13 on the default grid (status "ok" only needs 1e-10, 1e-9)
+    assert equilibria["dzm"].max() <= 8.7e-13 and equilibria["dzc"].max() <= 6.4e-13
     assert set(regime_map["status"]) <= {"ok", "no_equilibrium"}
+
+
+@pytest.mark.parametrize("regime", ["I", "II", "III"])
+def test_collocation_finds_the_exact_root_from_a_perturbed_guess(regime):
+    """The map's verification starts Newton from the exact root; here collocation starts 5 % low in zm (10 %
+    in zc) and must find the root itself, to the README's agreement level (8.7e-13 in zm, 6.4e-13 in zc)."""
+    from elastocap.statics import collocation
+
+    E, B = _random_points(60, 3)
+    br = exact.enumerate_equilibria(E, B)
+    sel = np.flatnonzero(br.regime == regime)
+    assert sel.size >= 10
+    res = collocation.polish(regime, br.E[sel], br.B[sel], 0.95 * br.zm[sel], 0.9 * br.zc[sel])
+    assert (np.asarray(res.status) == "ok").all()
+    assert np.abs(res.zm - br.zm[sel]).max() <= 8.7e-13 and np.abs(res.zc - br.zc[sel]).max() <= 6.4e-13
 
 
 # ---------------------------------------------------------------- completeness, against an independent count
@@ -146,13 +163,43 @@ def test_failed_verification_is_recorded_not_dropped():
     assert (frame["status"] != "ok").all()
 
 
-def test_regime_I_edge_matches_the_grid():
-    B = np.array([1.3, 2.0, 5.0])
-    e = edge.regime_I_upper_edge(B)
-    assert (e["status"] == "ok").all()
-    below = edge.has_regime_I(e["E_edge"].to_numpy() * 0.99, B)
-    above = edge.has_regime_I(e["E_edge"].to_numpy() * 1.01, B)
-    assert below.all() and not above.any()
+# README: the upper edge of regime I at these B (at B = 20 and 50 the README quotes 21.4 and 47.4, which the
+# bisection to 1e-6 and the independent bracket put at 21.67 and 47.98: docs/notes_issue18.md), and the
+# exponents fitted on the workflow's edge axis (statics.edge.B: 80 log points over [1.05, 1000]).
+README_EDGE_I = {1.2: "25.3", 2.0: "17.8", 5.0: "12.8", 10.0: "13.6", 20.0: "21.7", 50.0: "48.0", 100.0: "92"}
+README_EDGE_EXPONENTS = {(1.1, 3.0): "-0.59", (100.0, 1000.0): "0.99"}
+
+
+@pytest.fixture(scope="module")
+def regime_I_edge():
+    from elastocap.config import grid_axis
+
+    axis = grid_axis({"min": 1.05, "max": 1000.0, "n": 80, "spacing": "log"})
+    fit_B = axis[((axis >= 1.1) & (axis <= 3.0)) | ((axis >= 100.0) & (axis <= 1000.0))]
+    B = np.concatenate([list(README_EDGE_I), fit_B])
+    table = edge.regime_I_upper_edge(B)
+    assert (table["status"] == "ok").all()
+    return table
+
+
+def test_regime_I_edge_at_the_readme_values_bracketed_by_the_independent_count(regime_I_edge):
+    """The bisected edge at the README's figures, and the independent exact enumeration (not the predicate
+    the bisection iterates) finds regime I at E_edge (1 - 1e-4) and none at E_edge (1 + 1e-4)."""
+    for B, E_edge in zip(regime_I_edge["B"], regime_I_edge["E_edge"]):
+        below = [r["regime"] for r in independent.equilibria(E_edge * (1 - 1e-4), B)]
+        above = [r["regime"] for r in independent.equilibria(E_edge * (1 + 1e-4), B)]
+        assert "I" in below and "I" not in above, (B, E_edge, below, above)
+    edges = dict(zip(regime_I_edge["B"], regime_I_edge["E_edge"]))
+    for B, quoted in README_EDGE_I.items():
+        assert rounds_to(edges[B], quoted), (B, edges[B], quoted)
+
+
+def test_regime_I_edge_exponents_at_the_readme_values(regime_I_edge):
+    """The exponents -0.59 (1.1 <= B <= 3) and +0.99 (100 <= B <= 1000), fitted on edges each bracketed to
+    1e-4 by the independent count (previous test), so the exponents are known to about 1e-4 too."""
+    for window, quoted in README_EDGE_EXPONENTS.items():
+        fit = edge.fit_exponent(regime_I_edge.iloc[len(README_EDGE_I):], window)
+        assert fit["status"] == "ok" and rounds_to(fit["exponent"], quoted), (window, fit, quoted)
 
 
 def cli(*args):

@@ -1,0 +1,12 @@
+"""Test helpers, one per idea, shared by several test modules (kept out of the library)."""
+
+from __future__ import annotations
+
+
+def rounds_to(value: float, quoted: str) -> bool:
+    """``value`` agrees with a figure quoted in the README to the digits quoted: within half a unit of the
+    last quoted digit (``"25.3"``: +-0.05; ``"92"``: +-0.5; ``"9.5e-6"``: +-0.05e-6)."""
+    mantissa, _, exponent = quoted.lower().partition("e")
+    decimals = len(mantissa.split(".")[1]) if "." in mantissa else 0
+    unit = 10.0 ** (int(exponent or 0) - decimals)
+    return abs(value - float(quoted)) <= 0.5 * unit * (1 + 1e-12)
