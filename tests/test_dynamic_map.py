@@ -7,6 +7,7 @@ import pytest
 from elastocap.dynamic_map import COLUMNS, map_points, run_chunk, summary
 from elastocap.dynamics.options import SolverOptions
 from elastocap.params import tanner_constant
+from elastocap.statics.collocation import solve_film_continued
 from elastocap.statics.search import equilibria_at
 
 CFG = {"grid": {"E": {"min": 2.0, "max": 60.0, "n": 3, "spacing": "log"},
@@ -34,19 +35,53 @@ def test_a_point_that_fails_is_a_row_with_its_reason():
     assert counts["n_points"] == 2 and counts["run_status=max_steps"] == 2
 
 
-def test_labels_match_the_statics_where_one_branch_exists():
-    """Points with a single static branch (I, II and III): the run comes to rest on it, with its regime."""
-    points = pd.DataFrame({"point": [0, 1, 2], "E": [2.7, 86.8, 182.7], "B": [2.0, 2.0, 2.9]})
+SINGLE_BRANCH = pd.DataFrame({"point": [0, 1, 2], "E": [2.7, 86.8, 182.7], "B": [2.0, 2.0, 2.9]})
+"""Map points (of the default 24 x 16 map, but for E, B rounded) with a single static branch: I, II, III."""
+RESOLUTIONS = {"map": dict(n_nodes=41, rtol=1e-5), "nodes": dict(n_nodes=81, rtol=1e-5),
+               "rtol": dict(n_nodes=41, rtol=1e-6)}
+"""The map's defaults (dynamics.map: 41 nodes, rtol 1e-5), twice the nodes, a tenth of the tolerance."""
+
+
+@pytest.fixture(scope="module")
+def single_branch_runs():
+    points = SINGLE_BRANCH.copy()
     points["k"] = [tanner_constant(E, 0.0072, 60.0) for E in points["E"]]
     points["contact"], points["delta"] = "film", 0.01
-    table = run_chunk(points, SolverOptions(n_nodes=41))
-    for _, row in table.iterrows():
+    return {name: run_chunk(points, SolverOptions(**kw)) for name, kw in RESOLUTIONS.items()}
+
+
+def test_labels_match_the_statics_where_one_branch_exists(single_branch_runs):
+    """At the map's settings each run comes to rest on the only static branch, with its regime, and at the
+    Zm of the film statics (collocation of model.md 3, not the run) within the README's 1.7e-4 (the map's
+    Zm error, 41 against 81 nodes; ``relation == "same"`` itself only asks for |dZm| <= 0.02)."""
+    table = single_branch_runs["map"]
+    film = solve_film_continued(table["E"].to_numpy(), table["B"].to_numpy(), 0.01, table["E"].to_numpy())
+    assert (np.asarray(film.status) == "ok").all()
+    for (_, row), zm_film in zip(table.iterrows(), film.zm):
         static = equilibria_at(row["E"], row["B"])
         assert len(static) == 1
         assert row["run_status"] == "equilibrium" and row["relation"] == "same"
         assert row["final_regime"] == static[0]["regime"] == row["static_regime"]
-        assert abs(row["zm_end"] - static[0]["zm"]) < 0.02
+        assert abs(row["zm_end"] - zm_film) < 1.7e-4, (row["E"], row["B"], row["zm_end"], zm_film)
     assert list(table["final_regime"]) == ["I", "II", "III"]
+
+
+def _relative(a, b):
+    return float(np.nanmax(np.abs(a - b) / np.abs(b))) if np.isfinite(b).any() else 0.0
+
+
+def test_map_at_41_nodes_and_rtol_1e_5_against_81_nodes_and_rtol_1e_6(single_branch_runs):
+    """README (dynamic regime map): 41 against 81 nodes, the same statuses, final regimes and relations, Zm
+    within 1.7e-4, t* within 1.5 %, t_contact within 0.7 %; rtol 1e-5 against 1e-6, the same regimes and
+    relations, t* within 0.4 %. (tau_wait, quoted within 5.4 % over the README's 24 points, differs by 10 %
+    at E = 182.7, B = 2.9: docs/notes_issue18.md.)"""
+    base, fine, tight = (single_branch_runs[k] for k in ("map", "nodes", "rtol"))
+    for column in ("run_status", "final_regime", "relation"):
+        assert list(base[column]) == list(fine[column]) == list(tight[column]), column
+    assert np.abs(base["zm_end"] - fine["zm_end"]).max() < 1.7e-4
+    assert _relative(base["t_star"].to_numpy(), fine["t_star"].to_numpy()) < 0.015
+    assert _relative(base["t_contact"].to_numpy(), fine["t_contact"].to_numpy()) < 0.007
+    assert _relative(base["t_star"].to_numpy(), tight["t_star"].to_numpy()) < 0.004
 
 
 def test_a_film_touching_down_flat_keeps_its_step_size():
