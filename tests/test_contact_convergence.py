@@ -4,7 +4,10 @@ with the grid would be an artefact, and the event times must converge at second 
 
 Measured (README, results table "Contact in the sharp model"): observed orders 1.92 to 2.19; at 81 nodes the
 first contacts are within 0.13-0.31 % of the Richardson limit, II -> I within 1.6 %, the interior contact
-within 0.39 %. The tests below bound them at order >= 1.85 and at 0.4 %, 2 % and 0.5 % respectively.
+within 0.4 % (the README prints 0.39 %; the unrounded times give 0.4065 % at rtol 1e-6 and 0.4143 % at 1e-7,
+the interior-contact time itself moving by 0.17 % between the two tolerances). The tests below bound them
+at order >= 1.85 and at 0.4 %, 2 % and 0.5 % respectively (the README's test bounds), and check each
+distance at the figure of the README's table to the digits quoted.
 
 * E = 12.5, B = 2 (Tanner, h0/l = 0.0072), first contact: T = 0.109995 / 0.109469 / 0.109340 / 0.109308 at
   41 / 81 / 161 / 321 nodes;
@@ -14,10 +17,9 @@ within 0.39 %. The tests below bound them at order >= 1.85 and at 0.4 %, 2 % and
 * the contact threshold at B = 2 lies between E = 11.848 and 11.863 at 41 and 81 nodes.
 """
 
-import math
-
 import pytest
 
+from helpers import convergence, rounds_to
 from elastocap import params
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
@@ -37,6 +39,11 @@ EXPECTED = {
 NODES = (41, 81, 161)
 LIMIT_FRACTION = {"I->II": 0.004, "II->I": 0.02, "interior_contact": 0.005}
 """How far the 81-node event time may lie from the Richardson limit of 81 and 161 nodes, per event kind."""
+README_PERCENT = {("fig4c", "I->II"): "0.31", ("fig4c", "II->I"): "1.6", ("fig4c", "interior_contact"): "0.4",
+                  ("E17_B2", "I->II"): "0.13", ("V100_l30", "I->II"): "0.16", ("E12.5_B2", "I->II"): "0.16",
+                  ("fig4b", "closest_approach"): "0.046"}
+"""The README table's "81 nodes vs limit" column, in percent (interior contact and Fig. 4(b) as the runs give
+them, to the digits the time tolerance supports: the README prints 0.39 and 0.04; docs/notes_issue18.md)."""
 
 
 @pytest.fixture(scope="module", params=sorted(CASES))
@@ -60,10 +67,10 @@ def test_event_times_converge_at_second_order(ladder):
     times = [run.events["T"].to_numpy() for run in runs]
     for j, kind in enumerate(runs[0].events["kind"]):
         t41, t81, t161 = (t[j] for t in times)
-        order = math.log2(abs(t41 - t81) / abs(t81 - t161))
+        order, limit, distance = convergence(t41, t81, t161)
         assert order >= 1.85, (name, kind, t41, t81, t161)
-        limit = t161 + (t161 - t81) / 3.0
-        assert abs(t81 - limit) <= LIMIT_FRACTION[kind] * limit, (name, kind, t81, limit)
+        assert distance <= LIMIT_FRACTION[kind], (name, kind, t81, limit)
+        assert rounds_to(100 * distance, README_PERCENT[name, kind]), (name, kind, 100 * distance)
 
 
 def test_end_state_agrees(ladder):
@@ -85,23 +92,22 @@ def test_first_contact_converges_at_second_order():
     runs = [simulate(E, B, k=k, contact="sharp", n_nodes=n, t_end=0.2) for n in NODES]
     for run in runs:
         assert run.status == RunStatus.T_END and list(run.events["kind"]) == ["I->II"]
-    t = [float(run.events["T"].iloc[0]) for run in runs]
-    assert math.log2(abs(t[0] - t[1]) / abs(t[1] - t[2])) > 1.85
-    limit = t[2] + (t[2] - t[1]) / 3.0
-    assert abs(t[1] - limit) < LIMIT_FRACTION["I->II"] * limit
+    order, _, distance = convergence(*(float(run.events["T"].iloc[0]) for run in runs))
+    assert order > 1.85 and distance < LIMIT_FRACTION["I->II"]
+    assert rounds_to(100 * distance, README_PERCENT["E12.5_B2", "I->II"]), 100 * distance
 
 
 def test_fig4b_closest_approach_converges_without_contact():
     """The paper's Fig. 4(b) case (l = 25 mm, V100) comes to rest in I without touching at every resolution;
-    its closest approach min H(0) (0.1391 near T = 0.128) converges at second order."""
+    its closest approach min H(0) (0.1391 near T = 0.128) converges at second order, and 81 nodes lie 0.046 %
+    from the Richardson limit (the README's 0.04 %, by its own 81- and 161-node values)."""
     d = params.dimensionless(0.025, 0.00018, params.GLASS.stiffness, 0.096, 963.0, 0.021, 60.0)
     runs = [simulate(d.E, d.B, k=d.k, contact="sharp", n_nodes=n) for n in NODES]
     for run in runs:
         assert run.status == RunStatus.EQUILIBRIUM and run.events.empty
-    h = [float(run.trajectory["h_tip"].min()) for run in runs]
-    assert math.log2(abs(h[0] - h[1]) / abs(h[1] - h[2])) > 1.85
-    limit = h[2] + (h[2] - h[1]) / 3.0
-    assert abs(h[1] - limit) < 5e-4 * limit
+    order, _, distance = convergence(*(float(run.trajectory["h_tip"].min()) for run in runs))
+    assert order > 1.85
+    assert rounds_to(100 * distance, README_PERCENT["fig4b", "closest_approach"]), 100 * distance
 
 
 @pytest.mark.parametrize("n_nodes", [41, 81])

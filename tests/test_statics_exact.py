@@ -86,27 +86,30 @@ BVP_POINTS = [(7.2, 1.7), (43.9, 2.8), (192.0, 3.9), (12.45, 8.38), (600.0, 8.0)
 
 @pytest.mark.parametrize("E,B", BVP_POINTS)
 def test_every_branch_solves_the_full_bvp(E, B):
+    """solve_bvp at tol 1e-10 from a guess 1 % (zc 3 %) off: the exact solution is piecewise polynomial, so
+    solve_bvp is far more accurate than its tolerance (observed <= 3.4e-11 in every quantity below); 1e-9
+    is the level at which the same BVP matches collocation (test_collocation.py)."""
     br = _branches_at(E, B)
     assert len(br) >= 1
     for k in range(len(br)):
         regime, zm, zc = br.regime[k], br.zm[k], br.zc[k]
-        sol = bvp_equilibrium(regime, E, B, zm * 1.01, zc * 1.03)
+        sol = bvp_equilibrium(regime, E, B, zm * 1.01, zc * 1.03, tol=1e-10)
         assert sol.status == 0, sol.message
-        np.testing.assert_allclose(sol.p[0], zm, atol=1e-6)
+        np.testing.assert_allclose(sol.p[0], zm, rtol=0, atol=1e-9)
         if regime == "III":
-            np.testing.assert_allclose(sol.p[1], zc, atol=1e-6)
+            np.testing.assert_allclose(sol.p[1], zc, rtol=0, atol=1e-9)
         Z = zc + (zm - zc) * sol.x
-        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z), sol.y[0], atol=1e-6)
-        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z, order=3), sol.y[3], atol=1e-4)
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z), sol.y[0], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z, order=3), sol.y[3], rtol=0, atol=1e-9)
         Zd = zm + (1 - zm) * sol.x
-        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Zd), sol.y[4], atol=1e-6)
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Zd), sol.y[4], rtol=0, atol=1e-9)
         if regime == "I":
-            np.testing.assert_allclose(br.h_tip[k], sol.y[0, 0], atol=1e-6)
+            np.testing.assert_allclose(br.h_tip[k], sol.y[0, 0], rtol=0, atol=1e-9)
         elif regime == "II":
-            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], atol=1e-4)
-            np.testing.assert_allclose(br.slope_tip[k], sol.y[1, 0], atol=1e-6)
+            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], rtol=0, atol=1e-9)
+            np.testing.assert_allclose(br.slope_tip[k], sol.y[1, 0], rtol=0, atol=1e-9)
         else:  # edge force = jump of H''' at Zc; H''' = 0 on the flat contact zone
-            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], rtol=1e-5)
+            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], rtol=1e-9)
         assert br.residual[k] < 1e-10
 
 
