@@ -5,7 +5,10 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
+from scipy.interpolate import CubicSpline
 from scipy.optimize import brentq
+
+from helpers import rounds_to
 
 from elastocap import params
 from elastocap.analysis.measures import _first_crossing
@@ -99,11 +102,35 @@ def test_tip_graded_nodes():
     assert (S[-1] - S[-2]) * 40 == pytest.approx(1.0 + 3 / 40, rel=0.01)
 
 
+def _balance(run):
+    """max over the steps of |V(T) - V(T0) - int_T0^T q dT| / (V(T_end) - V(T0)): V the liquid volume
+    int_0^Zm H dZ by a cubic spline through each step's wet profile (not the scheme's finite-volume content),
+    q the inflow from the bath, integrated by the trapezoid rule over the accepted steps; at every step with
+    a profile."""
+    tr = numeric(run)
+    T, q = tr["T"].to_numpy(), tr["inflow"].to_numpy()
+    wet = run.profiles[run.profiles["wet"]].drop_duplicates(["T", "Z"])
+    V = {t: CubicSpline(g["Z"].to_numpy(), g["H"].to_numpy()).integrate(0.0, g["Z"].max())
+         for t, g in wet.groupby("T")}
+    at = np.flatnonzero(np.isin(T, list(V)))
+    assert at[0] == 0 and at[-1] == T.size - 1 and at.size > 300, "profiles from the start to the end"
+    V = np.array([V[t] for t in T[at]])
+    gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])[at]
+    return np.max(np.abs((V - V[0]) - gained)) / (V[-1] - V[0])
+
+
 def test_volume_balance_while_open():
-    """Regime I: the BDF2 derivative of the conserved content equals the inflow from the bath through the neck
-    at every step (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms), and the
-    trapezoid-in-time integral of that inflow accounts for the volume gained."""
-    run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41)
+    """Regime I: the liquid volume, int_0^Zm H dZ by quadrature of the profiles, against the inflow from the
+    bath integrated over time: within 1e-3 of the volume gained at the default rtol 1e-6 (measured 5.5e-4),
+    and the imbalance is the stepper's time error, not a leak: it falls with rtol (measured 4.5x at 1e-7).
+    Also, by construction, the BDF2 derivative of the scheme's own content equals the inflow at every step
+    (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms): discrete conservation."""
+    every_step = list(np.geomspace(1e-9, 3e-3, 3000))
+    run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, profile_times=every_step)
+    tight = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, rtol=1e-7, profile_times=every_step)
+    assert (numeric(run)["regime"] == "I").all() and run.events.empty
+    imbalance, imbalance_tight = _balance(run), _balance(tight)
+    assert imbalance < 1e-3 and imbalance_tight < imbalance / 3, (imbalance, imbalance_tight)
     tr = numeric(run)
     T, C, q = tr["T"].to_numpy(), tr["cell_volume"].to_numpy(), tr["inflow"].to_numpy()
     h, hp = T[2:] - T[1:-1], T[1:-1] - T[:-2]
@@ -112,8 +139,6 @@ def test_volume_balance_while_open():
     dC = a0 * C[2:] + a1 * C[1:-1] + a2 * C[:-2]
     bdf_terms = np.abs(a0 * C[2:]) + np.abs(a1 * C[1:-1]) + np.abs(a2 * C[:-2])
     assert np.all(np.abs(dC - q[2:]) <= 1e-10 * bdf_terms)
-    gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])
-    assert np.max(np.abs((C - C[0]) - gained)) < 1e-3 * (C.max() - C[0])
 
 
 def test_meniscus_moves_as_the_local_kinematic_condition_says():
@@ -189,8 +214,8 @@ def test_viscosity_only_sets_the_time_scale():
 
 def test_film_model_approaches_sharp_before_contact_like_delta_cubed():
     """README: at half the sharp contact time Zm(film) - Zm(sharp) = 9.5e-6 (delta = 1e-2) and 9.4e-9 (1e-3)
-    at 81 nodes; measured 9.50e-6 and 9.43e-9 at 41 nodes. Tested within 25 %, and the ratio against
-    delta^3 (1000)."""
+    at 81 nodes; measured 9.497e-6 and 9.427e-9 at 41 nodes (9.500e-6 and 9.429e-9 at rtol 1e-7). Tested at
+    the README's figures to the digits quoted, both sides, and the ratio against delta^3 (1000)."""
     sharp = simulate(**FIG4C, contact="sharp", t_end=6e-3, n_nodes=41)
     assert sharp.success and list(sharp.events["kind"]) == ["I->II"]
     half = 0.5 * float(sharp.events["T"].iloc[0])
@@ -199,7 +224,7 @@ def test_film_model_approaches_sharp_before_contact_like_delta_cubed():
     for delta in (1e-2, 1e-3):
         f = numeric(simulate(**FIG4C, contact="film", delta=delta, t_end=3e-3, n_nodes=41))
         diff[delta] = np.interp(half, f["T"], f["zm"]) - np.interp(half, s["T"], s["zm"])
-    assert 0 < diff[1e-2] < 1.2e-5 and 0 < diff[1e-3] < 1.2e-8
+    assert rounds_to(diff[1e-2], "9.5e-6") and rounds_to(diff[1e-3], "9.4e-9"), diff
     assert 700 < diff[1e-2] / diff[1e-3] < 1400
 
 
