@@ -202,6 +202,38 @@ def test_regime_I_edge_exponents_at_the_readme_values(regime_I_edge):
         assert fit["status"] == "ok" and rounds_to(fit["exponent"], quoted), (window, fit, quoted)
 
 
+# README: the II -> III edge (the smallest E with a regime III branch at fixed B; below it only II). At B = 5
+# the README quotes 64.5, which the bisection and the independent bracket put at 64.65 (docs/notes_issue18.md).
+README_EDGE_III = {1.2: "151.5", 2.0: "103", 5.0: "64.6", 10.0: "51.1"}
+
+
+def _lower_edge_of_III(B, E_range=(20.0, 500.0), rtol=1e-7):
+    """Bisection in log E, at each B, for the smallest E at which exact.enumerate_equilibria has a III branch
+    (computed here: the library has no II -> III edge)."""
+    def has_III(E):
+        br = exact.enumerate_equilibria(E, B)
+        return np.bincount(br.point[br.regime == "III"], minlength=B.size) > 0
+
+    lo, hi = np.full(B.shape, np.log(E_range[0])), np.full(B.shape, np.log(E_range[1]))
+    assert not has_III(np.exp(lo)).any() and has_III(np.exp(hi)).all()
+    while (hi - lo).max() > rtol:
+        mid = 0.5 * (lo + hi)
+        inside = has_III(np.exp(mid))
+        lo, hi = np.where(inside, lo, mid), np.where(inside, mid, hi)
+    return np.exp(0.5 * (lo + hi))
+
+
+def test_II_to_III_edge_at_the_readme_values_bracketed_by_the_independent_count():
+    """At E_edge (1 - 1e-4) the independent exact enumeration has II and no III, at E_edge (1 + 1e-4) a III
+    branch; the edges at the README's figures to the digits quoted."""
+    B = np.array(list(README_EDGE_III))
+    for b, E_edge, quoted in zip(B, _lower_edge_of_III(B), README_EDGE_III.values()):
+        below = [r["regime"] for r in independent.equilibria(E_edge * (1 - 1e-4), b)]
+        above = [r["regime"] for r in independent.equilibria(E_edge * (1 + 1e-4), b)]
+        assert "II" in below and "III" not in below and "III" in above, (b, E_edge, below, above)
+        assert rounds_to(E_edge, quoted), (b, E_edge, quoted)
+
+
 def cli(*args):
     return subprocess.run([sys.executable, "-m", "elastocap", "equilibria", *args], capture_output=True,
                           text=True, env=subprocess_env(), timeout=300)
