@@ -228,28 +228,106 @@ def test_film_model_approaches_sharp_before_contact_like_delta_cubed():
     assert 700 < diff[1e-2] / diff[1e-3] < 1400
 
 
+FILM_EQUILIBRIUM_README = {41: ("1.4e-5", "5.3e-5"), 81: ("3.7e-6", "1.4e-5"), 161: ("9.7e-7", "3.5e-6")}
+"""README: Fig. 4(c) at delta = 0.01 at rest against the film statics, |dZm| and |dH(0)| at 41 / 81 / 161 nodes."""
+
+
 def test_film_equilibrium_is_the_film_regularised_static_state():
-    """Fig. 4(c) at delta = 0.01 settles (through contact, coalescence and reopening) on the collocation
-    solution of the film statics (model.md 3). README, at 41 / 81 / 161 nodes: |dZm| = 1.4e-5 / 3.7e-6 / 9.7e-7
-    and |dH(0)| = 5.3e-5 / 1.4e-5 / 3.5e-6 (second order); tested at 41 nodes (measured 1.42e-5 and 5.30e-5)
-    with a 10 % margin, with the event path."""
+    """Fig. 4(c) at delta = 0.01 settles (through contact, coalescence and reopening, the same events at every
+    resolution) on the collocation solution of the film statics (model.md 3), at the README's figures at 41,
+    81 and 161 nodes (measured 1.42e-5 / 3.68e-6 / 9.73e-7 in Zm), converging at second order."""
     from elastocap.statics.collocation import solve_film_continued
 
     delta = 1e-2
-    run = simulate(**FIG4C, contact="film", delta=delta, n_nodes=41)
-    assert run.status == RunStatus.EQUILIBRIUM
     static = solve_film_continued(FIG4C["E"], FIG4C["B"], delta, FIG4C["E"])
     assert static.status[0] == "ok"
-    final = run.trajectory.iloc[-1]
-    assert abs(final["zm"] - static.zm[0]) < 1.6e-5
-    assert abs(final["h_tip"] - static.h_tip[0]) < 5.9e-5
-    assert final["regime"] == "II" and list(run.events["kind"]) == ["I->II", "II->III", "III->II"]
+    dzm = []
+    for n_nodes, (zm_quoted, tip_quoted) in FILM_EQUILIBRIUM_README.items():
+        run = simulate(**FIG4C, contact="film", delta=delta, n_nodes=n_nodes)
+        assert run.status == RunStatus.EQUILIBRIUM
+        assert list(run.events["kind"]) == ["I->II", "II->III", "III->II"], n_nodes
+        final = run.trajectory.iloc[-1]
+        assert final["regime"] == "II"
+        dzm.append(abs(final["zm"] - static.zm[0]))
+        assert rounds_to(dzm[-1], zm_quoted), (n_nodes, dzm[-1])
+        assert rounds_to(abs(final["h_tip"] - static.h_tip[0]), tip_quoted), (n_nodes, final["h_tip"])
+    assert all(math.log2(coarse / fine) > 1.85 for coarse, fine in zip(dzm, dzm[1:])), dzm
+
+
+def test_film_equilibrium_at_delta_3e_4():
+    """README (towards the sharp limit): the delta = 3e-4 run comes to rest at Zm = 0.57036, on the film
+    statics at 0.57037 (collocation); the same events as at delta = 0.01. 41 nodes: 0.570357 (0.570370)."""
+    from elastocap.statics.collocation import solve_film_continued
+
+    static = solve_film_continued(FIG4C["E"], FIG4C["B"], 3e-4, FIG4C["E"])
+    assert static.status[0] == "ok" and rounds_to(static.zm[0], "0.57037"), static.zm
+    run = simulate(**FIG4C, contact="film", delta=3e-4, n_nodes=41)
+    assert run.status == RunStatus.EQUILIBRIUM
+    assert list(run.events["kind"]) == ["I->II", "II->III", "III->II"]
+    assert rounds_to(run.trajectory["zm"].iloc[-1], "0.57036"), run.trajectory["zm"].iloc[-1]
+
+
+def _first_quiet(T, quantity, tol=1e-6):
+    """Index of the first step at which ``quantity`` < tol has held at every step since T/2 or earlier (a rest
+    rule applied to a recorded trajectory), or None."""
+    quiet = None
+    for i, (t, q) in enumerate(zip(T, quantity)):
+        if q >= tol:
+            quiet = None
+        elif quiet is None:
+            quiet = t
+        elif t >= 2.0 * quiet:
+            return i
+    return None
+
+
+def test_rest_is_reached_past_the_seepage_plateau():
+    """README: E = 83.46, B = 1.84, delta = 1e-3 (Tanner, h0/l = 0.0072) rests at Zm = 0.7315, its film statics
+    (collocation, 0.73148); the previous rule, |dZm/dT| < 1e-6 while T doubles, applied to the same
+    trajectory stops inside the seepage plateau near Zm = 0.61 (41 nodes: 0.6139 at T = 8.9e4; the README
+    quotes 0.612), where T |dZm/dT| < 1e-6 (today's rule, the run's own stop) does not hold."""
+    from elastocap.statics.collocation import solve_film_continued
+
+    E, B, delta = 83.46, 1.84, 1e-3
+    static = solve_film_continued(E, B, delta, E)
+    assert static.status[0] == "ok" and rounds_to(static.zm[0], "0.7315"), static.zm
+    run = simulate(E, B, k=params.tanner_constant(E, 0.0072, 60.0), contact="film", delta=delta, n_nodes=41)
+    assert run.status == RunStatus.EQUILIBRIUM
+    tr = numeric(run)
+    T, zm, speed = tr["T"].to_numpy(), tr["zm"].to_numpy(), np.abs(tr["dzm_dT"].to_numpy())
+    assert rounds_to(zm[-1], "0.7315"), zm[-1]
+    old = _first_quiet(T, speed)
+    assert old is not None and rounds_to(zm[old], "0.61") and T[old] < 1e-1 * T[-1], (zm[old], T[old])
+    assert _first_quiet(T, T * speed) == len(T) - 1
 
 
 def test_same_inputs_same_trajectory_bit_for_bit():
     a = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
     b = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
     pd.testing.assert_frame_equal(a, b, check_exact=True)
+
+
+def test_a_dynamic_run_is_bit_identical_across_processes(tmp_path):
+    """The same simulate command in two fresh interpreters (different hash seeds) writes the same trajectory,
+    bit for bit, and the same as this process computes."""
+    import subprocess
+    import sys
+
+    from conftest import subprocess_env
+
+    args = ["--E", "11.4", "--B", "2", "--k", "0.0126", "--t-end", "1e-3", "--n-nodes", "21"]
+    frames = []
+    for seed in ("1", "2"):
+        out = tmp_path / f"run{seed}.parquet"
+        proc = subprocess.run([sys.executable, "-m", "elastocap", "simulate", *args, "--out", str(out)],
+                              capture_output=True, text=True, env={**subprocess_env(), "PYTHONHASHSEED": seed},
+                              timeout=300)
+        assert proc.returncode == 0, proc.stderr
+        frames.append(pd.read_parquet(out))
+    pd.testing.assert_frame_equal(frames[0], frames[1], check_exact=True)
+    here = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
+    assert np.array_equal(frames[0]["zm"].to_numpy(), here["zm"].to_numpy())
+    assert np.array_equal(frames[0]["T"].to_numpy(), here["T"].to_numpy())
 
 
 @pytest.mark.parametrize("zm0", [1e-3, 0.3])
@@ -309,6 +387,32 @@ def test_four_switches_within_1e_4_T_are_chattering():
     assert rapid_switching([1.0, 9.9995, 9.9996, 9.9998, 9.9999], T)       # the last four span 4e-4 <= 1e-3
     assert not rapid_switching([9.9995, 9.9996, 9.9998], T)                 # three switches only
     assert not rapid_switching([9.990, 9.9996, 9.9998, 9.9999], T)          # span 9.9e-3 > 1e-4 T
+
+
+def test_edge_released_is_the_zero_of_the_regime_III_edge_force():
+    """No configured case reaches III in the sharp model (the sharp runs of the default configuration, and
+    E = 120-300 with B = 2-8 at 41 nodes, all end I -> II stalled or in an interior contact before any III),
+    so no run exercises ``edge_released``; this checks the event itself: in III it is the edge force
+    H'''(Zc+) (the contact reaction) crossing zero downwards, and it ends the run as EDGE_RELEASED, not a
+    success."""
+    from elastocap.dynamics.contact import reaction, regime_events
+    from elastocap.dynamics.stepper import crossed
+
+    problem = ElastocapillaryProblem(192.0, 3.9, k=0.00075, n_nodes=12, regime="III")
+    (event, target), = [(e, t) for e, t in regime_events(problem) if e.name == "edge_released"]
+    assert RunStatus(target) == RunStatus.EDGE_RELEASED and not RunStatus(target).is_success
+    rng = np.random.default_rng(4)
+    lay = problem.layout
+    values = []
+    for force in (0.3, -0.2):
+        y = lay.empty()
+        y[lay.field("H")] = 0.5 + 0.3 * rng.random(lay.n_nodes)
+        y[lay.izm], y[lay.izc] = 0.6, 0.1
+        y[lay.index(0, "shear")] = force
+        assert event.function(0.0, y) == reaction(problem, y) == force
+        values.append(event.function(0.0, y))
+    assert crossed(event, values[0], values[1], armed=True)
+    assert not crossed(event, values[1], values[0], armed=True)
 
 
 def test_run_status_vocabulary():
