@@ -116,14 +116,50 @@ def test_smoke_dynamics_tables_and_figures(smoke):
 
 
 def test_smoke_dynamic_map_has_one_row_per_point(smoke):
+    """One row per point, and every run comes to rest on the static branch of its (E, B): the four smoke
+    points (E = 2, 60 at B = 1.5, 4) have one branch each, I at E = 2 and II at E = 60."""
     import pandas as pd
 
     grid = yaml.safe_load((smoke / "config/smoke.yaml").read_text())["dynamics"]["map"]["grid"]
     table = pd.read_parquet(smoke / "results/dynamics/map.parquet")
     assert len(table) == grid["E"]["n"] * grid["B"]["n"]
     assert list(table["point"]) == list(range(len(table)))
-    assert table["run_status"].notna().all() and table["relation"].notna().all()
+    assert (table["run_status"] == "equilibrium").all(), table[["E", "B", "run_status", "reason"]]
+    assert (table["relation"] == "same").all(), table[["E", "B", "relation"]]
+    assert (table["final_regime"] == table["static_regime"]).all()
+    assert list(table.sort_values(["B", "E"])["final_regime"]) == ["I", "II", "I", "II"]
     assert (smoke / "results/tables/dynamic_map_summary.csv").stat().st_size > 0
+
+
+def test_smoke_fig4a_rests_on_its_static_branch(smoke):
+    """fig4a (l = 22 mm, V100) at the smoke settings (41 nodes, rtol 1e-5, film) ends at rest in I within the
+    README's 2e-7 of the static regime-I Zm, recomputed here from the statics (not read from the tables)."""
+    import pandas as pd
+
+    from elastocap.statics.search import equilibria_at
+
+    measures = pd.read_csv(smoke / "results/tables/dynamics_measures.csv").set_index("case")
+    row = measures.loc["fig4a"]
+    assert row["run_status"] == "equilibrium" and row["final_regime"] == "I"
+    (static,) = [b for b in equilibria_at(row["E"], row["B"]) if b["regime"] == "I"]
+    trajectory = pd.read_parquet(smoke / "results/dynamics/fig4a/trajectory.parquet")
+    assert trajectory["zm"].iloc[-1] == pytest.approx(row["zm_end"], rel=1e-10, abs=0)
+    assert abs(row["zm_end"] - static["zm"]) < 2e-7, (row["zm_end"], static["zm"])
+
+
+def test_smoke_contact_threshold_brackets_the_converged_threshold(smoke):
+    """The workflow's bisection (smoke: 21 nodes, to 50 %) is "ok", its runs touch above the bracket and not
+    below it, and its bracket holds the README's threshold E = 11.856 at B = 2 (tested at 41 and 81 nodes in
+    test_contact_convergence.py)."""
+    import pandas as pd
+
+    (row,) = pd.read_csv(smoke / "results/tables/contact_threshold.csv").itertuples()
+    assert row.status == "ok" and row.B == 2
+    assert row.E_below < 11.856 < row.E_above and row.E_above / row.E_below <= 1.5
+    runs = pd.read_csv(smoke / "results/tables/contact_threshold_runs.csv").set_index("E")
+    assert not runs.loc[row.E_below, "touched"] and runs.loc[row.E_above, "touched"]
+    assert (runs.loc[runs.index < row.E_below, "touched"] == False).all()  # noqa: E712
+    assert runs.loc[runs.index > row.E_above, "touched"].all()
 
 
 def test_report_builds(smoke):
