@@ -6,17 +6,11 @@ import numpy as np
 import pandas as pd
 import pytest
 from scipy.integrate import quad
-from scipy.optimize import brentq
 
+from helpers import classical_zhat
 from elastocap.analysis import measures as ms
 from elastocap import rigid
 from elastocap.model import rigid_rise_time_hat, tanner_angle
-
-
-def classical_zhat(that):
-    """Invert paper eq. 4.3 (That = -Zhat - ln(1 - Zhat)) by bracketing: independent of rigid.py."""
-    return np.array([0.0 if t == 0 else brentq(lambda z: rigid_rise_time_hat(z) - t, 0.0, 1.0 - 1e-16,
-                                               xtol=1e-16, rtol=1e-15) for t in np.ravel(that)])
 
 
 def trajectory(T, zm, regime="I", speed=None):

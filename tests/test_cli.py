@@ -5,6 +5,7 @@ import sys
 import pytest
 
 from conftest import subprocess_env
+from helpers import assert_stopped_by_max_steps, assert_usage_error
 
 
 def cli(*args):
@@ -60,11 +61,7 @@ def test_help_lists_the_commands_and_options(command, listed):
     (["frobnicate"], "frobnicate"),
 ])
 def test_bad_arguments_one_line_exit_2(args, name):
-    proc = cli(*args)
-    assert proc.returncode == 2
-    assert name in proc.stderr
-    assert "Traceback" not in proc.stderr
-    assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+    assert_usage_error(cli(*args), name)
 
 
 def test_simulate_contract(tmp_path):
@@ -86,11 +83,6 @@ def test_simulate_parquet_and_failure_exit_1(tmp_path):
     out = tmp_path / "run.parquet"
     proc = cli("simulate", "--E", "11.4", "--B", "2", "--k", "0.0126", "--max-steps", "5", "--n-nodes", "21",
                "--out", str(out))
-    assert proc.returncode == 1
-    assert "max_steps" in proc.stdout + proc.stderr
-    assert "Traceback" not in proc.stderr
     import pandas as pd
 
-    table = pd.read_parquet(out)
-    assert table["status"].iloc[-1] == "max_steps"
-    assert (table["status"].iloc[:-1] == "ok").all()
+    assert_stopped_by_max_steps(proc, pd.read_parquet(out))

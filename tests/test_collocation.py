@@ -7,9 +7,9 @@ of the film problem.
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_bvp
 from scipy.optimize import brentq
 
+from helpers import static_bvp
 from elastocap.statics import collocation as col
 
 
@@ -41,40 +41,11 @@ def regime_one_closed_form(E, B, s_guess):
 
 
 def solve_bvp_reference(regime, E, B, s_guess, zc_guess=0.0):
-    """The same BVP with scipy's solve_bvp: wet and dry parts on t in [0, 1], s (and Zc) as parameters."""
-    G = B * E
-    three = regime == "III"
-
-    def split(p):
-        return p[0], (p[1] if three else 0.0)
-
-    def rhs(t, y, p):
-        s, a = split(p)
-        Lw, Ld = s - a, 1 - s
-        Z = a + Lw * t
-        dy = np.empty_like(y)
-        dy[0:3] = Lw * y[1:4]
-        dy[3] = Lw * (-G * Z)
-        dy[4:7] = Ld * y[5:8]
-        dy[7] = 0.0
-        return dy
-
-    def bc(ya, yb, p):
-        s, _ = split(p)
-        lower = {"I": [ya[2], ya[3]], "II": [ya[0], ya[2]], "III": [ya[0], ya[1], ya[2]]}[regime]
-        matching = [yb[k] - ya[4 + k] for k in range(4)]
-        return np.array(lower + matching + [yb[4] - 1, yb[5], B * s * yb[0] - 1])
-
-    t = np.linspace(0, 1, 41)
-    y0 = np.zeros((8, t.size))
-    y0[0] = 1 - 0.5 * (1 - t)
-    y0[4] = 1.0
-    p0 = [s_guess, zc_guess] if three else [s_guess]
-    sol = solve_bvp(rhs, bc, t, y0, p=p0, tol=1e-10, bc_tol=1e-12, max_nodes=20000)
+    """The same BVP with scipy's solve_bvp (helpers.static_bvp, tol 1e-10): zm, zc and the tip values."""
+    sol = static_bvp(regime, E, B, s_guess, zc_guess, n=41)
     assert sol.success, sol.message
-    s, a = split(sol.p)
-    return dict(zm=s, zc=a, h_tip=sol.sol(0.0)[0], slope_tip=sol.sol(0.0)[1],
-                tip_force=sol.sol(0.0)[3])
+    s, a = sol.p[0], (sol.p[1] if regime == "III" else 0.0)
+    return dict(zm=s, zc=a, h_tip=sol.sol(0.0)[0], slope_tip=sol.sol(0.0)[1], tip_force=sol.sol(0.0)[3])
 
 
 # ---------------------------------------------------------------- (1) rigid limit

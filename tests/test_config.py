@@ -1,12 +1,12 @@
 """Bad configurations are refused before any job, naming the offending key, without a traceback."""
 
-import copy
 import subprocess
 
 import pytest
 import yaml
 
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
+from helpers import DELETE, assert_refused_by_snakemake, with_setting
 from elastocap.config import check_config, chunk_bounds, grid_axis, load_schema, resolve_case
 
 SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
@@ -14,18 +14,9 @@ SMOKE = yaml.safe_load((ROOT / "config/smoke.yaml").read_text())
 
 
 def mutate(path, value):
-    config = copy.deepcopy(SMOKE)
-    node = config
-    for key in path[:-1]:
-        node = node.setdefault(key, {})
-    if value is DELETE:
-        del node[path[-1]]
-    else:
-        node[path[-1]] = value
-    return config
+    return with_setting(SMOKE, path, value)
 
 
-DELETE = object()
 E_AXIS = ("statics", "grid", "E")
 CONVENTIONS_GRID = ("statics", "conventions", "grid")
 FIG4A = {"dimensional": {"length": 0.022, "h0": 0.00018, "fluid": "V100"}}
@@ -130,10 +121,7 @@ def test_snakemake_refuses_bad_config(workdir, name):
     path.write_text(yaml.safe_dump(config))
     proc = subprocess.run(snakemake_cmd("-j1", "--configfile", "bad.yaml"), cwd=workdir,
                           capture_output=True, text=True, env=subprocess_env(), timeout=120)
-    assert proc.returncode != 0
-    assert key in proc.stderr
-    assert "Traceback" not in proc.stderr and 'File "' not in proc.stderr, proc.stderr
-    assert not (workdir / "results").exists()
+    assert_refused_by_snakemake(proc, key, (workdir / "results").exists())
 
 
 def test_solver_defaults_have_one_source():

@@ -19,18 +19,13 @@ distance at the figure of the README's table to the digits quoted.
 
 import pytest
 
-from helpers import convergence, rounds_to
+from helpers import FIG4C, convergence, rounds_to, v100_case
 from elastocap import params
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
 from elastocap.statics.search import equilibria_at
 
-CASES = {
-    "fig4c": dict(E=44.21033249158251, B=2.834109, k=0.0023265408120765993),
-    "E17_B2": dict(E=17.0, B=2.0, k=0.00847),
-    "V100_l30": (lambda d: dict(E=d.E, B=d.B, k=d.k))(
-        params.dimensionless(0.030, 0.00018, params.GLASS.stiffness, 0.096, 963.0, 0.021, 60.0)),
-}
+CASES = {"fig4c": FIG4C, "E17_B2": dict(E=17.0, B=2.0, k=0.00847), "V100_l30": v100_case(0.030)}
 EXPECTED = {
     "fig4c": (RunStatus.INTERIOR_CONTACT, ["I->II", "II->I", "interior_contact"]),
     "E17_B2": (RunStatus.STALLED_SEALED, ["I->II"]),
@@ -101,8 +96,7 @@ def test_fig4b_closest_approach_converges_without_contact():
     """The paper's Fig. 4(b) case (l = 25 mm, V100) comes to rest in I without touching at every resolution;
     its closest approach min H(0) (0.1391 near T = 0.128) converges at second order, and 81 nodes lie 0.046 %
     from the Richardson limit (the README's 0.04 %, by its own 81- and 161-node values)."""
-    d = params.dimensionless(0.025, 0.00018, params.GLASS.stiffness, 0.096, 963.0, 0.021, 60.0)
-    runs = [simulate(d.E, d.B, k=d.k, contact="sharp", n_nodes=n) for n in NODES]
+    runs = [simulate(**v100_case(0.025), contact="sharp", n_nodes=n) for n in NODES]
     for run in runs:
         assert run.status == RunStatus.EQUILIBRIUM and run.events.empty
     order, _, distance = convergence(*(float(run.trajectory["h_tip"].min()) for run in runs))

@@ -6,19 +6,17 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from scipy.optimize import brentq
 
+from helpers import classical_zhat
 from elastocap.analysis import crossover
 from elastocap.analysis.measures import fit_scaling
-from elastocap.model import rigid_rise_time_hat
 
 T_975_1DOF = 12.706204736174707      # Student's t quantile 0.975 with one degree of freedom (tables)
 
 
 def classical_zm(T, E, B):
     """Zm of paper eq. 4.3 (k = 0) by bracketing That = -Zhat - ln(1 - Zhat): independent of rigid.py."""
-    return np.array([brentq(lambda z: rigid_rise_time_hat(z) - t * E * B**2, 0.0, 1 - 1e-16, xtol=1e-16,
-                            rtol=1e-15) / B for t in T])
+    return classical_zhat(np.asarray(T) * E * B**2) / B
 
 
 def run(E, B, T1, a=0.05, T_end=None, n=600):

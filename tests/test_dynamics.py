@@ -6,9 +6,8 @@ import numpy as np
 import pandas as pd
 import pytest
 from scipy.interpolate import CubicSpline
-from scipy.optimize import brentq
 
-from helpers import rounds_to
+from helpers import FIG4C, classical_zhat, rounds_to
 
 from elastocap import params
 from elastocap.analysis.measures import _first_crossing
@@ -23,7 +22,6 @@ from elastocap.rigid import time_to_reach
 from elastocap.statics.search import equilibria_at
 
 FIG4A = dict(E=6.90148148148148, B=1.7814399428571428, k=0.023710324236244605)
-FIG4C = dict(E=44.21033249158251, B=2.834109, k=0.0023265408120765993)
 
 
 def numeric(result):
@@ -41,7 +39,7 @@ def test_rigid_limit_follows_eq_4_3():
     tr = numeric(run)
     t_hat = tr["T"].to_numpy() * E * B * B
     z_hat = tr["zm"].to_numpy() * B
-    exact = np.array([brentq(lambda z: rigid_rise_time_hat(z) - th, 1e-14, 1 - 1e-15) for th in t_hat])
+    exact = classical_zhat(t_hat)
     assert np.max(np.abs(z_hat - exact)) < 4.5e-6
     assert 0 < z_hat[-1] - 1 < 1e-6
     # Zhat = 0.99 at That = 3.6152 (eq. 4.3), located on the dense solution (Hermite with the solver's speed)
@@ -284,20 +282,20 @@ def _first_quiet(T, quantity, tol=1e-6):
 def test_rest_is_reached_past_the_seepage_plateau():
     """README: E = 83.46, B = 1.84, delta = 1e-3 (Tanner, h0/l = 0.0072) rests at Zm = 0.7315, its film statics
     (collocation, 0.73148); the previous rule, |dZm/dT| < 1e-6 while T doubles, applied to the same
-    trajectory stops inside the seepage plateau near Zm = 0.61 (41 nodes: 0.6139 at T = 8.9e4; the README
-    quotes 0.612), where T |dZm/dT| < 1e-6 (today's rule, the run's own stop) does not hold."""
+    trajectory stops inside the seepage plateau at Zm = 0.612 (T = 8.8e4; 81 nodes, the default; 0.6139 at 41),
+    where T |dZm/dT| < 1e-6 (today's rule, the run's own stop) does not hold."""
     from elastocap.statics.collocation import solve_film_continued
 
     E, B, delta = 83.46, 1.84, 1e-3
     static = solve_film_continued(E, B, delta, E)
     assert static.status[0] == "ok" and rounds_to(static.zm[0], "0.7315"), static.zm
-    run = simulate(E, B, k=params.tanner_constant(E, 0.0072, 60.0), contact="film", delta=delta, n_nodes=41)
+    run = simulate(E, B, k=params.tanner_constant(E, 0.0072, 60.0), contact="film", delta=delta, n_nodes=81)
     assert run.status == RunStatus.EQUILIBRIUM
     tr = numeric(run)
     T, zm, speed = tr["T"].to_numpy(), tr["zm"].to_numpy(), np.abs(tr["dzm_dT"].to_numpy())
     assert rounds_to(zm[-1], "0.7315"), zm[-1]
     old = _first_quiet(T, speed)
-    assert old is not None and rounds_to(zm[old], "0.61") and T[old] < 1e-1 * T[-1], (zm[old], T[old])
+    assert old is not None and rounds_to(zm[old], "0.612") and T[old] < 1e-1 * T[-1], (zm[old], T[old])
     assert _first_quiet(T, T * speed) == len(T) - 1
 
 

@@ -7,7 +7,6 @@ the runs it reads. Every Snakemake run here imports a snapshot of the `elastocap
 on PYTHONPATH) so that all runs of one test session see the same code, even while the package is edited.
 """
 
-import copy
 import os
 import shutil
 import signal
@@ -24,6 +23,7 @@ import pytest
 import yaml
 
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
+from helpers import assert_refused_by_snakemake, assert_stopped_by_max_steps, assert_usage_error, with_setting
 from elastocap.config import check_config, grid_points, load_schema
 from rerun_params import canonical, code_hash
 from test_config import BAD, WORKFLOW_BAD
@@ -260,12 +260,7 @@ def test_slurm_profile_gives_the_chunks_their_resources(slurm_dry_run):
 
 
 def tiny_with(path, value):
-    config = copy.deepcopy(TINY)
-    node = config
-    for key in path[:-1]:
-        node = node.setdefault(key, {})
-    node[path[-1]] = value
-    return config
+    return with_setting(TINY, path, value)
 
 
 RIGID = ("dynamics", "cases", "rigid")
@@ -330,12 +325,7 @@ def test_tiny_config_is_valid():
 @pytest.mark.parametrize("name", list(SNAKEMAKE_BAD))
 def test_snakemake_refuses_bad_config_before_any_job(snakemake_refusals, name):
     proc, wrote_results = snakemake_refusals[name]
-    _, key = SNAKEMAKE_BAD[name]
-    assert proc.returncode != 0
-    assert key in proc.stderr, proc.stderr[-2000:]
-    output = proc.stdout + proc.stderr
-    assert "Traceback" not in output and 'File "' not in output, output[-3000:]
-    assert not wrote_results
+    assert_refused_by_snakemake(proc, SNAKEMAKE_BAD[name][1], wrote_results)
 
 
 def simulate_args(*extra, out="run.csv", **replace):
@@ -402,11 +392,7 @@ def cli_refusals(tmp_path_factory):
 @pytest.mark.parametrize("name", list(BAD_CLI))
 def test_cli_refuses_bad_arguments(cli_refusals, name):
     proc, files = cli_refusals[name]
-    _, argument = BAD_CLI[name]
-    assert proc.returncode == 2, proc.stdout + proc.stderr
-    assert argument in proc.stderr
-    assert "Traceback" not in proc.stderr + proc.stdout
-    assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+    assert_usage_error(proc, BAD_CLI[name][1])
     assert files == [], files
 
 
@@ -550,12 +536,8 @@ def test_simulation_stopped_by_max_steps_keeps_its_rows(tmp_path, suffix):
     out = tmp_path / f"run{suffix}"
     proc = subprocess.run([sys.executable, "-m", "elastocap", *simulate_args(out=str(out))], cwd=tmp_path,
                           capture_output=True, text=True, env=subprocess_env(), timeout=120)
-    assert proc.returncode == 1, proc.stdout + proc.stderr
-    assert "max_steps" in proc.stdout and "Traceback" not in proc.stderr
     trajectory = read_table(out)
-    assert len(trajectory) > 1
-    assert trajectory["status"].iloc[-1] == "max_steps"
-    assert (trajectory["status"].iloc[:-1] == "ok").all()
+    assert_stopped_by_max_steps(proc, trajectory)
     assert np.isfinite(trajectory["zm"]).all() and trajectory["T"].is_monotonic_increasing
     assert (tmp_path / f"run.profiles{suffix}").exists()
 

@@ -7,47 +7,12 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_bvp
 from scipy.optimize import brentq, newton
 
+from helpers import static_bvp
 from elastocap.statics import exact as ex
 from elastocap.statics import roots, search
 from elastocap.statics.branch import Branches
-
-
-# ---------------------------------------------------------------- independent reference: solve_bvp
-
-def bvp_equilibrium(regime, E, B, zm, zc=0.0, n=60, tol=1e-8, max_nodes=20000):
-    """Solve the static problem of model.md section 2 directly with scipy.integrate.solve_bvp.
-
-    Wet region Z = z0 + (s - z0) xi and dry region Z = s + (1 - s) xi, both on xi in [0, 1]; unknowns
-    H..H''' in each; parameters s (and c in III). Boundary conditions: the regime's lower-end conditions,
-    continuity of H..H''' at the meniscus, the clamp H(1) = 1, H'(1) = 0 and B s H(s) = 1. No use of the
-    Table 1 matching formulas or of any polynomial of exact.py. zm, zc are the initial guesses; the initial
-    profile is the rigid one, H = 1 on the dry part and a linear ramp on the wet part.
-    """
-    G = B * E
-    three = regime == "III"
-
-    def rhs(xi, y, p):
-        s, c = p[0], (p[1] if three else 0.0)
-        Lw, Ld = s - c, 1.0 - s
-        Z = c + Lw * xi
-        return np.vstack([Lw * y[1], Lw * y[2], Lw * y[3], -Lw * G * Z,
-                          Ld * y[5], Ld * y[6], Ld * y[7], 0.0 * xi])
-
-    def bc(ya, yb, p):
-        s = p[0]
-        lower = {"I": [ya[2], ya[3]], "II": [ya[0], ya[2]], "III": [ya[0], ya[1], ya[2]]}[regime]
-        return np.array(lower + list(yb[:4] - ya[4:]) + [yb[4] - 1.0, yb[5], B * s * yb[0] - 1.0])
-
-    xi = np.linspace(0.0, 1.0, n)
-    y0 = np.zeros((8, n))
-    h_s = 1.0 / (B * zm)
-    y0[0] = (h_s if regime == "I" else 0.0) + (h_s - (h_s if regime == "I" else 0.0)) * xi
-    y0[4] = h_s + (1.0 - h_s) * xi
-    p0 = [zm, zc] if three else [zm]
-    return solve_bvp(rhs, bc, xi, y0, p=np.array(p0), tol=tol, max_nodes=max_nodes)
 
 
 def _branches_at(E, B, **kw):
@@ -93,7 +58,7 @@ def test_every_branch_solves_the_full_bvp(E, B):
     assert len(br) >= 1
     for k in range(len(br)):
         regime, zm, zc = br.regime[k], br.zm[k], br.zc[k]
-        sol = bvp_equilibrium(regime, E, B, zm * 1.01, zc * 1.03, tol=1e-10)
+        sol = static_bvp(regime, E, B, zm * 1.01, zc * 1.03, tol=1e-10)
         assert sol.status == 0, sol.message
         np.testing.assert_allclose(sol.p[0], zm, rtol=0, atol=1e-9)
         if regime == "III":

@@ -10,7 +10,7 @@ import pytest
 
 import independent_statics as independent
 from conftest import subprocess_env
-from helpers import rounds_to
+from helpers import assert_usage_error, rounds_to
 from elastocap.statics import edge, exact, grid
 
 
@@ -290,5 +290,4 @@ def test_cli_table_and_empty_list():
                                         (["--E", "1", "--B", "inf"], "--B"), (["--E", "1"], "--B"),
                                         (["--E", "1", "--B", "2", "--n-nodes", "2"], "--n-nodes")])
 def test_cli_bad_input(args, name):
-    proc = cli(*args)
-    assert proc.returncode == 2 and name in proc.stderr and "Traceback" not in proc.stderr
+    assert_usage_error(cli(*args), name)
