@@ -20,7 +20,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT))
 
 from elastocap.statics import exact  # noqa: E402
-from test_statics_exact import bvp_equilibrium  # noqa: E402
+from helpers import static_bvp as bvp_equilibrium  # noqa: E402
 
 
 def grid(n_E=400, n_B=300):

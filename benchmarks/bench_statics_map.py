@@ -14,8 +14,8 @@ call), single-threaded (BLAS/OpenMP threads 1):
     ``statics_chunk`` job computes (enumeration, collocation polish of every branch, agreement check, map);
   * peak memory: the peak resident set (VmHWM) of that process, and its value after the imports, before
     the call;
-  * baseline: ``scipy.integrate.solve_bvp`` on the full wet + dry problem (``bvp_equilibrium`` of
-    tests/test_statics_exact.py), once per regime at each of --sample random grid points (the same points
+  * baseline: ``scipy.integrate.solve_bvp`` on the full wet + dry problem (``static_bvp`` of
+    tests/helpers.py), once per regime at each of --sample random grid points (the same points
     for the three regimes), from the rigid initial guess (zm = min(1/B, 0.9), zc = zm/3 in III), tol 1e-8;
     its mean time per solve per regime times 120,000 points, summed over the three regimes, is the
     extrapolated cost of a per-point map. It is reported with how often it converged and how often its root
@@ -147,7 +147,7 @@ def in_fresh_process(fn, *args):
 # ---- the solve_bvp baseline ---------------------------------------------------------------------------
 def bvp_sample(grid, n_sample, allow_tensile, seed=0, tol=1e-8):
     from elastocap.statics import exact
-    from test_statics_exact import bvp_equilibrium
+    from helpers import static_bvp as bvp_equilibrium
 
     E_all, B_all = grid_points(grid)
     rng = np.random.default_rng(seed)

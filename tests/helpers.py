@@ -108,7 +108,7 @@ def assert_stopped_by_max_steps(proc, trajectory):
 
 # ---------------------------------------------------------------- an independent static solver
 
-def static_bvp(regime, E, B, zm, zc=0.0, n=60, tol=1e-10, max_nodes=20000):
+def static_bvp(regime, E, B, zm, zc=0.0, n=60, tol=1e-10, bc_tol=None, max_nodes=20000):
     """The static problem of model.md section 2 solved directly with scipy.integrate.solve_bvp.
 
     Wet region Z = z0 + (s - z0) xi and dry region Z = s + (1 - s) xi, both on xi in [0, 1]; unknowns
@@ -116,8 +116,8 @@ def static_bvp(regime, E, B, zm, zc=0.0, n=60, tol=1e-10, max_nodes=20000):
     continuity of H..H''' at the meniscus, the clamp H(1) = 1, H'(1) = 0 and B s H(s) = 1. No use of the
     Table 1 matching formulas, of any polynomial of exact.py or of collocation. zm, zc are the initial
     guesses; the initial profile is the rigid one, H = 1 / (B zm) at the meniscus, a linear ramp on the wet
-    part (from 0 where the tips touch) and up to 1 on the dry part. Returns solve_bvp's result (y[0:4] wet
-    H..H''', y[4:8] dry, p = [s] or [s, c]).
+    part (from 0 where the tips touch) and up to 1 on the dry part; bc_tol None is solve_bvp's default (tol).
+    Returns solve_bvp's result (y[0:4] wet H..H''', y[4:8] dry, p = [s] or [s, c]).
     """
     from scipy.integrate import solve_bvp
 
@@ -142,4 +142,4 @@ def static_bvp(regime, E, B, zm, zc=0.0, n=60, tol=1e-10, max_nodes=20000):
     y0[0] = (h_s if regime == "I" else 0.0) + (h_s - (h_s if regime == "I" else 0.0)) * xi
     y0[4] = h_s + (1.0 - h_s) * xi
     p0 = [zm, zc] if three else [zm]
-    return solve_bvp(rhs, bc, xi, y0, p=np.array(p0), tol=tol, bc_tol=1e-12, max_nodes=max_nodes)
+    return solve_bvp(rhs, bc, xi, y0, p=np.array(p0), tol=tol, bc_tol=bc_tol, max_nodes=max_nodes)

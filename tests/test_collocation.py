@@ -41,8 +41,9 @@ def regime_one_closed_form(E, B, s_guess):
 
 
 def solve_bvp_reference(regime, E, B, s_guess, zc_guess=0.0):
-    """The same BVP with scipy's solve_bvp (helpers.static_bvp, tol 1e-10): zm, zc and the tip values."""
-    sol = static_bvp(regime, E, B, s_guess, zc_guess, n=41)
+    """The same BVP with scipy's solve_bvp (helpers.static_bvp, tol 1e-10, bc_tol 1e-12): zm, zc and the tip
+    values."""
+    sol = static_bvp(regime, E, B, s_guess, zc_guess, n=41, bc_tol=1e-12)
     assert sol.success, sol.message
     s, a = sol.p[0], (sol.p[1] if regime == "III" else 0.0)
     return dict(zm=s, zc=a, h_tip=sol.sol(0.0)[0], slope_tip=sol.sol(0.0)[1], tip_force=sol.sol(0.0)[3])
