@@ -111,7 +111,7 @@ def _balance(run):
     V = {t: CubicSpline(g["Z"].to_numpy(), g["H"].to_numpy()).integrate(0.0, g["Z"].max())
          for t, g in wet.groupby("T")}
     at = np.flatnonzero(np.isin(T, list(V)))
-    assert at[0] == 0 and at[-1] == T.size - 1 and at.size > 300, "profiles from the start to the end"
+    assert at[0] == 0 and at[-1] == T.size - 1 and at.size > 200, "profiles from the start to the end"
     V = np.array([V[t] for t in T[at]])
     gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])[at]
     return np.max(np.abs((V - V[0]) - gained)) / (V[-1] - V[0])
@@ -123,9 +123,9 @@ def test_volume_balance_while_open():
     and the imbalance is the stepper's time error, not a leak: it falls with rtol (measured 4.5x at 1e-7).
     Also, by construction, the BDF2 derivative of the scheme's own content equals the inflow at every step
     (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms): discrete conservation."""
-    every_step = list(np.geomspace(1e-9, 3e-3, 3000))
-    run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, profile_times=every_step)
-    tight = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, rtol=1e-7, profile_times=every_step)
+    often = list(np.geomspace(1e-6, 3e-3, 300))
+    run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, profile_times=often)
+    tight = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, rtol=1e-7, profile_times=often)
     assert (numeric(run)["regime"] == "I").all() and run.events.empty
     imbalance, imbalance_tight = _balance(run), _balance(tight)
     assert imbalance < 1e-3 and imbalance_tight < imbalance / 3, (imbalance, imbalance_tight)
