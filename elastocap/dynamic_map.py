@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap.analysis.measures import t_contact, t_star, tau_wait
-from elastocap.config import grid_axis
+from elastocap.grids import grid_axis
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus

@@ -5,7 +5,9 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from scipy.optimize import brentq
+from scipy.interpolate import CubicSpline
+
+from helpers import FIG4C, classical_zhat, rounds_to
 
 from elastocap import params
 from elastocap.analysis.measures import _first_crossing
@@ -20,7 +22,6 @@ from elastocap.rigid import time_to_reach
 from elastocap.statics.search import equilibria_at
 
 FIG4A = dict(E=6.90148148148148, B=1.7814399428571428, k=0.023710324236244605)
-FIG4C = dict(E=44.21033249158251, B=2.834109, k=0.0023265408120765993)
 
 
 def numeric(result):
@@ -38,7 +39,7 @@ def test_rigid_limit_follows_eq_4_3():
     tr = numeric(run)
     t_hat = tr["T"].to_numpy() * E * B * B
     z_hat = tr["zm"].to_numpy() * B
-    exact = np.array([brentq(lambda z: rigid_rise_time_hat(z) - th, 1e-14, 1 - 1e-15) for th in t_hat])
+    exact = classical_zhat(t_hat)
     assert np.max(np.abs(z_hat - exact)) < 4.5e-6
     assert 0 < z_hat[-1] - 1 < 1e-6
     # Zhat = 0.99 at That = 3.6152 (eq. 4.3), located on the dense solution (Hermite with the solver's speed)
@@ -99,11 +100,35 @@ def test_tip_graded_nodes():
     assert (S[-1] - S[-2]) * 40 == pytest.approx(1.0 + 3 / 40, rel=0.01)
 
 
+def _balance(run):
+    """max over the steps of |V(T) - V(T0) - int_T0^T q dT| / (V(T_end) - V(T0)): V the liquid volume
+    int_0^Zm H dZ by a cubic spline through each step's wet profile (not the scheme's finite-volume content),
+    q the inflow from the bath, integrated by the trapezoid rule over the accepted steps; at every step with
+    a profile."""
+    tr = numeric(run)
+    T, q = tr["T"].to_numpy(), tr["inflow"].to_numpy()
+    wet = run.profiles[run.profiles["wet"]].drop_duplicates(["T", "Z"])
+    V = {t: CubicSpline(g["Z"].to_numpy(), g["H"].to_numpy()).integrate(0.0, g["Z"].max())
+         for t, g in wet.groupby("T")}
+    at = np.flatnonzero(np.isin(T, list(V)))
+    assert at[0] == 0 and at[-1] == T.size - 1 and at.size > 200, "profiles from the start to the end"
+    V = np.array([V[t] for t in T[at]])
+    gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])[at]
+    return np.max(np.abs((V - V[0]) - gained)) / (V[-1] - V[0])
+
+
 def test_volume_balance_while_open():
-    """Regime I: the BDF2 derivative of the conserved content equals the inflow from the bath through the neck
-    at every step (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms), and the
-    trapezoid-in-time integral of that inflow accounts for the volume gained."""
-    run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41)
+    """Regime I: the liquid volume, int_0^Zm H dZ by quadrature of the profiles, against the inflow from the
+    bath integrated over time: within 1e-3 of the volume gained at the default rtol 1e-6 (measured 5.5e-4),
+    and the imbalance is the stepper's time error, not a leak: it falls with rtol (measured 4.5x at 1e-7).
+    Also, by construction, the BDF2 derivative of the scheme's own content equals the inflow at every step
+    (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms): discrete conservation."""
+    often = list(np.geomspace(1e-6, 3e-3, 300))
+    run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, profile_times=often)
+    tight = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, rtol=1e-7, profile_times=often)
+    assert (numeric(run)["regime"] == "I").all() and run.events.empty
+    imbalance, imbalance_tight = _balance(run), _balance(tight)
+    assert imbalance < 1e-3 and imbalance_tight < imbalance / 3, (imbalance, imbalance_tight)
     tr = numeric(run)
     T, C, q = tr["T"].to_numpy(), tr["cell_volume"].to_numpy(), tr["inflow"].to_numpy()
     h, hp = T[2:] - T[1:-1], T[1:-1] - T[:-2]
@@ -112,8 +137,6 @@ def test_volume_balance_while_open():
     dC = a0 * C[2:] + a1 * C[1:-1] + a2 * C[:-2]
     bdf_terms = np.abs(a0 * C[2:]) + np.abs(a1 * C[1:-1]) + np.abs(a2 * C[:-2])
     assert np.all(np.abs(dC - q[2:]) <= 1e-10 * bdf_terms)
-    gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])
-    assert np.max(np.abs((C - C[0]) - gained)) < 1e-3 * (C.max() - C[0])
 
 
 def test_meniscus_moves_as_the_local_kinematic_condition_says():
@@ -189,8 +212,8 @@ def test_viscosity_only_sets_the_time_scale():
 
 def test_film_model_approaches_sharp_before_contact_like_delta_cubed():
     """README: at half the sharp contact time Zm(film) - Zm(sharp) = 9.5e-6 (delta = 1e-2) and 9.4e-9 (1e-3)
-    at 81 nodes; measured 9.50e-6 and 9.43e-9 at 41 nodes. Tested within 25 %, and the ratio against
-    delta^3 (1000)."""
+    at 81 nodes; measured 9.497e-6 and 9.427e-9 at 41 nodes (9.500e-6 and 9.429e-9 at rtol 1e-7). Tested at
+    the README's figures to the digits quoted, both sides, and the ratio against delta^3 (1000)."""
     sharp = simulate(**FIG4C, contact="sharp", t_end=6e-3, n_nodes=41)
     assert sharp.success and list(sharp.events["kind"]) == ["I->II"]
     half = 0.5 * float(sharp.events["T"].iloc[0])
@@ -199,32 +222,110 @@ def test_film_model_approaches_sharp_before_contact_like_delta_cubed():
     for delta in (1e-2, 1e-3):
         f = numeric(simulate(**FIG4C, contact="film", delta=delta, t_end=3e-3, n_nodes=41))
         diff[delta] = np.interp(half, f["T"], f["zm"]) - np.interp(half, s["T"], s["zm"])
-    assert 0 < diff[1e-2] < 1.2e-5 and 0 < diff[1e-3] < 1.2e-8
+    assert rounds_to(diff[1e-2], "9.5e-6") and rounds_to(diff[1e-3], "9.4e-9"), diff
     assert 700 < diff[1e-2] / diff[1e-3] < 1400
 
 
+FILM_EQUILIBRIUM_README = {41: ("1.4e-5", "5.3e-5"), 81: ("3.7e-6", "1.4e-5"), 161: ("9.7e-7", "3.5e-6")}
+"""README: Fig. 4(c) at delta = 0.01 at rest against the film statics, |dZm| and |dH(0)| at 41 / 81 / 161 nodes."""
+
+
 def test_film_equilibrium_is_the_film_regularised_static_state():
-    """Fig. 4(c) at delta = 0.01 settles (through contact, coalescence and reopening) on the collocation
-    solution of the film statics (model.md 3). README, at 41 / 81 / 161 nodes: |dZm| = 1.4e-5 / 3.7e-6 / 9.7e-7
-    and |dH(0)| = 5.3e-5 / 1.4e-5 / 3.5e-6 (second order); tested at 41 nodes (measured 1.42e-5 and 5.30e-5)
-    with a 10 % margin, with the event path."""
+    """Fig. 4(c) at delta = 0.01 settles (through contact, coalescence and reopening, the same events at every
+    resolution) on the collocation solution of the film statics (model.md 3), at the README's figures at 41,
+    81 and 161 nodes (measured 1.42e-5 / 3.68e-6 / 9.73e-7 in Zm), converging at second order."""
     from elastocap.statics.collocation import solve_film_continued
 
     delta = 1e-2
-    run = simulate(**FIG4C, contact="film", delta=delta, n_nodes=41)
-    assert run.status == RunStatus.EQUILIBRIUM
     static = solve_film_continued(FIG4C["E"], FIG4C["B"], delta, FIG4C["E"])
     assert static.status[0] == "ok"
-    final = run.trajectory.iloc[-1]
-    assert abs(final["zm"] - static.zm[0]) < 1.6e-5
-    assert abs(final["h_tip"] - static.h_tip[0]) < 5.9e-5
-    assert final["regime"] == "II" and list(run.events["kind"]) == ["I->II", "II->III", "III->II"]
+    dzm = []
+    for n_nodes, (zm_quoted, tip_quoted) in FILM_EQUILIBRIUM_README.items():
+        run = simulate(**FIG4C, contact="film", delta=delta, n_nodes=n_nodes)
+        assert run.status == RunStatus.EQUILIBRIUM
+        assert list(run.events["kind"]) == ["I->II", "II->III", "III->II"], n_nodes
+        final = run.trajectory.iloc[-1]
+        assert final["regime"] == "II"
+        dzm.append(abs(final["zm"] - static.zm[0]))
+        assert rounds_to(dzm[-1], zm_quoted), (n_nodes, dzm[-1])
+        assert rounds_to(abs(final["h_tip"] - static.h_tip[0]), tip_quoted), (n_nodes, final["h_tip"])
+    assert all(math.log2(coarse / fine) > 1.85 for coarse, fine in zip(dzm, dzm[1:])), dzm
+
+
+def test_film_equilibrium_at_delta_3e_4():
+    """README (towards the sharp limit): the delta = 3e-4 run comes to rest at Zm = 0.57036, on the film
+    statics at 0.57037 (collocation); the same events as at delta = 0.01. 41 nodes: 0.570357 (0.570370)."""
+    from elastocap.statics.collocation import solve_film_continued
+
+    static = solve_film_continued(FIG4C["E"], FIG4C["B"], 3e-4, FIG4C["E"])
+    assert static.status[0] == "ok" and rounds_to(static.zm[0], "0.57037"), static.zm
+    run = simulate(**FIG4C, contact="film", delta=3e-4, n_nodes=41)
+    assert run.status == RunStatus.EQUILIBRIUM
+    assert list(run.events["kind"]) == ["I->II", "II->III", "III->II"]
+    assert rounds_to(run.trajectory["zm"].iloc[-1], "0.57036"), run.trajectory["zm"].iloc[-1]
+
+
+def _first_quiet(T, quantity, tol=1e-6):
+    """Index of the first step at which ``quantity`` < tol has held at every step since T/2 or earlier (a rest
+    rule applied to a recorded trajectory), or None."""
+    quiet = None
+    for i, (t, q) in enumerate(zip(T, quantity)):
+        if q >= tol:
+            quiet = None
+        elif quiet is None:
+            quiet = t
+        elif t >= 2.0 * quiet:
+            return i
+    return None
+
+
+def test_rest_is_reached_past_the_seepage_plateau():
+    """README: E = 83.46, B = 1.84, delta = 1e-3 (Tanner, h0/l = 0.0072) rests at Zm = 0.7315, its film statics
+    (collocation, 0.73148); the previous rule, |dZm/dT| < 1e-6 while T doubles, applied to the same
+    trajectory stops inside the seepage plateau at Zm = 0.612 (T = 8.8e4; 81 nodes, the default; 0.6139 at 41),
+    where T |dZm/dT| < 1e-6 (today's rule, the run's own stop) does not hold."""
+    from elastocap.statics.collocation import solve_film_continued
+
+    E, B, delta = 83.46, 1.84, 1e-3
+    static = solve_film_continued(E, B, delta, E)
+    assert static.status[0] == "ok" and rounds_to(static.zm[0], "0.7315"), static.zm
+    run = simulate(E, B, k=params.tanner_constant(E, 0.0072, 60.0), contact="film", delta=delta, n_nodes=81)
+    assert run.status == RunStatus.EQUILIBRIUM
+    tr = numeric(run)
+    T, zm, speed = tr["T"].to_numpy(), tr["zm"].to_numpy(), np.abs(tr["dzm_dT"].to_numpy())
+    assert rounds_to(zm[-1], "0.7315"), zm[-1]
+    old = _first_quiet(T, speed)
+    assert old is not None and rounds_to(zm[old], "0.612") and T[old] < 1e-1 * T[-1], (zm[old], T[old])
+    assert _first_quiet(T, T * speed) == len(T) - 1
 
 
 def test_same_inputs_same_trajectory_bit_for_bit():
     a = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
     b = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
     pd.testing.assert_frame_equal(a, b, check_exact=True)
+
+
+def test_a_dynamic_run_is_bit_identical_across_processes(tmp_path):
+    """The same simulate command in two fresh interpreters (different hash seeds) writes the same trajectory,
+    bit for bit, and the same as this process computes."""
+    import subprocess
+    import sys
+
+    from conftest import subprocess_env
+
+    args = ["--E", "11.4", "--B", "2", "--k", "0.0126", "--t-end", "1e-3", "--n-nodes", "21"]
+    frames = []
+    for seed in ("1", "2"):
+        out = tmp_path / f"run{seed}.parquet"
+        proc = subprocess.run([sys.executable, "-m", "elastocap", "simulate", *args, "--out", str(out)],
+                              capture_output=True, text=True, env={**subprocess_env(), "PYTHONHASHSEED": seed},
+                              timeout=300)
+        assert proc.returncode == 0, proc.stderr
+        frames.append(pd.read_parquet(out))
+    pd.testing.assert_frame_equal(frames[0], frames[1], check_exact=True)
+    here = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
+    assert np.array_equal(frames[0]["zm"].to_numpy(), here["zm"].to_numpy())
+    assert np.array_equal(frames[0]["T"].to_numpy(), here["T"].to_numpy())
 
 
 @pytest.mark.parametrize("zm0", [1e-3, 0.3])
@@ -284,6 +385,32 @@ def test_four_switches_within_1e_4_T_are_chattering():
     assert rapid_switching([1.0, 9.9995, 9.9996, 9.9998, 9.9999], T)       # the last four span 4e-4 <= 1e-3
     assert not rapid_switching([9.9995, 9.9996, 9.9998], T)                 # three switches only
     assert not rapid_switching([9.990, 9.9996, 9.9998, 9.9999], T)          # span 9.9e-3 > 1e-4 T
+
+
+def test_edge_released_is_the_zero_of_the_regime_III_edge_force():
+    """No configured case reaches III in the sharp model (the sharp runs of the default configuration, and
+    E = 120-300 with B = 2-8 at 41 nodes, all end I -> II stalled or in an interior contact before any III),
+    so no run exercises ``edge_released``; this checks the event itself: in III it is the edge force
+    H'''(Zc+) (the contact reaction) crossing zero downwards, and it ends the run as EDGE_RELEASED, not a
+    success."""
+    from elastocap.dynamics.contact import reaction, regime_events
+    from elastocap.dynamics.stepper import crossed
+
+    problem = ElastocapillaryProblem(192.0, 3.9, k=0.00075, n_nodes=12, regime="III")
+    (event, target), = [(e, t) for e, t in regime_events(problem) if e.name == "edge_released"]
+    assert RunStatus(target) == RunStatus.EDGE_RELEASED and not RunStatus(target).is_success
+    rng = np.random.default_rng(4)
+    lay = problem.layout
+    values = []
+    for force in (0.3, -0.2):
+        y = lay.empty()
+        y[lay.field("H")] = 0.5 + 0.3 * rng.random(lay.n_nodes)
+        y[lay.izm], y[lay.izc] = 0.6, 0.1
+        y[lay.index(0, "shear")] = force
+        assert event.function(0.0, y) == reaction(problem, y) == force
+        values.append(event.function(0.0, y))
+    assert crossed(event, values[0], values[1], armed=True)
+    assert not crossed(event, values[1], values[0], armed=True)
 
 
 def test_run_status_vocabulary():

@@ -7,47 +7,12 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_bvp
 from scipy.optimize import brentq, newton
 
+from helpers import static_bvp
 from elastocap.statics import exact as ex
 from elastocap.statics import roots, search
 from elastocap.statics.branch import Branches
-
-
-# ---------------------------------------------------------------- independent reference: solve_bvp
-
-def bvp_equilibrium(regime, E, B, zm, zc=0.0, n=60, tol=1e-8, max_nodes=20000):
-    """Solve the static problem of model.md section 2 directly with scipy.integrate.solve_bvp.
-
-    Wet region Z = z0 + (s - z0) xi and dry region Z = s + (1 - s) xi, both on xi in [0, 1]; unknowns
-    H..H''' in each; parameters s (and c in III). Boundary conditions: the regime's lower-end conditions,
-    continuity of H..H''' at the meniscus, the clamp H(1) = 1, H'(1) = 0 and B s H(s) = 1. No use of the
-    Table 1 matching formulas or of any polynomial of exact.py. zm, zc are the initial guesses; the initial
-    profile is the rigid one, H = 1 on the dry part and a linear ramp on the wet part.
-    """
-    G = B * E
-    three = regime == "III"
-
-    def rhs(xi, y, p):
-        s, c = p[0], (p[1] if three else 0.0)
-        Lw, Ld = s - c, 1.0 - s
-        Z = c + Lw * xi
-        return np.vstack([Lw * y[1], Lw * y[2], Lw * y[3], -Lw * G * Z,
-                          Ld * y[5], Ld * y[6], Ld * y[7], 0.0 * xi])
-
-    def bc(ya, yb, p):
-        s = p[0]
-        lower = {"I": [ya[2], ya[3]], "II": [ya[0], ya[2]], "III": [ya[0], ya[1], ya[2]]}[regime]
-        return np.array(lower + list(yb[:4] - ya[4:]) + [yb[4] - 1.0, yb[5], B * s * yb[0] - 1.0])
-
-    xi = np.linspace(0.0, 1.0, n)
-    y0 = np.zeros((8, n))
-    h_s = 1.0 / (B * zm)
-    y0[0] = (h_s if regime == "I" else 0.0) + (h_s - (h_s if regime == "I" else 0.0)) * xi
-    y0[4] = h_s + (1.0 - h_s) * xi
-    p0 = [zm, zc] if three else [zm]
-    return solve_bvp(rhs, bc, xi, y0, p=np.array(p0), tol=tol, max_nodes=max_nodes)
 
 
 def _branches_at(E, B, **kw):
@@ -86,27 +51,30 @@ BVP_POINTS = [(7.2, 1.7), (43.9, 2.8), (192.0, 3.9), (12.45, 8.38), (600.0, 8.0)
 
 @pytest.mark.parametrize("E,B", BVP_POINTS)
 def test_every_branch_solves_the_full_bvp(E, B):
+    """solve_bvp at tol 1e-10 from a guess 1 % (zc 3 %) off: the exact solution is piecewise polynomial, so
+    solve_bvp is far more accurate than its tolerance (observed <= 3.4e-11 in every quantity below); 1e-9
+    is the level at which the same BVP matches collocation (test_collocation.py)."""
     br = _branches_at(E, B)
     assert len(br) >= 1
     for k in range(len(br)):
         regime, zm, zc = br.regime[k], br.zm[k], br.zc[k]
-        sol = bvp_equilibrium(regime, E, B, zm * 1.01, zc * 1.03)
+        sol = static_bvp(regime, E, B, zm * 1.01, zc * 1.03, tol=1e-10)
         assert sol.status == 0, sol.message
-        np.testing.assert_allclose(sol.p[0], zm, atol=1e-6)
+        np.testing.assert_allclose(sol.p[0], zm, rtol=0, atol=1e-9)
         if regime == "III":
-            np.testing.assert_allclose(sol.p[1], zc, atol=1e-6)
+            np.testing.assert_allclose(sol.p[1], zc, rtol=0, atol=1e-9)
         Z = zc + (zm - zc) * sol.x
-        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z), sol.y[0], atol=1e-6)
-        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z, order=3), sol.y[3], atol=1e-4)
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z), sol.y[0], rtol=0, atol=1e-9)
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Z, order=3), sol.y[3], rtol=0, atol=1e-9)
         Zd = zm + (1 - zm) * sol.x
-        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Zd), sol.y[4], atol=1e-6)
+        np.testing.assert_allclose(ex.profile(regime, E, B, zm, zc, Zd), sol.y[4], rtol=0, atol=1e-9)
         if regime == "I":
-            np.testing.assert_allclose(br.h_tip[k], sol.y[0, 0], atol=1e-6)
+            np.testing.assert_allclose(br.h_tip[k], sol.y[0, 0], rtol=0, atol=1e-9)
         elif regime == "II":
-            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], atol=1e-4)
-            np.testing.assert_allclose(br.slope_tip[k], sol.y[1, 0], atol=1e-6)
+            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], rtol=0, atol=1e-9)
+            np.testing.assert_allclose(br.slope_tip[k], sol.y[1, 0], rtol=0, atol=1e-9)
         else:  # edge force = jump of H''' at Zc; H''' = 0 on the flat contact zone
-            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], rtol=1e-5)
+            np.testing.assert_allclose(br.tip_force[k], sol.y[3, 0], rtol=1e-9)
         assert br.residual[k] < 1e-10
 
 

@@ -1,7 +1,7 @@
 import pandas as pd
 
 from _common import setup_log
-from elastocap.config import grid_axis
+from elastocap.grids import grid_axis
 from elastocap.dynamics.options import SolverOptions
 from elastocap.io import write_table
 from elastocap.studies.contact_threshold import RUN_COLUMNS, THRESHOLD_COLUMNS, contact_threshold_curve
