@@ -37,6 +37,12 @@ ALPHA = 0.65
 T_PRIME_PREFACTOR = 0.25
 """Fig. 5: T' ~= 0.25 E^(-3/2), at zm ~= 0.5 l_ec."""
 
+T_PRIME_EXPONENT = -1.5
+"""Fig. 5 inset: the exponent of T' ~ E^(-3/2)."""
+
+TANNER_GAMMA_RANGE = (50.0, 70.0)
+"""Section 3: "simulations with 50 < Gamma < 70 give similar results" (Gamma = 60 in the paper's runs)."""
+
 REPORTED = {
     "fig2_points": ("Fig. 2", "number of (E, B) pairs in the map", 120000),
     "fig2_example_I": ("Fig. 2", "regime at (E, B) = (7.2, 1.7)", "I"),
@@ -54,6 +60,10 @@ REPORTED = {
     "fig5_alpha_t": ("Fig. 5", "t' = T/(k^2 E) at which the exact early prefactor alpha(t') = 0.65", None),
     "fig5_Tprime": ("Fig. 5", "prefactor c of T' = c E^(-3/2)", T_PRIME_PREFACTOR),
     "fig5_zm_prime": ("Fig. 5", "zm / l_ec at T'", 0.5),
+    "fig5_Tprime_exponent": ("Fig. 5", "exponent n of T' ~ E^n (free fit of ln T' against ln E)", T_PRIME_EXPONENT),
+    "fig5_viscosity_collapse": ("Fig. 5", "largest difference of (zm/l)(2E)^(-1/2) between V10, V50 and V100 at "
+                                "equal T (paper: the oils collapse)", None),
+    "tanner_gamma_similar": ("Section 3", "results at Gamma = 50, 60, 70 (criterion in the README)", "similar"),
     "fig5_max_E": ("Fig. 5", "largest E whose run reaches equilibrium", 35.0),
     "fig6_early_exponent": ("Fig. 6", "early exponent", STAGES["early"][0]),
     "fig6_early_prefactor": ("Fig. 6", "early prefactor c in Zm = c sqrt(2E) T^n", STAGES["early"][1]),

@@ -7,6 +7,11 @@ leaves the curve because of gravity (the rigid rise with gravity, paper eq. 4.2,
 or bending (the run leaves the rigid rise; measure E Zm, the scale of the tip deflection 1 - H(0) ~ E Zm / 6
 of paper eq. 4.1). With k = 0 the collapse is alpha = 1 (Zm = sqrt(2 E T)) and t' is infinite. The t' at
 which alpha takes a given value (0.65: t' = 0.3731) is ``rigid.early_prefactor_time``.
+
+The collapse of the three oils (paper Fig. 5: "the fluid viscosity enters the dynamics only through tau_ve"):
+``oil_groups`` finds the configured cases that differ only in the oil, ``collapse_difference`` measures the
+largest difference of Zm / sqrt(2E) = (zm/l)(2E)^(-1/2) between them at equal T, and ``at_density`` gives a
+case with another oil's density, so that the oils can be rerun at a common B (the density enters B only).
 """
 
 from __future__ import annotations
@@ -18,7 +23,10 @@ import pandas as pd
 
 from elastocap import paper
 from elastocap.rigid import early_prefactor, early_prefactor_ode, early_prefactor_time, rigid_rise
-from elastocap.analysis.measures import Measure, _fail, _first_crossing, _trajectory_arrays
+import json
+
+from elastocap.analysis.measures import Measure, _fail, _first_crossing, _trajectory_arrays, interpolate_zm
+from elastocap.params import resolve_fluid
 
 
 def collapse_time(T, E, k):
@@ -88,4 +96,113 @@ def alpha_curve(t_prime=None):
     return pd.DataFrame({"t_prime": t, "alpha": early_prefactor(t), "at_paper_alpha": t == t_paper})
 
 
-__all__ = ["collapse_time", "collapse_alpha", "departure_from_collapse", "alpha_curve"]
+def oil_groups(cases: dict) -> dict:
+    """label -> [case names]: the dimensional cases of ``cases`` (``dynamics.cases``) that name a ``fluid`` and
+    are otherwise identical (same length, h0, stiffness, contact model, film thickness, ...), at least two oils
+    to a group; the label is the sheet length in mm (with h0 when two groups share a length)."""
+    found = {}
+    for name in sorted(cases):
+        case = cases[name]
+        block = case.get("dimensional")
+        if not isinstance(block, dict) or "fluid" not in block:
+            continue
+        rest = {**case, "dimensional": {k: v for k, v in block.items() if k != "fluid"}}
+        found.setdefault(json.dumps(rest, sort_keys=True), []).append(name)
+    groups = []
+    for key, names in found.items():
+        if len({cases[n]["dimensional"]["fluid"] for n in names}) < 2:
+            continue
+        block = json.loads(key)["dimensional"]
+        groups.append((block["length"], block["h0"], names))
+    labels = {}
+    for length, h0, names in sorted(groups, key=lambda g: (g[0], g[1])):
+        label = f"l{1e3 * length:g}mm"
+        labels[label if label not in labels else f"{label}_h0{1e6 * h0:g}um"] = names
+    return labels
+
+
+def at_density(case: dict, fluid: str) -> dict:
+    """A copy of a dimensional case whose oil keeps its viscosity and surface tension but takes the density of
+    ``fluid``: the same E and k, and the B of ``fluid`` (B depends on the density, E and k do not)."""
+    block = dict(case["dimensional"])
+    own, other = resolve_fluid(block.pop("fluid"), None, None, None), resolve_fluid(fluid, None, None, None)
+    block.update(viscosity=own.viscosity, density=other.density, surface_tension=own.surface_tension)
+    return {**case, "dimensional": block}
+
+
+def collapse_difference(runs: dict) -> Measure:
+    """The largest difference of Zm / sqrt(2E) between the runs of ``runs`` (name -> (trajectory, E)) at equal
+    T: max over T of (max - min over the runs), at every sample time of any run inside the common range of
+    T > 0, each run evaluated there by ``measures.interpolate_zm``. details: the T of the maximum, the pair of
+    runs, the same difference relative to the mean of Zm / sqrt(2E) at that T ("relative") and the largest
+    relative difference over T ("max_relative")."""
+    if len(runs) < 2:
+        return _fail(f"{len(runs)} run(s): nothing to compare")
+    times = {}
+    for name, (trajectory, _) in runs.items():
+        _, T, _, _ = _trajectory_arrays(trajectory)
+        times[name] = T[T > 0]
+        if times[name].size < 2:
+            return _fail(f"run {name} has fewer than two samples with T > 0")
+    lo, hi = max(t[0] for t in times.values()), min(t[-1] for t in times.values())
+    T = np.unique(np.concatenate(list(times.values())))
+    T = T[(T >= lo) & (T <= hi)]
+    if T.size == 0:
+        return _fail("the runs share no time range")
+    names = list(runs)
+    y = np.array([interpolate_zm(runs[n][0], T) / math.sqrt(2.0 * float(runs[n][1])) for n in names])
+    spread = y.max(axis=0) - y.min(axis=0)
+    rel = spread / y.mean(axis=0)
+    i = int(np.argmax(spread))
+    return Measure(float(spread[i]), details=dict(
+        T=float(T[i]), pair=(names[int(np.argmax(y[:, i]))], names[int(np.argmin(y[:, i]))]),
+        relative=float(rel[i]), max_relative=float(rel.max()), T_max_relative=float(T[int(np.argmax(rel))]),
+        T_from=float(lo), T_to=float(hi)))
+
+
+COLLAPSE_COLUMNS = ["group", "length_mm", "cases", "fluids", "B", "E", "max_difference", "T_at_max", "pair",
+                    "relative_at_max", "max_relative", "common_B", "common_max_difference", "common_T_at_max",
+                    "common_max_relative", "part_due_to_B", "reason"]
+
+
+def collapse_rows(groups: dict, own: dict, common: dict, reference_fluid: str) -> list[dict]:
+    """One row (``COLLAPSE_COLUMNS``) per group of ``oil_groups``: ``collapse_difference`` of the oils at their
+    own B (``own``: case -> (trajectory, run parameters)) and at the B of ``reference_fluid`` (the reference
+    oil's run with the others' reruns ``common``, from ``at_density``); part_due_to_B is the fraction of the
+    difference that the common B removes, 1 - common / own."""
+    rows = []
+    for label, names in groups.items():
+        runs = {n: own[n] for n in names}
+        fluids = {n: str(runs[n][1].get("fluid")) for n in names}
+        d = collapse_difference({fluids[n]: (runs[n][0], runs[n][1]["E"]) for n in names})
+        row = dict(group=label, length_mm=1e3 * float(runs[names[0]][1]["length"]), cases=" ".join(names),
+                   fluids=" ".join(fluids[n] for n in names),
+                   B=" ".join(f"{fluids[n]}: {float(runs[n][1]['B']):.6g}" for n in names),
+                   E=" ".join(f"{fluids[n]}: {float(runs[n][1]['E']):.6g}" for n in names),
+                   max_difference=d.value, T_at_max=d.details.get("T", math.nan),
+                   pair=" - ".join(d.details.get("pair", ())), relative_at_max=d.details.get("relative", math.nan),
+                   max_relative=d.details.get("max_relative", math.nan), common_B=math.nan,
+                   common_max_difference=math.nan, common_T_at_max=math.nan, common_max_relative=math.nan,
+                   part_due_to_B=math.nan, reason=d.reason)
+        refs = [n for n in names if fluids[n] == reference_fluid]
+        others = [n for n in names if fluids[n] != reference_fluid]
+        if not refs:
+            row["reason"] = "; ".join(r for r in (row["reason"], f"no {reference_fluid} case: no common-B rerun") if r)
+        elif all(n in common for n in others):
+            at_common = {fluids[refs[0]]: (runs[refs[0]][0], runs[refs[0]][1]["E"])}
+            at_common.update({fluids[n]: (common[n][0], common[n][1]["E"]) for n in others})
+            c = collapse_difference(at_common)
+            row.update(common_B=float(runs[refs[0]][1]["B"]), common_max_difference=c.value,
+                       common_T_at_max=c.details.get("T", math.nan),
+                       common_max_relative=c.details.get("max_relative", math.nan))
+            if d.ok and c.ok and d.value > 0:
+                row["part_due_to_B"] = 1.0 - c.value / d.value
+            row["reason"] = "; ".join(r for r in (row["reason"], c.reason and f"common B: {c.reason}") if r)
+        else:
+            row["reason"] = "; ".join(r for r in (row["reason"], "common-B reruns missing") if r)
+        rows.append(row)
+    return rows
+
+
+__all__ = ["COLLAPSE_COLUMNS", "collapse_rows", "collapse_time", "collapse_alpha", "departure_from_collapse", "alpha_curve", "oil_groups", "at_density",
+           "collapse_difference"]

@@ -20,6 +20,7 @@ from elastocap import paper
 from elastocap.analysis.power_laws import TOL as PLATEAU_TOL
 from elastocap.analysis.film_thickness import spread
 from elastocap.analysis.measures import t_star
+from elastocap.analysis.tanner_sensitivity import SIMILAR_TOL, verdict as tanner_verdict
 from elastocap.rigid import early_prefactor, early_prefactor_time, rigid_rise
 
 PAPER = paper.REPORTED
@@ -181,10 +182,63 @@ def _post_contact_plateau(power_laws, row, case):
                     f"{stage} (power_laws.csv)")
 
 
+def _t_prime_exponent(table, departure):
+    """The free fit of ln T' against ln E (crossover.t_prime_exponent) at the threshold nearest ``departure``."""
+    if table is None or not len(table):
+        return Computed(math.nan, "no T' exponent table")
+    f = table.set_index("departure")
+    d = min(f.index, key=lambda x: abs(x - departure))
+    r = f.loc[d]
+    every = "; ".join(f"n = {f.loc[x, 'exponent']:.3g} [{f.loc[x, 'ci_low']:.3g}, {f.loc[x, 'ci_high']:.3g}] at "
+                      f"{100 * x:g} %" for x in f.index)
+    note = (f"least squares of ln T' on ln E over {int(r['n_runs'])} runs (E = {r['E_min']:.3g} to {r['E_max']:.3g}, "
+            f"B = {r['B_min']:.3g} to {r['B_max']:.3g}) at a {100 * d:g} % departure, "
+            f"{100 * r['confidence']:g} % intervals: {every}")
+    inside = [x for x in f.index if bool(f.loc[x, "paper_in_ci"])]
+    paper_n = float(r["paper_exponent"])
+    if inside:
+        reason = (f"the paper's {paper_n:g} lies within the {100 * r['confidence']:g} % interval at "
+                  + ", ".join(f"{100 * x:g} %" for x in inside) + f" ({every})")
+    else:
+        reason = f"the paper's {paper_n:g} lies outside the interval at every threshold ({every}): unexplained"
+    return Computed(float(r["exponent"]), note, reason)
+
+
+def _viscosity_collapse(table):
+    """The largest difference of Zm / sqrt(2E) between oils at equal T over the groups (collapse.collapse_rows)."""
+    if table is None or not len(table):
+        return Computed(math.nan, "no group of cases differing only in the oil")
+    ok = table[np.isfinite(table["max_difference"].astype(float))]
+    if not len(ok):
+        return Computed(math.nan, "; ".join(table["reason"].astype(str)))
+    top = ok.loc[ok["max_difference"].astype(float).idxmax()]
+    groups = "; ".join(
+        f"{r['group']}: {float(r['max_difference']):.3g} (max relative {100 * float(r['max_relative']):.3g} %), "
+        f"{float(r['common_max_difference']):.3g} at the common B = {float(r['common_B']):.4g}" for _, r in ok.iterrows())
+    part = float(top["part_due_to_B"])
+    return Computed(float(top["max_difference"]),
+                    f"group {top['group']} ({top['pair']}) at T = {float(top['T_at_max']):.3g}; rerun at the "
+                    f"{str(top['fluids']).split()[-1] if top['fluids'] else ''} B the difference is "
+                    f"{float(top['common_max_difference']):.3g}, so {100 * part:.4g} % of it is due to the oils' B "
+                    f"(viscosity_collapse.csv); per group: {groups}")
+
+
+def _tanner_gamma(table):
+    """The verdict of the Gamma study against the criterion fixed before it ran (tanner_sensitivity.verdict)."""
+    if table is None or not len(table):
+        return Computed(math.nan, "no Tanner sensitivity table")
+    value, text = tanner_verdict(table)
+    gammas = ", ".join(f"{g:g}" for g in sorted(table["tanner_gamma"].dropna().unique()))
+    note = (f"Gamma = {gammas} against each case's own Gamma: same final regime, status and contact, and every "
+            f"change at most {100 * SIMILAR_TOL:g} % (tanner_sensitivity.csv)")
+    return Computed(value, note, text)
+
+
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
                     film_thickness=None, edge=None, early_window=(1e-5, 1e-3),
-                    default_delta=None, touching_case=None, t_prime_departure=0.05):
+                    default_delta=None, touching_case=None, t_prime_departure=0.05, t_prime_exponent=None,
+                    tanner_sensitivity=None, viscosity_collapse=None):
     """id -> Computed(value, note, reason) for every row of PAPER (module docstring)."""
     out = {}
     nE, nB = regime_map["E"].nunique(), regime_map["B"].nunique()
@@ -290,6 +344,9 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
     else:
         out["fig5_Tprime"] = Computed(math.nan, "no T' table")
         out["fig5_zm_prime"] = Computed(math.nan, "no T' table")
+    out["fig5_Tprime_exponent"] = _t_prime_exponent(t_prime_exponent, t_prime_departure)
+    out["fig5_viscosity_collapse"] = _viscosity_collapse(viscosity_collapse)
+    out["tanner_gamma_similar"] = _tanner_gamma(tanner_sensitivity)
     if len(rest):
         top = rest.loc[rest["E"].idxmax()]
         statuses = m.groupby(m.get("contact", pd.Series("sharp", index=m.index)))["run_status"].agg(

@@ -4,7 +4,8 @@ T' is the first T at which Zm leaves the rigid-sheet rise with the same Tanner l
 the paper does not state by how much. ``t_prime_thresholds`` gives T' of one run at several thresholds
 (with zm / l_ec there: l_ec / l = E^(-1/4), so zm / l_ec = Zm E^(1/4); the paper's "zm ~ 0.5 l_ec"), and
 ``t_prime_prefactor`` fits c in T' = c E^(-3/2) over many runs at each threshold, with a confidence
-interval (``measures.fit_scaling``: geometric mean of T' E^(3/2), Student's t interval on the logs).
+interval (``measures.fit_scaling``: geometric mean of T' E^(3/2), Student's t interval on the logs);
+``t_prime_exponent`` fits the exponent itself (ln T' against ln E, free slope) against the paper's -3/2.
 """
 
 from __future__ import annotations
@@ -14,13 +15,18 @@ import math
 import numpy as np
 import pandas as pd
 
+from scipy.special import stdtrit
+
+from elastocap import paper
 from elastocap.rigid import rigid_rise
 from elastocap.analysis.measures import Measure, _trajectory_arrays, fit_scaling, t_prime
 
 DEPARTURES = (0.01, 0.05, 0.10)
 
-THRESHOLD_COLUMNS = ["case", "E", "departure", "T_prime", "direction", "zm", "zm_over_lec", "T_prime_E32",
+THRESHOLD_COLUMNS = ["case", "E", "B", "departure", "T_prime", "direction", "zm", "zm_over_lec", "T_prime_E32",
                      "reason"]
+EXPONENT_COLUMNS = ["departure", "exponent", "ci_low", "ci_high", "confidence", "prefactor", "n_runs", "E_min",
+                    "E_max", "B_min", "B_max", "rms_residual", "paper_exponent", "paper_in_ci", "reason"]
 PREFACTOR_COLUMNS = ["departure", "prefactor", "ci_low", "ci_high", "confidence", "n_runs", "log_std",
                      "zm_over_lec", "zm_over_lec_ci_low", "zm_over_lec_ci_high", "reason"]
 
@@ -48,7 +54,7 @@ def t_prime_thresholds(trajectory, params, departures=DEPARTURES, *, t_min=0.0):
         m = (Measure(math.nan, failure) if failure else
              t_prime(trajectory, params, departure=departure, rigid_zm=rigid_zm, t_min=t_min))
         z = m.details.get("zm", math.nan)
-        rows.append(dict(case=params.get("case", ""), E=E, departure=float(departure), T_prime=m.value,
+        rows.append(dict(case=params.get("case", ""), E=E, B=B, departure=float(departure), T_prime=m.value,
                          direction=m.details.get("direction", ""), zm=z, zm_over_lec=z * E**0.25,
                          T_prime_E32=m.value * E**1.5, reason=m.reason))
     return pd.DataFrame(rows, columns=THRESHOLD_COLUMNS)
@@ -92,5 +98,49 @@ def t_prime_prefactor(thresholds, *, confidence=0.95):
     return pd.DataFrame(rows, columns=PREFACTOR_COLUMNS)
 
 
-__all__ = ["DEPARTURES", "THRESHOLD_COLUMNS", "PREFACTOR_COLUMNS", "t_prime_thresholds", "representative_cases",
+def t_prime_exponent(thresholds, *, confidence=0.95, paper_exponent=paper.T_PRIME_EXPONENT):
+    """The exponent n of T' = c E^n (paper Fig. 5 inset: n = -3/2) fitted freely at each departure threshold.
+
+    Method: ordinary least squares of ln T' against ln E over the runs of ``thresholds`` (concatenated
+    ``t_prime_thresholds`` tables; rows with NaN T' are left out and counted in the reason); the
+    ``confidence`` interval of the slope is Student's t with n - 2 degrees of freedom times its standard
+    error s / sqrt(sum (x - mean x)^2), s^2 the residual variance with n - 2 degrees of freedom. It treats the
+    runs as independent scatter about one law (their B differ too, which the fit does not separate).
+    Returns a table with ``EXPONENT_COLUMNS``, one row a threshold; ``paper_in_ci`` says whether
+    ``paper_exponent`` lies in the interval.
+    """
+    rows = []
+    for departure, group in thresholds.groupby("departure", sort=True):
+        E = group["E"].to_numpy(float)
+        Tp = group["T_prime"].to_numpy(float)
+        B = group["B"].to_numpy(float)
+        ok = np.isfinite(E) & np.isfinite(Tp) & (E > 0) & (Tp > 0)
+        row = dict(departure=float(departure), exponent=math.nan, ci_low=math.nan, ci_high=math.nan,
+                   confidence=confidence, prefactor=math.nan, n_runs=int(ok.sum()), E_min=math.nan,
+                   E_max=math.nan, B_min=math.nan, B_max=math.nan, rms_residual=math.nan,
+                   paper_exponent=paper_exponent, paper_in_ci=False, reason="")
+        x, y = np.log(E[ok]), np.log(Tp[ok])
+        reasons = []
+        if x.size < 3 or np.ptp(x) == 0:
+            reasons.append(f"{x.size} runs with distinct E: need 3 for a slope with an interval")
+        else:
+            xc = x - x.mean()
+            slope = float(np.dot(xc, y - y.mean()) / np.dot(xc, xc))
+            intercept = float(y.mean() - slope * x.mean())
+            resid = y - intercept - slope * x
+            s2 = float(np.dot(resid, resid) / (x.size - 2))
+            half = float(stdtrit(x.size - 2, 0.5 + 0.5 * confidence) * math.sqrt(s2 / np.dot(xc, xc)))
+            row.update(exponent=slope, ci_low=slope - half, ci_high=slope + half, prefactor=math.exp(intercept),
+                       E_min=float(E[ok].min()), E_max=float(E[ok].max()), B_min=float(B[ok].min()),
+                       B_max=float(B[ok].max()), rms_residual=math.sqrt(float(np.mean(resid ** 2))),
+                       paper_in_ci=bool(slope - half <= paper_exponent <= slope + half))
+        missing = int((~ok).sum())
+        if missing:
+            reasons.append(f"{missing} runs without T' left out")
+        row["reason"] = "; ".join(reasons)
+        rows.append(row)
+    return pd.DataFrame(rows, columns=EXPONENT_COLUMNS)
+
+
+__all__ = ["DEPARTURES", "THRESHOLD_COLUMNS", "PREFACTOR_COLUMNS", "EXPONENT_COLUMNS", "t_prime_exponent", "t_prime_thresholds", "representative_cases",
            "t_prime_prefactor"]

@@ -105,6 +105,21 @@ def _first_crossing(x, y, level, dydx=None):
     return float(x0 + d * brentq(hermite, 0.0, 1.0, xtol=1e-15))
 
 
+def interpolate_zm(trajectory, T):
+    """Zm of a trajectory at times ``T`` inside its sampled range: the monotone piecewise-cubic (PCHIP)
+    interpolant of its samples (``_samples``: sorted, repeated times once); NaN outside the range."""
+    from scipy.interpolate import PchipInterpolator
+
+    _, Ts, zm, _ = _trajectory_arrays(trajectory)
+    T = np.asarray(T, dtype=float)
+    out = np.full(T.shape, math.nan)
+    if Ts.size < 2:
+        return out
+    inside = (T >= Ts[0]) & (T <= Ts[-1])
+    out[inside] = PchipInterpolator(Ts, zm)(T[inside])
+    return out
+
+
 def local_exponent(T, zm, *, dzm_dT=None, smoothing=0.0):
     """n(T) = d ln Zm / d ln T on the samples with T > 0 and Zm > 0; returns (T, n) for those samples.
 
@@ -564,5 +579,5 @@ def rigid_curve(params, T, zm0=0.0):
 
 __all__ = ["ANALYSIS_DEFAULTS", "Measure", "PowerLawFit", "BrokenPowerLawFit", "local_exponent",
            "trajectory_exponent", "final_exponent", "t_star", "t_prime", "fit_power_law",
-           "fit_broken_power_law", "crossover_time", "fit_scaling", "t_contact", "closest_approach", "tau_wait", "summarise",
+           "fit_broken_power_law", "crossover_time", "fit_scaling", "interpolate_zm", "t_contact", "closest_approach", "tau_wait", "summarise",
            "matching_equilibrium", "rigid_curve"]

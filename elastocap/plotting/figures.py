@@ -246,44 +246,100 @@ def _omitted(df, value, reason):
             + "; ".join(f"{n} x {r}" for r, n in reasons.items()) + ").")
 
 
-def fig3(measures, out_stem, *, h0=0.18e-3, formats=("png", "pdf"), dpi=150):
+def _default_runs(m, default_contact, default_delta):
+    """True for the rows run with the default contact model and film thickness (all rows when the table or
+    the call does not say which those are)."""
+    keep = np.ones(len(m), dtype=bool)
+    if default_contact is not None and "contact" in m.columns:
+        keep &= (m["contact"].astype(str) == default_contact).to_numpy()
+    if default_delta is not None and "delta" in m.columns:
+        delta = pd.to_numeric(m["delta"], errors="coerce").to_numpy(float)
+        keep &= ~np.isfinite(delta) | np.isclose(delta, default_delta, rtol=1e-9)
+    return keep
+
+
+def _ladder_markers(ax, ladder, x, y, norm, cmap):
+    """The runs off the default film thickness: faded markers, coloured by delta, sharp runs as grey crosses;
+    no line joins them. Returns the scatter of the film runs (for the colour bar) or None."""
+    film = ladder[np.isfinite(pd.to_numeric(ladder.get("delta", pd.Series(dtype=float)), errors="coerce"))] \
+        if "delta" in ladder.columns else ladder.iloc[:0]
+    sharp = ladder.drop(film.index)
+    scatter = None
+    for fluid in _fluids(film) if len(film) else []:
+        g = film[film["fluid"].astype(str) == fluid]
+        marker = FLUID_MARKERS.get(fluid, "o")
+        scatter = ax.scatter(g[x], g[y], c=g["delta"].astype(float), cmap=cmap, norm=norm, marker=marker,
+                             s=22, alpha=0.55, linewidths=0.8 if marker == "+" else 0.4, zorder=1)
+    if len(sharp):
+        ax.scatter(sharp[x], sharp[y], marker="x", color="0.55", s=18, alpha=0.7, zorder=1,
+                   label=r"sharp contact ($\delta \to 0$)")
+    return scatter
+
+
+def fig3(measures, out_stem, *, h0=0.18e-3, default_delta=None, default_contact=None, formats=("png", "pdf"),
+         dpi=150):
     """Paper Fig. 3: (a) t* in seconds against l in mm at h0 = 0.18 mm for V10, V50, V100;
     (b) t*/tau_r against B^2 E with t* = 3.6 tau_r (dotted) and t*/tau_r = B^2 E (solid).
 
     ``measures``: one row per case with length, h0, fluid, t_star_s, t_star_over_tau_r, B2E (from
-    ``measures.summarise``) and t_star_reason.
+    ``measures.summarise``), t_star_reason and, optionally, contact and delta. One series per fluid joins the
+    runs at ``default_contact`` and ``default_delta`` (the configured defaults) as the paper draws it; the
+    runs at other film thicknesses (the delta ladders) and the sharp runs are faded markers coloured by delta,
+    joined by no line.
     """
+    from matplotlib.colors import LogNorm
+
     m = measures.copy()
     if "B2E" not in m.columns:
         m["B2E"] = m["B"] ** 2 * m["E"]
+    m["length_mm"] = pd.to_numeric(m["length"], errors="coerce") * 1e3 if "length" in m.columns else math.nan
+    default = _default_runs(m, default_contact, default_delta)
+    deltas = pd.to_numeric(m.loc[~default, "delta"], errors="coerce") if "delta" in m.columns else pd.Series(dtype=float)
+    deltas = deltas[np.isfinite(deltas) & (deltas > 0)]
+    norm = LogNorm(deltas.min(), deltas.max()) if len(deltas) and deltas.min() < deltas.max() else \
+        LogNorm(deltas.min() / 3, deltas.min() * 3) if len(deltas) else None
+    cmap = colormaps["viridis"]
     with style.context():
         fig = style.figure("wide")
         ax_a, ax_b = fig.subplots(1, 2)
-        at_h0 = m[np.isclose(pd.to_numeric(m["h0"], errors="coerce"), h0, rtol=1e-6)]
-        drawn_a = _finite(at_h0, "t_star_s", "length")
+        at_h0 = np.isclose(pd.to_numeric(m["h0"], errors="coerce"), h0, rtol=1e-6)
+        drawn_a = _finite(m[at_h0 & default], "t_star_s", "length")
+        ladder_a = _finite(m[at_h0 & ~default], "t_star_s", "length")
         for fluid in _fluids(drawn_a):
             g = drawn_a[drawn_a["fluid"].astype(str) == fluid].sort_values("length")
-            ax_a.plot(g["length"] * 1e3, g["t_star_s"], ls="-", lw=0.8, label=fluid, **_fluid_style(fluid))
+            ax_a.plot(g["length_mm"], g["t_star_s"], ls="-", lw=0.8, label=fluid, zorder=2, **_fluid_style(fluid))
+        scatter = _ladder_markers(ax_a, ladder_a, "length_mm", "t_star_s", norm, cmap)
         ax_a.set(yscale="log", xlabel=r"sheet length $\ell$ (mm)", ylabel=r"$t^*$ (s)",
                  title=rf"(a) $h_0$ = {h0 * 1e3:g} mm")
-        if len(drawn_a):
+        if len(drawn_a) or len(ladder_a):
             ax_a.legend()
-        drawn_b = _finite(m, "t_star_over_tau_r", "B2E")
+        drawn_b = _finite(m[default], "t_star_over_tau_r", "B2E")
+        ladder_b = _finite(m[~default], "t_star_over_tau_r", "B2E")
         for fluid in _fluids(drawn_b):
             g = drawn_b[drawn_b["fluid"].astype(str) == fluid]
-            ax_b.plot(g["B2E"], g["t_star_over_tau_r"], ls="", label=fluid or "dimensionless",
+            ax_b.plot(g["B2E"], g["t_star_over_tau_r"], ls="", label=fluid or "dimensionless", zorder=2,
                       **_fluid_style(fluid))
-        x = (np.geomspace(max(drawn_b["B2E"].min() / 3, 1e-3), drawn_b["B2E"].max() * 3, 50)
-             if len(drawn_b) else np.geomspace(0.1, 1e3, 50))
+        scatter = _ladder_markers(ax_b, ladder_b, "B2E", "t_star_over_tau_r", norm, cmap) or scatter
+        both = pd.concat([drawn_b, ladder_b])
+        x = (np.geomspace(max(both["B2E"].min() / 3, 1e-3), both["B2E"].max() * 3, 50)
+             if len(both) else np.geomspace(0.1, 1e3, 50))
         ax_b.plot(x, np.full_like(x, 3.6), ":", color="k", label=r"$t^* = 3.6\,\tau_r$")
         ax_b.plot(x, x, "-", color="k", lw=1.0, label=r"$t^*/\tau_r = \mathcal{B}^2\mathcal{E}$")
         ax_b.set(xscale="log", yscale="log", xlabel=r"$\mathcal{B}^2\mathcal{E} = \tau_{ve}/\tau_r$",
                  ylabel=r"$t^*/\tau_r$", title="(b)")
         ax_b.legend()
+        if scatter is not None:
+            fig.colorbar(scatter, ax=[ax_a, ax_b], label=r"film thickness $\delta$ (other runs, faded)",
+                         shrink=0.9, pad=0.01)
         style.save(fig, out_stem, formats, dpi)
+    which = ("" if default_delta is None and default_contact is None else
+             f" Lines and solid markers: the runs at the default {default_contact or ''} contact"
+             + (f" with delta = {default_delta:g}" if default_delta is not None else "") + ", one series per fluid;"
+             f" faded markers, coloured by delta and joined by no line: {len(ladder_b)} runs at other film "
+             "thicknesses or with sharp contact (grey crosses).")
     return ("Time to reach equilibrium, t* = first time zm reaches 99 % of its final value. (a) t* in seconds "
             f"against the sheet length for h0 = {h0 * 1e3:g} mm ({len(drawn_a)} cases). (b) t*/tau_r against "
-            f"B^2 E ({len(drawn_b)} cases); dotted t* = 3.6 tau_r (rigid sheets), solid t* = tau_ve."
+            f"B^2 E ({len(drawn_b)} cases); dotted t* = 3.6 tau_r (rigid sheets), solid t* = tau_ve." + which
             + _omitted(m, "t_star_over_tau_r", "t_star_reason"))
 
 

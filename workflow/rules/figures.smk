@@ -69,6 +69,7 @@ rule figure_fig3:
         report(figure_files("fig3_equilibrium_time"), caption="../report/fig3.rst", category="Dynamics"),
     params:
         figures=FIGURES,
+        solver=canonical({k: config["dynamics"]["solver"][k] for k in ("contact", "delta")}),
     log:
         "logs/figures/fig3.log",
     script:

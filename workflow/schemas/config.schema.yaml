@@ -190,6 +190,38 @@ properties:
                  description: "local error tolerance of the map's runs (final regimes and relations agree with 1e-6)"}
           chunks: {type: integer, minimum: 1, maximum: 100000, default: 8}
         default: {}
+      tanner_sensitivity:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          the paper's "50 < Gamma < 70 give similar results": the listed cases and the contact threshold rerun
+          at each Tanner Gamma (results/tables/tanner_sensitivity.csv; a case of dynamics.cases missing from
+          the list is reported as not run)
+        properties:
+          enabled: {type: boolean, default: true}
+          gammas:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+            minItems: 1
+            uniqueItems: true
+            default: [50.0, 60.0, 70.0]
+          cases:
+            type: array
+            items: {type: string}
+            uniqueItems: true
+            default: [fig4a, fig4b, fig4c, fig6_touching]
+          threshold: {type: boolean, default: true, description: also bisect dynamics.contact_threshold at each Gamma}
+      viscosity_collapse:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          the oils' collapse (paper Fig. 5): cases of dynamics.cases that differ only in the fluid compared at
+          equal T, and rerun with the density of reference_fluid (a common B) (results/tables/viscosity_collapse.csv)
+        properties:
+          enabled: {type: boolean, default: true}
+          reference_fluid: {$ref: "#/$defs/fluid_name", default: V100}
       cases:
         type: object
         default: {}

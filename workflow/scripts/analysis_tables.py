@@ -3,7 +3,8 @@ import pandas as pd
 
 from _common import setup_log
 from elastocap.analysis.collapse import alpha_curve, departure_from_collapse
-from elastocap.analysis.crossover import DEPARTURES, representative_cases, t_prime_prefactor, t_prime_thresholds
+from elastocap.analysis.crossover import (DEPARTURES, representative_cases, t_prime_exponent, t_prime_prefactor,
+                                         t_prime_thresholds)
 from elastocap.analysis.measures import ANALYSIS_DEFAULTS
 from elastocap.analysis.power_laws import power_law_table
 from elastocap.io import read_json, read_table, write_table
@@ -30,5 +31,6 @@ write_table(laws, snakemake.output.power_laws)
 write_table(thresholds, snakemake.output.t_prime)
 distinct = representative_cases(pd.DataFrame(runs), snakemake.params.default_delta)
 write_table(t_prime_prefactor(thresholds[thresholds["case"].isin(distinct)]), snakemake.output.t_prime_fits)
+write_table(t_prime_exponent(thresholds[thresholds["case"].isin(distinct)]), snakemake.output.t_prime_exponent)
 write_table(pd.DataFrame(collapse), snakemake.output.collapse)
 write_table(alpha_curve(), snakemake.output.alpha_curve)

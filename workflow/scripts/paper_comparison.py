@@ -14,7 +14,10 @@ values = computed_values(regime_map=read_table(inp.regime_map), example_profiles
                          t_prime_fits=read_table(inp.t_prime_fits), film_thickness=read_table(inp.film_thickness),
                          early_window=tuple(snakemake.params.early_window),
                          default_delta=snakemake.params.default_delta, touching_case=figures["fig6_touching_case"],
-                         t_prime_departure=snakemake.params.t_prime_departure)
+                         t_prime_departure=snakemake.params.t_prime_departure,
+                         t_prime_exponent=read_table(inp.t_prime_exponent),
+                         tanner_sensitivity=read_table(inp.tanner_sensitivity),
+                         viscosity_collapse=read_table(inp.viscosity_collapse))
 table = comparison_table(values)
 write_table(table.astype({"paper": str, "computed": str}), snakemake.output.csv)
 write_text(to_markdown(table), snakemake.output.md)
