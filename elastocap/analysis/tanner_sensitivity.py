@@ -25,8 +25,12 @@ from elastocap.params import TANNER_GAMMA
 SIMILAR_TOL = 0.10
 TIMES = ("t_star", "t_prime", "t_contact")
 COLUMNS = ["case", "tanner_gamma", "reference_gamma", "E", "B", "k", "run_status", "final_regime", "touched",
-           "t_star", "t_prime", "t_contact", "E_c", "zm_max_rel_diff", "T_at_max_diff", "t_star_rel_change",
-           "t_prime_rel_change", "t_contact_rel_change", "E_c_rel_change", "same_outcome", "similar", "reason"]
+           "t_star", "t_prime", "t_contact", "E_c", "zm_max_rel_diff", "T_at_max_diff", "T_tanner",
+           "zm_max_rel_diff_after_tanner", "t_star_rel_change", "t_prime_rel_change", "t_contact_rel_change",
+           "E_c_rel_change", "same_outcome", "similar", "reason"]
+CHECK_COLUMNS = ["check_final_regime", "check_run_status", "check_zm_max_rel_diff", "check_t_star_rel_change",
+                 "check_t_prime_rel_change", "check_t_contact_rel_change", "check_similar", "resolutions_agree",
+                 "check_reason"]
 
 
 def case_tanner_gamma(case: dict):
@@ -46,14 +50,14 @@ def with_tanner_gamma(case: dict, gamma: float) -> dict:
     return {**case, form: {**case[form], "tanner_gamma": float(gamma)}}
 
 
-def max_relative_difference(trajectory: pd.DataFrame, reference: pd.DataFrame) -> Measure:
-    """max |Zm(T) - Zm_ref(T)| / Zm_ref(T) over the samples of both runs in their common range of T > 0, each
-    run evaluated there by ``measures.interpolate_zm``; details give the T of the maximum and the range."""
+def max_relative_difference(trajectory: pd.DataFrame, reference: pd.DataFrame, *, T_min=0.0) -> Measure:
+    """max |Zm(T) - Zm_ref(T)| / Zm_ref(T) over the samples of both runs in their common range of T > T_min,
+    each run evaluated there by ``measures.interpolate_zm``; details give the T of the maximum and the range."""
     _, T1, _, _ = _trajectory_arrays(trajectory)
     _, T0, _, _ = _trajectory_arrays(reference)
-    T1, T0 = T1[T1 > 0], T0[T0 > 0]
+    T1, T0 = T1[T1 > max(T_min, 0.0)], T0[T0 > max(T_min, 0.0)]
     if T1.size < 2 or T0.size < 2:
-        return _fail("fewer than two samples with T > 0 in a run")
+        return _fail(f"fewer than two samples with T > {max(T_min, 0.0):g} in a run")
     lo, hi = max(T0[0], T1[0]), min(T0[-1], T1[-1])
     T = np.unique(np.concatenate([T0, T1]))
     T = T[(T >= lo) & (T <= hi)]
@@ -82,11 +86,14 @@ def compare_runs(case, gamma, reference_gamma, measures: dict, reference_measure
     ``reference_gamma``; ``measures`` are the rows of ``case.case_measures`` of the two runs."""
     m, r = measures, reference_measures
     diff = max_relative_difference(trajectory, reference_trajectory)
+    T_tanner = float(r["k"]) ** 2 * float(r["E"])
+    after = max_relative_difference(trajectory, reference_trajectory, T_min=T_tanner)
     row = dict(case=case, tanner_gamma=float(gamma), reference_gamma=float(reference_gamma), E=float(m["E"]),
                B=float(m["B"]), k=float(m["k"]), run_status=str(m["run_status"]),
                final_regime=str(m["final_regime"]), touched=_touched(m),
                **{name: float(m[name]) for name in TIMES}, E_c=math.nan,
-               zm_max_rel_diff=diff.value, T_at_max_diff=diff.details.get("T", math.nan),
+               zm_max_rel_diff=diff.value, T_at_max_diff=diff.details.get("T", math.nan), T_tanner=T_tanner,
+               zm_max_rel_diff_after_tanner=after.value,
                **{f"{name}_rel_change": _rel_change(m[name], r[name]) for name in TIMES}, E_c_rel_change=math.nan)
     problems = []
     for key in ("run_status", "final_regime"):
@@ -108,6 +115,20 @@ def compare_runs(case, gamma, reference_gamma, measures: dict, reference_measure
     row["similar"] = not problems
     row["reason"] = "; ".join(problems)
     return row
+
+
+def with_check(row: dict, check: dict) -> dict:
+    """``row`` completed with ``CHECK_COLUMNS`` from ``check``, the same comparison at the second resolution:
+    resolutions_agree when the two give the same outcome (final regime, status, contact) at this Gamma and the
+    same answer to "similar"."""
+    out = dict(row, check_final_regime=check["final_regime"], check_run_status=check["run_status"],
+               check_zm_max_rel_diff=check["zm_max_rel_diff"],
+               **{f"check_{name}_rel_change": check[f"{name}_rel_change"] for name in TIMES},
+               check_similar=check["similar"], check_reason=check["reason"])
+    out["resolutions_agree"] = bool(check["final_regime"] == row["final_regime"]
+                                    and check["run_status"] == row["run_status"]
+                                    and check["touched"] == row["touched"] and check["similar"] == row["similar"])
+    return out
 
 
 def compare_thresholds(gamma, reference_gamma, summary: dict, reference: dict) -> dict:
@@ -143,6 +164,10 @@ def verdict(table: pd.DataFrame) -> tuple[str, str]:
             if c.notna().any():
                 parts.append(f"largest change in {name} {100 * c.max():.3g} %")
         parts.append(f"same outcome in {int(runs['same_outcome'].sum())} of {len(runs)} runs")
+        if "resolutions_agree" in runs and runs["resolutions_agree"].notna().any():
+            agree = runs["resolutions_agree"].astype("boolean")
+            parts.append(f"outcome and verdict the same at the second resolution in {int(agree.sum())} of "
+                         f"{int(agree.notna().sum())} runs")
     thr = other[other["case"].astype(str).str.startswith("contact_threshold")]
     for _, r in thr.iterrows():
         parts.append(f"E_c at Gamma = {r['tanner_gamma']:g}: {r['E_c']:.4g} ({100 * r['E_c_rel_change']:+.3g} %)")
@@ -155,5 +180,5 @@ def verdict(table: pd.DataFrame) -> tuple[str, str]:
     return "similar", text
 
 
-__all__ = ["SIMILAR_TOL", "COLUMNS", "case_tanner_gamma", "with_tanner_gamma", "max_relative_difference",
+__all__ = ["SIMILAR_TOL", "COLUMNS", "CHECK_COLUMNS", "with_check", "case_tanner_gamma", "with_tanner_gamma", "max_relative_difference",
            "compare_runs", "compare_thresholds", "verdict"]

@@ -25,6 +25,14 @@ def tanner_run_files(name):
     return files
 
 
+def tanner_check_files(name):
+    """(case, Gamma) -> the run's file at the check resolution (dynamics.tanner_sensitivity.check)."""
+    if not (TANNER["enabled"] and TANNER["check"]):
+        return {}
+    return {key: f"results/studies/tanner_gamma_check/{key[0]}/gamma_{gamma_label(key[1])}/{name}"
+            for key in tanner_run_files(name)}
+
+
 def tanner_threshold_files():
     """Gamma -> the contact-threshold summary at that Gamma (the default one at its own Gamma)."""
     if not (TANNER["enabled"] and TANNER["threshold"] and THRESHOLD["enabled"]):
@@ -62,6 +70,29 @@ rule tanner_simulate:
         "../scripts/dynamics_simulate.py"
 
 
+rule tanner_simulate_check:
+    output:
+        parameters="results/studies/tanner_gamma_check/{case}/gamma_{gamma}/parameters.json",
+        trajectory="results/studies/tanner_gamma_check/{case}/gamma_{gamma}/trajectory.parquet",
+        profiles="results/studies/tanner_gamma_check/{case}/gamma_{gamma}/profiles.parquet",
+        events="results/studies/tanner_gamma_check/{case}/gamma_{gamma}/events.csv",
+        result="results/studies/tanner_gamma_check/{case}/gamma_{gamma}/result.json",
+    wildcard_constraints:
+        case="[^/]+",
+        gamma="[0-9.e+]+",
+    params:
+        run=lambda wc: canonical({**resolve_case(with_tanner_gamma(config["dynamics"]["cases"][wc.case], float(wc.gamma)),
+                                                 config["dynamics"]["solver"]), "n_nodes": TANNER["check"]["n_nodes"]}),
+        solver=canonical({**config["dynamics"]["solver"], "rtol": TANNER["check"]["rtol"]}) if TANNER["check"] else {},
+        code=DYNAMICS_CODE,
+    log:
+        "logs/studies/tanner_gamma_check/{case}/gamma_{gamma}.log",
+    benchmark:
+        "logs/benchmarks/tanner_simulate_check/{case}_gamma_{gamma}.tsv"
+    script:
+        "../scripts/dynamics_simulate.py"
+
+
 rule tanner_contact_threshold:
     output:
         summary="results/studies/tanner_gamma/contact_threshold_gamma_{gamma}.csv",
@@ -85,6 +116,9 @@ rule tanner_sensitivity:
         trajectories=list(tanner_run_files("trajectory.parquet").values()),
         results=list(tanner_run_files("result.json").values()),
         events=list(tanner_run_files("events.csv").values()),
+        check_trajectories=list(tanner_check_files("trajectory.parquet").values()),
+        check_results=list(tanner_check_files("result.json").values()),
+        check_events=list(tanner_check_files("events.csv").values()),
         thresholds=list(tanner_threshold_files().values()),
         measures="results/tables/dynamics_measures.parquet",
     output:

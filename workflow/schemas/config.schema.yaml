@@ -212,6 +212,17 @@ properties:
             uniqueItems: true
             default: [fig4a, fig4b, fig4c, fig6_touching]
           threshold: {type: boolean, default: true, description: also bisect dynamics.contact_threshold at each Gamma}
+          check:
+            type: [object, "null"]
+            additionalProperties: false
+            default: {n_nodes: 41, rtol: 1.0e-5}
+            description: >
+              a second resolution for every run of the study (its own run at each Gamma, the reference included),
+              so that the outcome and the changes are reported at two resolutions; null to skip
+            properties:
+              n_nodes: {type: integer, minimum: 8, maximum: 4000}
+              rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+            required: [n_nodes, rtol]
       viscosity_collapse:
         type: object
         additionalProperties: false
