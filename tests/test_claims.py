@@ -183,3 +183,29 @@ def test_comparison_rows_for_the_claims():
     assert rows.loc["fig5_Tprime_exponent", "reason"].endswith("unexplained")
     assert rows.loc["fig5_viscosity_collapse", "computed"] == pytest.approx(0.05)
     assert "100 % of it is due to the oils' B" in rows.loc["fig5_viscosity_collapse", "note"]
+
+
+def test_fig3_lines_join_only_the_default_film_thickness(tmp_path, monkeypatch):
+    """Paper Fig. 3 draws one series per oil: the delta ladders (and sharp runs) are markers on no line."""
+    from elastocap.plotting import figures
+
+    rows = []
+    for fluid in ("V10", "V100"):
+        for length in (0.02, 0.03, 0.04):
+            rows.append(dict(fluid=fluid, length=length, h0=1.8e-4, E=10 * length / 0.02, B=2.0, contact="film",
+                             delta=1e-2, t_star_s=100 * length, t_star_over_tau_r=50 * length, t_star_reason=""))
+    for delta, length in ((1e-3, 0.03), (1e-1, 0.03), (3e-1, 0.04)):
+        rows.append(dict(rows[-1], length=length, delta=delta, t_star_s=7.0 * delta, t_star_over_tau_r=3 * delta))
+    rows.append(dict(rows[-1], contact="sharp", delta=math.nan, t_star_s=0.5, t_star_over_tau_r=0.2))
+    captured = {}
+    monkeypatch.setattr(figures.style, "save", lambda fig, *a, **k: captured.setdefault("fig", fig))
+    caption = figures.fig3(pd.DataFrame(rows), tmp_path / "f3", default_delta=1e-2, default_contact="film")
+    ax_a = captured["fig"].axes[0]
+    lines = [ln for ln in ax_a.get_lines() if len(ln.get_xdata()) > 1]
+    assert len(lines) == 2
+    for line in lines:
+        assert sorted(line.get_xdata()) == [20.0, 30.0, 40.0]
+        assert set(line.get_ydata()) <= {2.0, 3.0, 4.0}
+    ladder = [c for c in ax_a.collections if len(c.get_offsets())]
+    assert sum(len(c.get_offsets()) for c in ladder) == 4
+    assert "4 runs at other film thicknesses or with sharp contact" in caption

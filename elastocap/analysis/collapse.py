@@ -160,7 +160,7 @@ def collapse_difference(runs: dict) -> Measure:
         T_from=float(lo), T_to=float(hi)))
 
 
-COLLAPSE_COLUMNS = ["group", "length_mm", "cases", "fluids", "B", "E", "max_difference", "T_at_max", "pair",
+COLLAPSE_COLUMNS = ["group", "length_mm", "cases", "fluids", "B", "E", "B_rel_spread", "max_difference", "T_at_max", "pair",
                     "relative_at_max", "max_relative", "common_B", "common_max_difference", "common_T_at_max",
                     "common_max_relative", "part_due_to_B", "reason"]
 
@@ -169,7 +169,7 @@ def collapse_rows(groups: dict, own: dict, common: dict, reference_fluid: str) -
     """One row (``COLLAPSE_COLUMNS``) per group of ``oil_groups``: ``collapse_difference`` of the oils at their
     own B (``own``: case -> (trajectory, run parameters)) and at the B of ``reference_fluid`` (the reference
     oil's run with the others' reruns ``common``, from ``at_density``); part_due_to_B is the fraction of the
-    difference that the common B removes, 1 - common / own."""
+    difference that the common B removes, 1 - common / own; B_rel_spread is (max B - min B) / max B."""
     rows = []
     for label, names in groups.items():
         runs = {n: own[n] for n in names}
@@ -179,6 +179,7 @@ def collapse_rows(groups: dict, own: dict, common: dict, reference_fluid: str) -
                    fluids=" ".join(fluids[n] for n in names),
                    B=" ".join(f"{fluids[n]}: {float(runs[n][1]['B']):.6g}" for n in names),
                    E=" ".join(f"{fluids[n]}: {float(runs[n][1]['E']):.6g}" for n in names),
+                   B_rel_spread=float(np.ptp([runs[n][1]["B"] for n in names]) / max(runs[n][1]["B"] for n in names)),
                    max_difference=d.value, T_at_max=d.details.get("T", math.nan),
                    pair=" - ".join(d.details.get("pair", ())), relative_at_max=d.details.get("relative", math.nan),
                    max_relative=d.details.get("max_relative", math.nan), common_B=math.nan,
