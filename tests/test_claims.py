@@ -143,6 +143,11 @@ def test_t_prime_exponent_of_an_exact_power_law():
     r = fit.iloc[0]
     assert r["exponent"] == pytest.approx(-1.5, abs=1e-12) and r["prefactor"] == pytest.approx(0.25, rel=1e-12)
     assert r["ci_high"] - r["ci_low"] < 1e-10 and r["n_runs"] == 4
+    bent = np.where(E > 35, 3.0, 1.0) * 0.25 * E**-1.5
+    window = crossover.t_prime_exponent(thresholds(E, bent), E_max=35.0).iloc[0]
+    assert window["exponent"] == pytest.approx(-1.5, abs=1e-12) and window["n_runs"] == 3
+    assert window["E_window_max"] == 35.0 and window["E_max"] == 20.0
+    assert crossover.t_prime_exponent(thresholds(E, bent)).iloc[0]["exponent"] > -1.5
 
 
 def test_t_prime_exponent_interval_is_the_regression_interval():

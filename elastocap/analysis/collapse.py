@@ -161,7 +161,7 @@ def collapse_difference(runs: dict) -> Measure:
 
 
 COLLAPSE_COLUMNS = ["group", "length_mm", "cases", "fluids", "B", "E", "B_rel_spread", "max_difference", "T_at_max", "pair",
-                    "relative_at_max", "max_relative", "common_B", "common_max_difference", "common_T_at_max",
+                    "relative_at_max", "max_relative", "common_B_fluid", "common_B", "common_max_difference", "common_T_at_max",
                     "common_max_relative", "part_due_to_B", "reason"]
 
 
@@ -182,7 +182,8 @@ def collapse_rows(groups: dict, own: dict, common: dict, reference_fluid: str) -
                    B_rel_spread=float(np.ptp([runs[n][1]["B"] for n in names]) / max(runs[n][1]["B"] for n in names)),
                    max_difference=d.value, T_at_max=d.details.get("T", math.nan),
                    pair=" - ".join(d.details.get("pair", ())), relative_at_max=d.details.get("relative", math.nan),
-                   max_relative=d.details.get("max_relative", math.nan), common_B=math.nan,
+                   max_relative=d.details.get("max_relative", math.nan), common_B_fluid=reference_fluid,
+                   common_B=math.nan,
                    common_max_difference=math.nan, common_T_at_max=math.nan, common_max_relative=math.nan,
                    part_due_to_B=math.nan, reason=d.reason)
         refs = [n for n in names if fluids[n] == reference_fluid]

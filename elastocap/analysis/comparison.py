@@ -183,24 +183,35 @@ def _post_contact_plateau(power_laws, row, case):
 
 
 def _t_prime_exponent(table, departure):
-    """The free fit of ln T' against ln E (crossover.t_prime_exponent) at the threshold nearest ``departure``."""
+    """The free fit of ln T' against ln E (crossover.t_prime_exponent) at the threshold nearest ``departure``,
+    over all runs; fits over a narrower E window (E_window_max finite) are quoted in the reason."""
     if table is None or not len(table):
         return Computed(math.nan, "no T' exponent table")
-    f = table.set_index("departure")
+    window = table["E_window_max"].astype(float) if "E_window_max" in table else pd.Series(math.inf, index=table.index)
+
+    def listing(t):
+        return "; ".join(f"n = {r['exponent']:.3g} [{r['ci_low']:.3g}, {r['ci_high']:.3g}] at {100 * r['departure']:g} %"
+                         for _, r in t.sort_values("departure").iterrows())
+
+    full, narrow = table[~np.isfinite(window)], table[np.isfinite(window)]
+    f = full.set_index("departure")
     d = min(f.index, key=lambda x: abs(x - departure))
     r = f.loc[d]
-    every = "; ".join(f"n = {f.loc[x, 'exponent']:.3g} [{f.loc[x, 'ci_low']:.3g}, {f.loc[x, 'ci_high']:.3g}] at "
-                      f"{100 * x:g} %" for x in f.index)
+    every = listing(full)
     note = (f"least squares of ln T' on ln E over {int(r['n_runs'])} runs (E = {r['E_min']:.3g} to {r['E_max']:.3g}, "
             f"B = {r['B_min']:.3g} to {r['B_max']:.3g}) at a {100 * d:g} % departure, "
             f"{100 * r['confidence']:g} % intervals: {every}")
-    inside = [x for x in f.index if bool(f.loc[x, "paper_in_ci"])]
     paper_n = float(r["paper_exponent"])
+    inside = [f"{100 * x['departure']:g} %" + ("" if math.isinf(float(x.get("E_window_max", math.inf))) else
+                                                f" (E <= {float(x['E_window_max']):g})")
+              for _, x in table.iterrows() if bool(x["paper_in_ci"])]
+    alt = "".join(f"; over E <= {w:g} only: {listing(narrow[narrow['E_window_max'] == w])}"
+                  for w in sorted(narrow["E_window_max"].unique()))
     if inside:
-        reason = (f"the paper's {paper_n:g} lies within the {100 * r['confidence']:g} % interval at "
-                  + ", ".join(f"{100 * x:g} %" for x in inside) + f" ({every})")
+        reason = (f"the paper's {paper_n:g} lies within the {100 * r['confidence']:g} % interval at " + ", ".join(inside)
+                  + f" ({every}{alt})")
     else:
-        reason = f"the paper's {paper_n:g} lies outside the interval at every threshold ({every}): unexplained"
+        reason = f"the paper's {paper_n:g} lies outside the interval at every threshold ({every}{alt}): unexplained"
     return Computed(float(r["exponent"]), note, reason)
 
 
@@ -218,7 +229,7 @@ def _viscosity_collapse(table):
     part = float(top["part_due_to_B"])
     return Computed(float(top["max_difference"]),
                     f"group {top['group']} ({top['pair']}) at T = {float(top['T_at_max']):.3g}; rerun at the "
-                    f"{str(top['fluids']).split()[-1] if top['fluids'] else ''} B the difference is "
+                    f"{top['common_B_fluid']} B the difference is "
                     f"{float(top['common_max_difference']):.3g}, so {100 * part:.4g} % of it is due to the oils' B "
                     f"(viscosity_collapse.csv); per group: {groups}")
 

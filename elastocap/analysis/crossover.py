@@ -25,7 +25,7 @@ DEPARTURES = (0.01, 0.05, 0.10)
 
 THRESHOLD_COLUMNS = ["case", "E", "B", "departure", "T_prime", "direction", "zm", "zm_over_lec", "T_prime_E32",
                      "reason"]
-EXPONENT_COLUMNS = ["departure", "exponent", "ci_low", "ci_high", "confidence", "prefactor", "n_runs", "E_min",
+EXPONENT_COLUMNS = ["departure", "E_window_max", "exponent", "ci_low", "ci_high", "confidence", "prefactor", "n_runs", "E_min",
                     "E_max", "B_min", "B_max", "rms_residual", "paper_exponent", "paper_in_ci", "reason"]
 PREFACTOR_COLUMNS = ["departure", "prefactor", "ci_low", "ci_high", "confidence", "n_runs", "log_std",
                      "zm_over_lec", "zm_over_lec_ci_low", "zm_over_lec_ci_high", "reason"]
@@ -98,14 +98,15 @@ def t_prime_prefactor(thresholds, *, confidence=0.95):
     return pd.DataFrame(rows, columns=PREFACTOR_COLUMNS)
 
 
-def t_prime_exponent(thresholds, *, confidence=0.95, paper_exponent=paper.T_PRIME_EXPONENT):
+def t_prime_exponent(thresholds, *, confidence=0.95, paper_exponent=paper.T_PRIME_EXPONENT, E_max=math.inf):
     """The exponent n of T' = c E^n (paper Fig. 5 inset: n = -3/2) fitted freely at each departure threshold.
 
     Method: ordinary least squares of ln T' against ln E over the runs of ``thresholds`` (concatenated
     ``t_prime_thresholds`` tables; rows with NaN T' are left out and counted in the reason); the
     ``confidence`` interval of the slope is Student's t with n - 2 degrees of freedom times its standard
     error s / sqrt(sum (x - mean x)^2), s^2 the residual variance with n - 2 degrees of freedom. It treats the
-    runs as independent scatter about one law (their B differ too, which the fit does not separate).
+    runs as independent scatter about one law (their B differ too, which the fit does not separate). Only runs
+    with E <= ``E_max`` enter (``E_window_max``; e.g. the paper's range, E up to ``paper.REPORTED['fig5_max_E']``).
     Returns a table with ``EXPONENT_COLUMNS``, one row a threshold; ``paper_in_ci`` says whether
     ``paper_exponent`` lies in the interval.
     """
@@ -114,8 +115,9 @@ def t_prime_exponent(thresholds, *, confidence=0.95, paper_exponent=paper.T_PRIM
         E = group["E"].to_numpy(float)
         Tp = group["T_prime"].to_numpy(float)
         B = group["B"].to_numpy(float)
-        ok = np.isfinite(E) & np.isfinite(Tp) & (E > 0) & (Tp > 0)
-        row = dict(departure=float(departure), exponent=math.nan, ci_low=math.nan, ci_high=math.nan,
+        ok = np.isfinite(E) & np.isfinite(Tp) & (E > 0) & (Tp > 0) & (E <= E_max)
+        row = dict(departure=float(departure), E_window_max=float(E_max), exponent=math.nan, ci_low=math.nan,
+                   ci_high=math.nan,
                    confidence=confidence, prefactor=math.nan, n_runs=int(ok.sum()), E_min=math.nan,
                    E_max=math.nan, B_min=math.nan, B_max=math.nan, rms_residual=math.nan,
                    paper_exponent=paper_exponent, paper_in_ci=False, reason="")
@@ -134,7 +136,7 @@ def t_prime_exponent(thresholds, *, confidence=0.95, paper_exponent=paper.T_PRIM
                        E_min=float(E[ok].min()), E_max=float(E[ok].max()), B_min=float(B[ok].min()),
                        B_max=float(B[ok].max()), rms_residual=math.sqrt(float(np.mean(resid ** 2))),
                        paper_in_ci=bool(slope - half <= paper_exponent <= slope + half))
-        missing = int((~ok).sum())
+        missing = int((~(np.isfinite(Tp) & (Tp > 0)) & (E <= E_max)).sum())
         if missing:
             reasons.append(f"{missing} runs without T' left out")
         row["reason"] = "; ".join(reasons)

@@ -2,6 +2,7 @@ import numpy as np
 import pandas as pd
 
 from _common import setup_log
+from elastocap import paper
 from elastocap.analysis.collapse import alpha_curve, departure_from_collapse
 from elastocap.analysis.crossover import (DEPARTURES, representative_cases, t_prime_exponent, t_prime_prefactor,
                                          t_prime_thresholds)
@@ -31,6 +32,9 @@ write_table(laws, snakemake.output.power_laws)
 write_table(thresholds, snakemake.output.t_prime)
 distinct = representative_cases(pd.DataFrame(runs), snakemake.params.default_delta)
 write_table(t_prime_prefactor(thresholds[thresholds["case"].isin(distinct)]), snakemake.output.t_prime_fits)
-write_table(t_prime_exponent(thresholds[thresholds["case"].isin(distinct)]), snakemake.output.t_prime_exponent)
+distinct_thresholds = thresholds[thresholds["case"].isin(distinct)]
+write_table(pd.concat([t_prime_exponent(distinct_thresholds),
+                       t_prime_exponent(distinct_thresholds, E_max=paper.REPORTED["fig5_max_E"][2])], ignore_index=True),
+            snakemake.output.t_prime_exponent)
 write_table(pd.DataFrame(collapse), snakemake.output.collapse)
 write_table(alpha_curve(), snakemake.output.alpha_curve)
