@@ -14,6 +14,7 @@ dynamics:
     n_nodes: 41
     rtol: 1.0e-5
   contact_threshold: {B: 2.0, E_range: [5.0, 40.0], rel_tol: 0.5, t_end: 0.3, n_nodes: 21}
+  tanner_sensitivity: {check: null}   # the smoke's solver is already at the check resolution
   map:
     grid:
       E: {min: 2.0, max: 60.0, n: 2, spacing: log}

@@ -134,6 +134,8 @@ rule tanner_sensitivity:
         code=ANALYSIS_CODE,
     log:
         "logs/analysis/tanner_sensitivity.log",
+    benchmark:
+        "logs/benchmarks/tanner_sensitivity.tsv"
     script:
         "../scripts/tanner_sensitivity.py"
 
@@ -175,6 +177,8 @@ rule viscosity_collapse:
         code=ANALYSIS_CODE,
     log:
         "logs/analysis/viscosity_collapse.log",
+    benchmark:
+        "logs/benchmarks/viscosity_collapse.tsv"
     script:
         "../scripts/viscosity_collapse.py"
 
