@@ -27,6 +27,12 @@ dynamics:
     n_nodes: 41             # statuses and final regimes agree with 81 nodes (README)
     rtol: 1.0e-5            # final regimes and relations agree with 1e-6 (README)
     chunks: 8
+  tanner_sensitivity:       # "50 < Gamma < 70 give similar results" (paper section 3): reruns at each Gamma
+    gammas: [50.0, 60.0, 70.0]
+    cases: [fig4a, fig4b, fig4c, fig6_touching]
+    threshold: true         # and the contact threshold above at each Gamma
+    check: {n_nodes: 41, rtol: 1.0e-5}
+  viscosity_collapse: {reference_fluid: V100}   # the oils rerun at V100's density (a common B)
   cases:
     # Fig. 4: h0 = 0.18 mm, V100, glass sheets (Bs = 0.022 N m)
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
