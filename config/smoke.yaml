@@ -25,6 +25,7 @@ dynamics:
     models:
       - {name: sharp, contact: sharp, sides: [below]}
       - {name: film_1e-2, contact: film, delta: 1.0e-2, sides: [above]}
+  tanner_sensitivity: {check: null}   # the smoke's solver is already at the check resolution
   map:
     grid:
       E: {min: 2.0, max: 60.0, n: 2, spacing: log}

@@ -287,6 +287,49 @@ properties:
                  description: "local error tolerance of the map's runs (final regimes and relations agree with 1e-6)"}
           chunks: {type: integer, minimum: 1, maximum: 100000, default: 8}
         default: {}
+      tanner_sensitivity:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          the paper's "50 < Gamma < 70 give similar results": the listed cases and the contact threshold rerun
+          at each Tanner Gamma (results/tables/tanner_sensitivity.csv; a case of dynamics.cases missing from
+          the list is reported as not run)
+        properties:
+          enabled: {type: boolean, default: true}
+          gammas:
+            type: array
+            items: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}
+            minItems: 1
+            uniqueItems: true
+            default: [50.0, 60.0, 70.0]
+          cases:
+            type: array
+            items: {type: string}
+            uniqueItems: true
+            default: [fig4a, fig4b, fig4c, fig6_touching]
+          threshold: {type: boolean, default: true, description: also bisect dynamics.contact_threshold at each Gamma}
+          check:
+            type: [object, "null"]
+            additionalProperties: false
+            default: {n_nodes: 41, rtol: 1.0e-5}
+            description: >
+              a second resolution for every run of the study (its own run at each Gamma, the reference included),
+              so that the outcome and the changes are reported at two resolutions; null to skip
+            properties:
+              n_nodes: {type: integer, minimum: 8, maximum: 4000}
+              rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+            required: [n_nodes, rtol]
+      viscosity_collapse:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: >
+          the oils' collapse (paper Fig. 5): cases of dynamics.cases that differ only in the fluid compared at
+          equal T, and rerun with the density of reference_fluid (a common B) (results/tables/viscosity_collapse.csv)
+        properties:
+          enabled: {type: boolean, default: true}
+          reference_fluid: {$ref: "#/$defs/fluid_name", default: V100}
       cases:
         type: object
         default: {}

@@ -8,8 +8,12 @@ from elastocap.studies.contact_threshold import RUN_COLUMNS, THRESHOLD_COLUMNS, 
 
 log = setup_log(snakemake)
 cfg = snakemake.params.threshold
-map_B = [float(b) for b in grid_axis(snakemake.params.map_B)]
-extra = [float(b) for b in cfg["extra_B"] if all(abs(b / m - 1) > 1e-12 for m in map_B)]
+rows = getattr(snakemake.params, "rows", None)
+if rows is not None:
+    map_B, extra = [], [float(b) for b in rows]
+else:
+    map_B = [float(b) for b in grid_axis(snakemake.params.map_B)]
+    extra = [float(b) for b in cfg["extra_B"] if all(abs(b / m - 1) > 1e-12 for m in map_B)]
 if cfg["enabled"]:
     options = SolverOptions(**snakemake.params.solver).updated(n_nodes=cfg["n_nodes"], rtol=cfg["rtol"])
     thresholds, runs = contact_threshold_curve(
