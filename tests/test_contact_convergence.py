@@ -38,7 +38,7 @@ README_PERCENT = {("fig4c", "I->II"): "0.31", ("fig4c", "II->I"): "1.6", ("fig4c
                   ("E17_B2", "I->II"): "0.13", ("V100_l30", "I->II"): "0.16", ("E12.5_B2", "I->II"): "0.16",
                   ("fig4b", "closest_approach"): "0.046"}
 """The README table's "81 nodes vs limit" column, in percent (interior contact and Fig. 4(b) as the runs give
-them, to the digits the time tolerance supports: the README prints 0.39 and 0.04; docs/notes_issue18.md)."""
+them, to the digits the time tolerance supports: the README printed 0.39 and 0.04; docs/results.md section 2)."""
 
 
 @pytest.fixture(scope="module", params=sorted(CASES))

@@ -74,7 +74,7 @@ def test_map_at_41_nodes_and_rtol_1e_5_against_81_nodes_and_rtol_1e_6(single_bra
     """README (dynamic regime map): 41 against 81 nodes, the same statuses, final regimes and relations, Zm
     within 1.7e-4, t* within 1.5 %, t_contact within 0.7 %; rtol 1e-5 against 1e-6, the same regimes and
     relations, t* within 0.4 %. (tau_wait, quoted within 5.4 % over the README's 24 points, differs by 10 %
-    at E = 182.7, B = 2.9: docs/notes_issue18.md.)"""
+    at E = 182.7, B = 2.9: docs/results.md section 2.)"""
     base, fine, tight = (single_branch_runs[k] for k in ("map", "nodes", "rtol"))
     for column in ("run_status", "final_regime", "relation"):
         assert list(base[column]) == list(fine[column]) == list(tight[column]), column

@@ -17,7 +17,7 @@ FOLD_TOL = 1e-10
 SIDE = 1e-6
 """Relative step in E (or B) to either side of a curve at which the branch counts are compared."""
 README_LOWEST_B = 6.728228
-"""The lowest B of I + I + II coexistence as the README states it (docs/notes_issue16-folds.md), replacing
+"""The lowest B of I + I + II coexistence as the README states it (docs/results.md section 6.1), replacing
 "B >~ 6.9"; quoted to 7 digits."""
 
 B_ROWS = [7.5, 9.5, 10.0]

@@ -164,7 +164,7 @@ def test_failed_verification_is_recorded_not_dropped():
 
 
 # README: the upper edge of regime I at these B (at B = 20 and 50 the README quotes 21.4 and 47.4, which the
-# bisection to 1e-6 and the independent bracket put at 21.67 and 47.98: docs/notes_issue18.md), and the
+# bisection to 1e-6 and the independent bracket put at 21.67 and 47.98: docs/results.md section 1), and the
 # exponents fitted on the workflow's edge axis (statics.edge.B: 80 log points over [1.05, 1000]).
 README_EDGE_I = {1.2: "25.3", 2.0: "17.8", 5.0: "12.8", 10.0: "13.6", 20.0: "21.7", 50.0: "48.0", 100.0: "92"}
 README_EDGE_EXPONENTS = {(1.1, 3.0): "-0.59", (100.0, 1000.0): "0.99"}
@@ -203,7 +203,7 @@ def test_regime_I_edge_exponents_at_the_readme_values(regime_I_edge):
 
 
 # README: the II -> III edge (the smallest E with a regime III branch at fixed B; below it only II). At B = 5
-# the README quotes 64.5, which the bisection and the independent bracket put at 64.65 (docs/notes_issue18.md).
+# the README quotes 64.5, which the bisection and the independent bracket put at 64.65 (docs/results.md section 1).
 README_EDGE_III = {1.2: "151.5", 2.0: "103", 5.0: "64.6", 10.0: "51.1"}
 
 

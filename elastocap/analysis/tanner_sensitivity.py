@@ -8,7 +8,7 @@ largest relative difference of Zm(T) over the common time range, and the relativ
 first-contact time, the final regime and run status, and the contact threshold E_c at fixed B.
 
 "Similar" is decided by ``SIMILAR_TOL`` (the comparison's threshold for "far", ``comparison.FAR``), the
-criterion written down before the runs were made (docs/notes_issue16-claims.md): the same outcome (final
+criterion written down before the runs were made (docs/results.md section 6.4): the same outcome (final
 regime, run status, touching or not) and every change at most 10 %.
 """
 
