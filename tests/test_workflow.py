@@ -148,18 +148,21 @@ def test_smoke_fig4a_rests_on_its_static_branch(smoke):
 
 
 def test_smoke_contact_threshold_brackets_the_converged_threshold(smoke):
-    """The workflow's bisection (smoke: 21 nodes, to 50 %) is "ok", its runs touch above the bracket and not
-    below it, and its bracket holds the README's threshold E = 11.856 at B = 2 (tested at 41 and 81 nodes in
-    test_contact_convergence.py)."""
+    """The workflow's bisection (smoke: 21 nodes, to 10 %) is "ok" on every row, its runs touch above each row's
+    bracket and not below it, and the B = 2 row's bracket holds the threshold E = 11.857 at B = 2 (bisected to
+    0.1 % at 41 and 81 nodes in test_threshold.py)."""
     import pandas as pd
 
-    (row,) = pd.read_csv(smoke / "results/tables/contact_threshold.csv").itertuples()
-    assert row.status == "ok" and row.B == 2
-    assert row.E_below < 11.856 < row.E_above and row.E_above / row.E_below <= 1.5
-    runs = pd.read_csv(smoke / "results/tables/contact_threshold_runs.csv").set_index("E")
-    assert not runs.loc[row.E_below, "touched"] and runs.loc[row.E_above, "touched"]
-    assert (runs.loc[runs.index < row.E_below, "touched"] == False).all()  # noqa: E712
-    assert runs.loc[runs.index > row.E_above, "touched"].all()
+    table = pd.read_csv(smoke / "results/tables/contact_threshold.csv")
+    assert (table["status"] == "ok").all(), table[["B", "status", "reason"]]
+    row = table.set_index("B").loc[2.0]
+    assert row.E_below < 11.857 < row.E_above and row.E_above / row.E_below <= 1.1 + 1e-9
+    runs = pd.read_csv(smoke / "results/tables/contact_threshold_runs.csv")
+    for B, r in table.set_index("B").iterrows():
+        at_B = runs[(runs["B"] == B) & (runs["role"] == "bisection")].set_index("E")
+        assert not at_B.loc[r.E_below, "touched"] and at_B.loc[r.E_above, "touched"], B
+        assert (at_B.loc[at_B.index < r.E_below, "touched"] == False).all(), B  # noqa: E712
+        assert at_B.loc[at_B.index > r.E_above, "touched"].all(), B
 
 
 def test_report_builds(smoke):
