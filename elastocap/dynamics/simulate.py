@@ -102,27 +102,45 @@ def early_state(problem: ElastocapillaryProblem, zm0):
     return problem.plate_state(zm0, lam_of(th) * problem.S, theta_sq=th * th)
 
 
-def _film_events(problem: ElastocapillaryProblem, gap):
-    """Zeros at which a film state's label (``film_regime``) can change: the tip reaching or leaving the film,
-    and the zone criterion between a wedge (II) and a flat zone (III)."""
-    lay = problem.layout
-    iH0 = lay.index(0, "H")
+class _FilmLabels:
+    """The film label (``film_regime``) of a state and the zeros at which it can change: the tip reaching or
+    leaving the film, and the zone criterion between a wedge (II) and a flat zone (III). The last state asked
+    about is remembered (by identity), so that the events and the recorded row of one step share one pass."""
 
-    def zone(t, y):
-        u = lay.unpack(y)
+    def __init__(self, problem: ElastocapillaryProblem, delta, factor):
+        self.layout, self.delta, self.factor = problem.layout, delta, factor
+        self.gap = factor * delta
+        self._y = None
+        self._values = None
+
+    def _evaluate(self, y):
+        if y is self._y:
+            return self._values
+        u = self.layout.unpack(y)
+        gap = self.gap
+        label = film_regime(u, self.delta, self.factor)
         if u.H[0] > gap:
-            return 1.0
-        above = np.flatnonzero(u.H > gap)
-        if above.size == 0:
-            return -1.0
-        i = int(above[0])
-        zc = u.Z[i - 1] + (gap - u.H[i - 1]) * (u.Z[i] - u.Z[i - 1]) / (u.H[i] - u.H[i - 1])
-        edge = float(np.interp(zc, u.Z, u.slope))
-        mean = (gap - u.H[0]) / max(zc - u.Z[0], 1e-300)
-        return (mean - 0.5 * edge) / max(abs(mean) + abs(edge), 1e-300)
+            zone = 1.0
+        else:
+            above = np.flatnonzero(u.H > gap)
+            if above.size == 0:
+                zone = -1.0
+            else:
+                i = int(above[0])
+                zc = u.Z[i - 1] + (gap - u.H[i - 1]) * (u.Z[i] - u.Z[i - 1]) / (u.H[i] - u.H[i - 1])
+                edge = float(np.interp(zc, u.Z, u.slope))
+                mean = (gap - u.H[0]) / max(zc - u.Z[0], 1e-300)
+                zone = (mean - 0.5 * edge) / max(abs(mean) + abs(edge), 1e-300)
+        self._y, self._values = y, (float(u.H[0]) - gap, zone, label)
+        return self._values
 
-    return [(Event(lambda t, y: y[iH0] - gap, direction=0.0, name="film_tip", tol=1e-13 * gap), "label"),
-            (Event(zone, direction=0.0, name="film_zone", tol=1e-12), "label")]
+    def label(self, y):
+        return self._evaluate(y)[2]
+
+    def events(self):
+        return [(Event(lambda t, y: self._evaluate(y)[0], direction=0.0, name="film_tip", tol=1e-13 * self.gap),
+                 "label"),
+                (Event(lambda t, y: self._evaluate(y)[1], direction=0.0, name="film_zone", tol=1e-12), "label")]
 
 
 class Run:
@@ -137,6 +155,7 @@ class Run:
         self.film = film_parameters(E, delta, film_amplitude) if contact == "film" else None
         self.film_contact_factor = options.film_contact_factor
         self.gap = self.film_contact_factor * self.film[0] if self.film else None
+        self._film_labels = None
         self.parameters = {**options.as_dict(), "E": self.E, "B": self.B, "k": self.k, "contact": contact,
                            "delta": self.film[0] if self.film else None,
                            "film_amplitude": self.film[1] if self.film else None}
@@ -151,7 +170,9 @@ class Run:
     def _labels(self, problem, y):
         if self.film is None:
             return problem.regime, float(problem.unpack(y).zc)
-        return film_regime(problem.unpack(y), self.film[0], self.film_contact_factor)
+        if self._film_labels is None:
+            self._film_labels = _FilmLabels(problem, self.film[0], self.film_contact_factor)
+        return self._film_labels.label(y)
 
     def _record(self, problem, y, T, gdot, residual, label=None, source="numeric"):
         u = problem.unpack(y)
@@ -233,7 +254,9 @@ class Run:
     def _integrate(self, problem, y, t, pending):
         o = self.options
         stepper = self._stepper(problem, t, y, h0=1e-3 * t)
-        events = regime_events(problem) + (_film_events(problem, self.gap) if self.film else [])
+        if self.film:
+            self._film_labels = _FilmLabels(problem, self.film[0], self.film_contact_factor)
+        events = regime_events(problem) + (self._film_labels.events() if self.film else [])
         values = [float(e.function(t, y)) for e, _ in events]
         armed = [abs(v) > e.tol for v, (e, _) in zip(values, events)]
         switches = 0

@@ -247,6 +247,7 @@ class BDF2:
             if rel < self.newton_tol:
                 if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
                     self._refresh = True
+                self._g_new = gy
                 return True, y, gdot, rel
             if it == 0:
                 first = rel
@@ -299,7 +300,7 @@ class BDF2:
     def _accept(self, tn, ynew, gdot, rel, order):
         self._previous = (list(self._pts), list(self._g), self.h)
         self._pts = (self._pts + [(tn, ynew)])[-3:]
-        self._g = (self._g + [self.problem.g(tn, ynew)])[-3:]
+        self._g = (self._g + [self._g_new])[-3:]
         self.gdot, self.newton_residual, self.order = gdot, rel, order
         self.h_last = tn - self._previous[0][-1][0]
         self.n_steps += 1
