@@ -22,7 +22,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.integrate import quad, solve_ivp
 from scipy.optimize import brentq
 from scipy.special import sici
 
@@ -56,15 +55,58 @@ def dynamic_angle(zm, E, B, k):
 def time_to_reach(zm, E, B, k):
     """T at which the rigid-sheet meniscus, starting from Zm = 0 at T = 0, reaches Zm: int_0^Zm dZ / v(Z).
 
-    The integrand is regular at Z = 0 (it tends to Z/E for k = 0 and to k/(pi/2)^3 for k > 0).
+    k = 0: the closed form of paper eq. 4.3, T = (-B Zm - ln(1 - B Zm)) / (E B^2) (Zm^2 / (2 E) at B = 0).
+    k > 0: the speed relation is explicit in the angle, Zm(theta) = k E cos(theta) / (theta^3 + k E B) and
+    v = theta^3 / k, so T = int_theta(Zm)^(pi/2) (-dZm/dtheta) k / theta^3 dtheta with a smooth integrand
+    (``_time_in_angle``): one root for theta(Zm) instead of one per quadrature node. The root is found for
+    eps = pi/2 - theta, which a small Zm puts far below the rounding of pi/2.
     """
     if zm == 0.0:
         return 0.0
     if zm * B >= 1.0:
         raise ValueError(f"the rigid rise never reaches Zm = {zm!r}: it stays below 1/B = {1.0 / B!r}")
-    value, _ = quad(lambda z: 1.0 / meniscus_speed(z, E, B, k) if z > 0 else
-                    (0.0 if k == 0 else k / HALF_PI**3), 0.0, zm, epsabs=0.0, epsrel=1e-13, limit=200)
-    return value
+    if k == 0.0:
+        x = zm * B
+        if x < 1e-4:
+            return zm * zm / E * (0.5 + x / 3.0 + x * x / 4.0 + x**3 / 5.0 + x**4 / 6.0)
+        return (-x - math.log1p(-x)) / (E * B * B)
+    kE = k * E
+    eps = brentq(lambda e: kE * (math.sin(e) / zm - B) - (HALF_PI - e) ** 3, 0.0, HALF_PI,
+                 xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
+    return _time_in_angle(eps, E, B, k)
+
+
+_GAUSS = np.polynomial.legendre.leggauss(24)
+
+
+def _time_in_angle(eps0, E, B, k, rtol=1e-14):
+    """int_theta0^(pi/2) k^2 E [sin(x) (x^3 + k E B) + 3 x^2 cos(x)] / (x^3 (x^3 + k E B)^2) dx (``time_to_reach``)
+    in eps = pi/2 - x from 0 to eps0 = pi/2 - theta0, by adaptive 24-point Gauss-Legendre: a panel is split
+    until its rule and the sum over its halves agree to ``rtol`` of the total."""
+    kEB = k * E * B
+    nodes, weights = _GAUSS
+
+    def integrand(e):
+        x = HALF_PI - e
+        c = x**3 + kEB
+        return k * k * E * (np.cos(e) * c + 3.0 * x * x * np.sin(e)) / (x**3 * c * c)
+
+    def rule(a, b):
+        half = 0.5 * (b - a)
+        return half * float(np.dot(weights, integrand(a + half * (nodes + 1.0))))
+
+    total = 0.0
+    panels = [(0.0, eps0, rule(0.0, eps0))]
+    scale = abs(panels[0][2])
+    while panels:
+        a, b, whole = panels.pop()
+        m = 0.5 * (a + b)
+        left, right = rule(a, m), rule(m, b)
+        if abs(left + right - whole) <= rtol * scale or b - a < 1e-12 * HALF_PI:
+            total += left + right
+        else:
+            panels += [(a, m, left), (m, b, right)]
+    return total
 
 
 def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
@@ -78,6 +120,8 @@ def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
     the liquid reaches the clamp (Zm = 1, "filled") and Zm stays 1 afterwards; otherwise, once Zm is within
     1e-12 of 1/B, Zm = 1/B.
     """
+    from scipy.integrate import solve_ivp
+
     T = np.asarray(T, dtype=float)
     if np.any(~np.isfinite(T)) or np.any(T < 0):
         raise ValueError("T must be finite and non-negative")
@@ -188,6 +232,8 @@ def _gravity_free_speed(zeta):
 def _collapse_ode(tau_min, tau_max, rtol, t_eval=None, events=None):
     """solve_ivp of the gravity-free rise in (ln tau, ln zeta) from tau_0 = 1e-12 min(tau_min, 1) to
     tau_max (``early_prefactor_ode``)."""
+    from scipy.integrate import solve_ivp
+
     v0 = HALF_PI**3
     tau0 = 1e-12 * min(tau_min, 1.0)
     zeta0 = v0 * tau0 * (1.0 - 1.5 * HALF_PI**2 * v0 * tau0)
