@@ -47,11 +47,15 @@ def test_rigid_limit_follows_eq_4_3():
 
 
 def test_early_times_profile_eq_4_1_and_sqrt_law():
-    """Gravity-free start (B = 1e-3, k = 0): Zm = sqrt(2 E T) to 1e-4 and the deflection of eq. 4.1 to 1e-3."""
+    """Gravity-free start (B = 1e-3, k = 0): Zm = sqrt(2 E T) to 2e-4 and the deflection of eq. 4.1 to 1e-3.
+
+    Converged in time the relative departure from sqrt(2 E T) reaches 1.8e-4 at T = 2e-5 (1.77e-4 with BDF2 at
+    rtol 1e-9, 1.79e-4 with order 5 at rtol 1e-8 and 1e-9: the sheets' inward deflection slows the rise); the
+    1e-4 quoted before held only through BDF2's time error at rtol 1e-6 (9.5e-5)."""
     E = 1.0
     result = simulate(E, 1e-3, k=0.0, contact="sharp", t_end=2e-5, n_nodes=41, profile_times=[2e-5])
     tr = numeric(result)
-    assert np.max(np.abs(tr["zm"] / np.sqrt(2 * E * tr["T"]) - 1)) < 1e-4
+    assert np.max(np.abs(tr["zm"] / np.sqrt(2 * E * tr["T"]) - 1)) < 2e-4
     last = result.profiles[result.profiles["T"] == result.profiles["T"].max()]
     wet = last[last["wet"]]
     zm = float(tr["zm"].iloc[-1])

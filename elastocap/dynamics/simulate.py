@@ -45,6 +45,9 @@ def rapid_switching(switch_times, T):
     recent = list(switch_times)[-CHATTER_SWITCHES:]
     return len(recent) == CHATTER_SWITCHES and recent[-1] - recent[0] <= CHATTER_SPAN * T
 
+STEPPER_ORDER = 5
+"""Highest order of the variable-order BDF stepper (``stepper.BDF2`` with ``max_order``; 2 is plain BDF2)."""
+
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
 EVENT_COLUMNS = ["T", "kind", "zm", "zc", "h_tip", "tip_force"]
@@ -218,7 +221,7 @@ class Run:
     def _stepper(self, problem, t, y, h0):
         o = self.options
         return BDF2(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_mask=problem.layout.error_mask(),
-                    h0=h0, h_max_rel=o.h_max_rel)
+                    h0=h0, h_max_rel=o.h_max_rel, max_order=STEPPER_ORDER)
 
     def _count(self, stepper):
         for key in self.counters:

@@ -30,6 +30,10 @@ from scipy.optimize import brentq
 
 from elastocap.dynamics.linalg import Pattern, SingularMatrix, SparseLU
 
+MAX_ORDER = 5
+STEP_RATIO = {1: (1 + math.sqrt(2)) * 0.98, 2: (1 + math.sqrt(2)) * 0.98, 3: 1.5, 4: 1.3, 5: 1.2}
+"""Largest ratio of a step to the one before, by order: below 1 + sqrt(2) variable-step BDF2 is zero-stable; the
+higher orders are held to smaller ratios (their zero-stable ranges are narrower)."""
 REUSE = 1.67
 REFRESH_RATE = 0.1
 """A kept Newton matrix is relinearised at the next step when it contracted the residual by less than this
@@ -99,6 +103,41 @@ def bdf_coefficients(h, hp=None):
     return (1.0 + 2.0 * w) / (h * (1.0 + w)), -(1.0 + w) / h, w * w / (h * (1.0 + w))
 
 
+def bdf_weights(tn, past):
+    """BDF coefficients at ``tn`` on the past times ``past`` (most recent first): (a0, [c_1, ..., c_k]) of
+    gdot(tn) = a0 g(tn) + sum_j c_j g(past_j), the derivative at tn of the polynomial through the k + 1 points."""
+    x = [tn] + list(past)
+    a0 = sum(1.0 / (tn - xj) for xj in past)
+    weights = []
+    for j in range(1, len(x)):
+        num = 1.0
+        den = x[j] - x[0]
+        for i in range(1, len(x)):
+            if i != j:
+                num *= tn - x[i]
+                den *= x[j] - x[i]
+        weights.append(num / den)
+    return a0, weights
+
+
+def high_order_error(ts, ys, a0):
+    """Local error of BDF of order q = len(ts) - 2 at ts[0] (a0 its leading coefficient):
+    -(1/a0) prod_{j=1..q} (t_0 - t_j) y[t_0, ..., t_{q+1}] with the divided difference of the q + 2 points
+    (the exact solution's y^(q+1) / (q+1)!), the error constant of variable-step BDF-q."""
+    q = len(ts) - 2
+    dd = None
+    for i, (ti, yi) in enumerate(zip(ts, ys)):
+        w = 1.0
+        for j, tj in enumerate(ts):
+            if j != i:
+                w *= ti - tj
+        dd = yi / w if dd is None else dd + yi / w
+    prod = 1.0
+    for tj in ts[1:q + 1]:
+        prod *= ts[0] - tj
+    return -(prod / a0) * dd
+
+
 def lagrange(ts, ys, t):
     """The polynomial through the points (ts, ys) evaluated at t."""
     out = None
@@ -152,7 +191,7 @@ class BDF2:
 
     def __init__(self, problem, t0, y0, *, rtol=1e-6, atol=1e-9, error_mask=None, h0=None, h_min=1e-14,
                  h_max=math.inf, h_max_rel=math.inf, newton_tol=1e-10, max_newton=12, max_ratio=2.0,
-                 history=None):
+                 history=None, max_order=2):
         self.problem = problem
         y0 = np.asarray(y0, dtype=float)
         n = y0.size
@@ -161,10 +200,14 @@ class BDF2:
         self.atol = np.broadcast_to(np.asarray(atol, dtype=float), (n,))
         self.rtol, self.h_min, self.h_max, self.h_max_rel = rtol, h_min, h_max, h_max_rel
         self.newton_tol, self.max_newton, self.max_ratio = newton_tol, max_newton, max_ratio
+        if not 2 <= max_order <= MAX_ORDER:
+            raise ValueError(f"max_order must lie in 2..{MAX_ORDER}, got {max_order!r}")
+        self.max_order = int(max_order)
+        self._keep = max(3, self.max_order + 2)
         pts = list(history) if history else []
         if not pts or pts[-1][0] != t0:
             pts.append((t0, y0.copy()))
-        self._pts = pts[-3:]
+        self._pts = pts[-self._keep:]
         self._g = [problem.g(tp, yp) for tp, yp in self._pts]
         self.h = h0 if h0 is not None else 1e-6
         self.status = "running"
@@ -173,6 +216,8 @@ class BDF2:
         self.newton_residual = math.nan
         self.h_last = math.nan
         self.order = 1
+        self._order = 2
+        self._at_order = 0
         self._lin = None
         self._fac = None
         self._fac_a0 = None
@@ -268,19 +313,28 @@ class BDF2:
         r = e[i] / (self.atol[i] + self.rtol * np.abs(y[i]))
         return math.sqrt(float(np.dot(r, r)) / i.size)
 
+    def _step_order(self):
+        """Order of the next step: 1 from a single point, then 2; above 2 (``max_order`` > 2) the order chosen by
+        ``_select_order``, never more than the past points allow (k + 1 for the predictor of order k)."""
+        n = len(self._pts)
+        if n == 1:
+            return 1
+        return min(self._order, n - 1) if self._order > 2 else 2
+
     def _attempt(self, h):
         """A step of size h from the last point: (ok, y, gdot, err, relative residual, order)."""
-        pts, gs = self._pts, self._g
+        order = self._step_order()
+        if order > 2:
+            return self._attempt_high(h, order)
+        pts, gs = self._pts[-3:], self._g[-3:]
         t = pts[-1][0]
         tn = t + h
         if len(pts) >= 2:
             a0, a1, a2 = bdf_coefficients(h, t - pts[-2][0])
             ghist = a1 * gs[-1] + a2 * gs[-2]
-            order = 2
         else:
             a0, a1, _ = bdf_coefficients(h)
             ghist = a1 * gs[-1]
-            order = 1
         ts = [q[0] for q in pts]
         ys = [q[1] for q in pts]
         ypred = lagrange(ts, ys, tn) if len(pts) >= 2 else ys[-1].copy()
@@ -297,10 +351,47 @@ class BDF2:
             err = self._err_norm(_error_factor(h, ts[-1] - ts[-2], ts[-2] - ts[-3]) * (ynew - ypred), ynew)
         return True, ynew, gdot, err, rel, order
 
+    def _attempt_high(self, h, k):
+        """A step of order k >= 3: variable-coefficient BDF-k on the last k points, predicted by the polynomial
+        through the last k + 1, local error ``(y - y_p) / (1 - a0 H_{k+1})`` (``high_order_error``)."""
+        past = self._pts[-(k + 1):]
+        gs = self._g[-k:]
+        tn = past[-1][0] + h
+        a0, weights = bdf_weights(tn, [q[0] for q in reversed(past[1:])])
+        ghist = weights[0] * gs[-1]
+        for w, g in zip(weights[1:], reversed(gs[:-1])):
+            ghist = ghist + w * g
+        ypred = lagrange([q[0] for q in past], [q[1] for q in past], tn)
+        ok, ynew, gdot, rel = self._newton(tn, ypred, a0, ghist)
+        if not ok:
+            ok, ynew, gdot, rel = self._newton(tn, past[-1][1].copy(), a0, ghist)
+        if not ok:
+            return False, None, None, math.inf, rel, k
+        err = self._err_norm((ynew - ypred) / (1.0 - a0 * (tn - past[0][0])), ynew)
+        return True, ynew, gdot, err, rel, k
+
+    def _order_errors(self, k):
+        """Error norms of orders k - 1 and k + 1 for the step just accepted (order k), from divided differences
+        of the accepted points (``high_order_error``); None where the order is out of range or the points are
+        too few."""
+        ts = [q[0] for q in reversed(self._pts)]
+        ys = [q[1] for q in reversed(self._pts)]
+        out = []
+        for q in (k - 1, k + 1):
+            if q < 2 or q > self.max_order or len(ts) < q + 2:
+                out.append(None)
+                continue
+            a0, _ = bdf_weights(ts[0], ts[1:q + 1])
+            lte = high_order_error(ts[:q + 2], [y[self._masked] for y in ys[:q + 2]], a0)
+            r = lte / (self.atol[self._masked] + self.rtol * np.abs(ys[0][self._masked]))
+            out.append(math.sqrt(float(np.dot(r, r)) / r.size))
+        return out
+
     def _accept(self, tn, ynew, gdot, rel, order):
-        self._previous = (list(self._pts), list(self._g), self.h)
-        self._pts = (self._pts + [(tn, ynew)])[-3:]
-        self._g = (self._g + [self._g_new])[-3:]
+        self._previous = (list(self._pts), list(self._g), self.h, self._order, self._at_order)
+        self._pts = (self._pts + [(tn, ynew)])[-self._keep:]
+        self._g = (self._g + [self._g_new])[-self._keep:]
+        self._at_order += 1
         self.gdot, self.newton_residual, self.order = gdot, rel, order
         self.h_last = tn - self._previous[0][-1][0]
         self.n_steps += 1
@@ -311,14 +402,18 @@ class BDF2:
             t = self.t
             h = min(self.h, t_bound - t, self.h_max, max(self.h_max_rel * abs(t), self.h_min))
             if len(self._pts) >= 2:
-                h = min(h, (1 + math.sqrt(2)) * 0.98 * (t - self._pts[-2][0]))
+                h = min(h, STEP_RATIO[self._step_order()] * (t - self._pts[-2][0]))
             ok, ynew, gdot, err, rel, order = self._attempt(h)
             if ok and err <= 1.0:
                 self._accept(t + h, ynew, gdot, rel, order)
                 fac = 2.0 if err == 0.0 else min(self.max_ratio, max(0.2, 0.9 * err ** (-1.0 / (order + 1))))
+                if self.max_order > 2 and order >= 2 and self._at_order >= order + 1:
+                    fac = self._select_order(order, err, fac)
                 self.h = h * fac
                 return True, ""
             self.n_rejected += 1
+            if order > 2:
+                self._order, self._at_order = order - 1, 0
             self.h = h * (0.25 if not ok else max(0.2, 0.9 * err ** (-1.0 / (order + 1))))
             if self.h < self.h_min * max(1.0, abs(t)):
                 self.status = "newton_failed" if not ok else "step_too_small"
@@ -326,10 +421,26 @@ class BDF2:
                                f"({'Newton did not converge' if not ok else 'error test failed'}; "
                                f"last relative residual {rel:.2e})")
 
+    def _select_order(self, k, err, fac):
+        """After k + 1 steps at order k: the order among k - 1, k, k + 1 (within 2..max_order) whose error
+        estimate allows the largest next step, and that step's factor (as scipy's BDF chooses)."""
+        lower, higher = self._order_errors(k)
+        best, best_fac = k, fac
+        for q, e in ((k - 1, lower), (k + 1, higher)):
+            if e is None:
+                continue
+            f = self.max_ratio if e == 0.0 else min(self.max_ratio, max(0.2, 0.9 * e ** (-1.0 / (q + 1))))
+            if f > best_fac * 1.0:
+                best, best_fac = q, f
+        if best != k:
+            self._order, self._at_order = best, 0
+        return best_fac
+
     def dense_output(self, derivative=False):
-        """The interpolant of the last step (through the last two or three accepted points), or its derivative."""
-        ts = [q[0] for q in self._pts]
-        ys = [q[1] for q in self._pts]
+        """The interpolant of the last step (through its order + 1 points), or its derivative."""
+        pts = self._pts[-(self.order + 1):]
+        ts = [q[0] for q in pts]
+        ys = [q[1] for q in pts]
         if derivative:
             return lambda t: lagrange_derivative(ts, ys, t)
         return lambda t: lagrange(ts, ys, t)
@@ -338,8 +449,8 @@ class BDF2:
         """Replace the last accepted step by one from its start to ``t_target`` (not later); (ok, y)."""
         if self._previous is None:
             raise RuntimeError("no step to redo")
-        pts, gs, h = self._previous
-        self._pts, self._g, self.h = list(pts), list(gs), h
+        pts, gs, h, order, at_order = self._previous
+        self._pts, self._g, self.h, self._order, self._at_order = list(pts), list(gs), h, order, at_order
         self.n_steps -= 1
         ok, ynew, gdot, err, rel, order = self._attempt(t_target - self.t)
         if not ok:
