@@ -22,10 +22,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.optimize import brentq
-from scipy.special import sici
-
 from elastocap.model import tanner_angle
+from elastocap.roots import bracketed_root
 
 HALF_PI = 0.5 * math.pi
 
@@ -42,8 +40,8 @@ def meniscus_speed(zm, E, B, k):
     if k == 0.0 or drive <= 0.0:
         return E * drive
     kE = k * E
-    theta = brentq(lambda th: th**3 - kE * (math.cos(th) / zm - B), 0.0, HALF_PI,
-                   xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
+    theta = bracketed_root(lambda th: th**3 - kE * (math.cos(th) / zm - B), 0.0, HALF_PI,
+                           xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
     return theta**3 / k
 
 
@@ -71,8 +69,8 @@ def time_to_reach(zm, E, B, k):
             return zm * zm / E * (0.5 + x / 3.0 + x * x / 4.0 + x**3 / 5.0 + x**4 / 6.0)
         return (-x - math.log1p(-x)) / (E * B * B)
     kE = k * E
-    eps = brentq(lambda e: kE * (math.sin(e) / zm - B) - (HALF_PI - e) ** 3, 0.0, HALF_PI,
-                 xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
+    eps = bracketed_root(lambda e: kE * (math.sin(e) / zm - B) - (HALF_PI - e) ** 3, 0.0, HALF_PI,
+                         xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
     return _time_in_angle(eps, E, B, k)
 
 
@@ -121,6 +119,7 @@ def rigid_rise(E, B, k, T, zm0=0.0, rtol=1e-12):
     1e-12 of 1/B, Zm = 1/B.
     """
     from scipy.integrate import solve_ivp
+    from scipy.optimize import brentq
 
     T = np.asarray(T, dtype=float)
     if np.any(~np.isfinite(T)) or np.any(T < 0):
@@ -182,6 +181,8 @@ def gravity_free_rise(theta):
     F(x) = [x^6 Ci(x) - x^5 sin x + x^4 cos x + 2 x^3 sin x - 6 x^2 cos x - 24 x sin x - 120 cos x] / (240 x^6)
     is an antiderivative of sin(x)/x^6 + 3 cos(x)/x^7 = -(dzeta/dx) / x^3.
     """
+    from scipy.special import sici
+
     theta = np.asarray(theta, dtype=float)
 
     def F(x):
@@ -201,6 +202,8 @@ def early_prefactor(tau):
     alpha^2 = zeta^2 / (2 tau) on the exact solution of ``gravity_free_rise``; tau is inverted for theta
     by bracketing (tau decreases strictly in theta). Valid while B Zm << 1.
     """
+    from scipy.optimize import brentq
+
     tau = np.atleast_1d(np.asarray(tau, dtype=float))
     alpha = np.empty_like(tau)
     for i, t in enumerate(tau):
@@ -220,6 +223,8 @@ def _gravity_free_speed(zeta):
     zeta theta^3 = cos(theta), which increases strictly in theta from -1 at 0 to zeta (pi/2)^3 at pi/2.
     Below zeta = 1 the root is found for eps = pi/2 - theta (cos(theta) = sin(eps)), so that it stays
     accurate where eps ~ zeta (pi/2)^3 is far below the rounding of pi/2."""
+    from scipy.optimize import brentq
+
     tol = dict(xtol=1e-300, rtol=4.0 * np.finfo(float).eps, maxiter=200)
     if zeta <= 0.0:
         return HALF_PI**3

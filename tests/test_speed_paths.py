@@ -72,3 +72,21 @@ def test_film_run_at_order_five_settles_where_bdf2_does(monkeypatch):
     assert high.status == low.status == "equilibrium"
     assert abs(high.trajectory["zm"].iloc[-1] - low.trajectory["zm"].iloc[-1]) < 1e-8
     assert high.n_steps < 0.8 * low.n_steps
+
+
+@pytest.mark.parametrize("f,a,b,root", [(lambda x: x**3 - 2.0, 0.0, 2.0, 2.0 ** (1 / 3)),
+                                        (lambda x: math.cos(x) - x, 0.0, 1.0, None),
+                                        (lambda x: math.exp(x) - 1e-8, -40.0, 5.0, math.log(1e-8)),
+                                        (lambda x: (x - 1e-3) ** 5, 0.0, 1.0, 1e-3),
+                                        (lambda x: math.tanh(50 * (x - 0.3)), -1.0, 1.0, 0.3)])
+def test_bracketed_root_agrees_with_brentq(f, a, b, root):
+    """The root finder of the run path against scipy's brentq (and the exact root where known), to 4 eps."""
+    from scipy.optimize import brentq
+
+    from elastocap.roots import bracketed_root
+
+    x = bracketed_root(f, a, b, xtol=1e-300)
+    reference = brentq(f, a, b, xtol=1e-300, rtol=4 * np.finfo(float).eps) if root is None else root
+    assert abs(x - reference) <= 1e-14 * max(abs(reference), 1e-300) or f(x) == 0.0
+    with pytest.raises(ValueError):
+        bracketed_root(f, b + 10.0, b + 20.0) if f(b + 10.0) * f(b + 20.0) > 0 else (_ for _ in ()).throw(ValueError)

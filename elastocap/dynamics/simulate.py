@@ -23,7 +23,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
 
 from elastocap.dynamics.contact import (TRANSITIONS, film_parameters, film_regime, reaction,
                                         regime_events, switch_state)
@@ -33,6 +32,7 @@ from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import BDF2, Event, crossed, interpolate_event, locate_event
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
+from elastocap.roots import bracketed_root
 
 CHATTER_SWITCHES, CHATTER_SPAN = 4, 1e-4
 """Four regime switches within 1e-4 T of each other (close, reopen, close, reopen) stop a run as chattering: no
@@ -99,7 +99,7 @@ def early_state(problem: ElastocapillaryProblem, zm0):
         return -(HN0 + lam * HN1) ** 2 * (lam / zm0 + G)
 
     if k > 0 and speed_of(0.0) > 0:
-        th = brentq(lambda t: t**3 - k * speed_of(t), 0.0, math.pi / 2, xtol=1e-15)
+        th = bracketed_root(lambda t: t**3 - k * speed_of(t), 0.0, math.pi / 2, xtol=1e-15)
     else:
         th = 0.0
     return problem.plate_state(zm0, lam_of(th) * problem.S, theta_sq=th * th)

@@ -26,9 +26,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from elastocap.dynamics.linalg import Pattern, SingularMatrix, SparseLU
+from elastocap.roots import bracketed_root
 
 MAX_ORDER = 5
 STEP_RATIO = {1: (1 + math.sqrt(2)) * 0.98, 2: (1 + math.sqrt(2)) * 0.98, 3: 1.5, 4: 1.3, 5: 1.2}
@@ -478,7 +478,7 @@ def locate_event(stepper: BDF2, event: Event, t0, v0):
     dense = stepper.dense_output()
     f = lambda s: float(event.function(s, dense(s)))
     try:
-        te = brentq(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1))) if v0 * v1 < 0 else t1
+        te = bracketed_root(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1))) if v0 * v1 < 0 else t1
     except ValueError:
         te = t1
     ta, va = t0, v0
@@ -505,7 +505,7 @@ def interpolate_event(stepper: BDF2, event: Event, t0, v0):
     f = lambda s: float(event.function(s, dense(s)))
     if v0 * f(t1) >= 0:
         return t1
-    return brentq(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1)))
+    return bracketed_root(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1)))
 
 
 def crossed(event: Event, v0, v, armed):
