@@ -14,7 +14,7 @@ from elastocap.dynamics.layout import StateLayout, tip_graded_nodes
 from elastocap.dynamics.problem import ElastocapillaryProblem
 from elastocap.dynamics.simulate import early_state, simulate
 from elastocap.dynamics.status import RunStatus
-from elastocap.dynamics.stepper import integrate
+from elastocap.dynamics.stepper import bdf_weights, integrate
 from elastocap.model import early_profile, rigid_rise_time_hat
 from elastocap.rigid import time_to_reach
 from elastocap.statics.search import equilibria_at
@@ -104,18 +104,19 @@ def test_tip_graded_nodes():
 
 
 def test_volume_balance_while_open():
-    """Regime I: the BDF2 derivative of the conserved content equals the inflow from the bath through the neck
-    at every step (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms), and the
-    trapezoid-in-time integral of that inflow accounts for the volume gained."""
+    """Regime I: the BDF derivative of the conserved content (of the order the step used, 2 to 5) equals the
+    inflow from the bath through the neck at every step (to the Newton tolerance of the mass rows, 1e-10 of their
+    BDF terms), and the trapezoid-in-time integral of that inflow accounts for the volume gained."""
     run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41)
     tr = numeric(run)
     T, C, q = tr["T"].to_numpy(), tr["cell_volume"].to_numpy(), tr["inflow"].to_numpy()
-    h, hp = T[2:] - T[1:-1], T[1:-1] - T[:-2]
-    w = h / hp
-    a0, a1, a2 = (1 + 2 * w) / (h * (1 + w)), -(1 + w) / h, w * w / (h * (1 + w))
-    dC = a0 * C[2:] + a1 * C[1:-1] + a2 * C[:-2]
-    bdf_terms = np.abs(a0 * C[2:]) + np.abs(a1 * C[1:-1]) + np.abs(a2 * C[:-2])
-    assert np.all(np.abs(dC - q[2:]) <= 1e-10 * bdf_terms)
+    for i in range(2, T.size):
+        balanced = []
+        for order in range(2, min(5, i) + 1):
+            a0, weights = bdf_weights(T[i], T[i - 1:i - order - 1:-1] if i - order - 1 >= 0 else T[i - 1::-1])
+            terms = [a0 * C[i]] + [w * C[i - 1 - j] for j, w in enumerate(weights)]
+            balanced.append(abs(sum(terms) - q[i]) <= 1e-10 * sum(abs(x) for x in terms))
+        assert any(balanced), i
     gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])
     assert np.max(np.abs((C - C[0]) - gained)) < 1e-3 * (C.max() - C[0])
 
