@@ -1,19 +1,27 @@
-"""The dynamic solver against the solver of the commit before the rewrite, in the same run, at equal work.
+"""The dynamic solver against a baseline commit's, in the same run: kernel CPU, whole command, IDAS, the map.
 
-Run: .venv/bin/python benchmarks/bench_dynamics.py [--quick] [--baseline COMMIT] [--n-nodes N]
+Run: .venv/bin/python benchmarks/bench_dynamics.py [--baseline COMMIT] [--repeats R] [--map-points M] [--quick]
 
-Cases (the film runs of the speed issue): Fig. 4(c) (E = 44.2, B = 2.83, k = 0.00233) and E = 17, B = 2,
-k = 0.00847 at delta = 0.01; E = 83.46, B = 1.84, Gamma = 60, h0/l = 0.0072 at delta = 1e-3. Each solver runs
-each case from Zm = 0.001 to the same end time (the time at which the current solver comes to rest; fixed
-here so that both do the same work: the baseline's own rest test, |dZm/dT| < 1e-6, stopped the third case
-inside its seepage plateau at Zm = 0.612), with the same nodes and rtol, in its own process, one thread
-(BLAS threads set to 1), CPU time of the runs only (imports and start-up excluded).
+Baseline: ``git archive COMMIT elastocap`` (default f352d25, the solver at the start of issue 17) unpacked in a
+temporary directory and put first on the path of its processes; each solver runs in its own processes, one
+BLAS thread, and every time below is the minimum over ``--repeats`` repetitions (the machine is shared).
 
-Baseline: ``git archive COMMIT`` (default a8371cc, the solver at the start of the speed issue) unpacked in a
-temporary directory and put first on the path of its process. Printed per case: CPU seconds, steps, the
-final Zm of both and their difference (the issue asks for 2e-4), the final Zm of the film statics
-(collocation, an independent reference), and for the current solver the cost per step and per Newton
-iteration; then the total ratio.
+1. Kernel: the three film runs of the default configuration (fig4a, fig4b, fig4c: dynamics.solver defaults,
+   81 nodes, rtol 1e-6, film delta = 0.01, to rest), CPU seconds of ``simulate`` only (process time, after one
+   warm-up run that builds the CasADi functions). Printed: CPU, steps, Newton iterations, final Zm of both and
+   their difference (issue 17: within 1e-5), the ratio (target >= 3).
+2. Whole command: ``python -m elastocap simulate`` for the same three cases, wall time and the child's CPU,
+   start-up, imports, function building and writing the tables included (target >= 2 on wall time).
+3. Peer: SUNDIALS IDAS (CasADi ``integrator``) on the same film DAE (regime I with the disjoining pressure:
+   the film model never switches, so one fixed-regime DAE is the whole run, label events aside), in
+   semi-explicit form: the conserved quantities c = g(y) (cell contents, Zm) are the differential states with
+   dc/dT = the cell's net flux and dZm/dT = theta_d^3 / k from Tanner's row; every other row and g(y) - c = 0
+   are the algebraic equations in y. From the same early state to the current solver's end time, rtol 1e-6,
+   atol 1e-9, error control on c only (``suppress_algebraic``); CPU of the integrator call (one output, no
+   recording, no rest test). Its ratio to the current kernel and its final Zm.
+4. The map: ``dynamics.map`` of config/config.yaml (film, 41 nodes, rtol 1e-5), ``--map-points`` points spread
+   over the grid (every j-th point), ``dynamic_map.run_point`` as the workflow calls it; mean ``cpu_s`` per
+   point of both (target <= 0.09 s for the current solver).
 """
 
 from __future__ import annotations
@@ -25,87 +33,197 @@ import subprocess
 import sys
 import tarfile
 import tempfile
+import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-BASELINE = "a8371cc"
+BASELINE = "f352d25"
+CASES = ("fig4a", "fig4b", "fig4c")
 
-CASES = {
-    "fig4c_delta_1e-2": dict(E=44.21033249158251, B=2.834109, k=0.0023265408120765993, delta=1e-2, T=1700.0),
-    "E17_B2_delta_1e-2": dict(E=17.0, B=2.0, k=0.00847, delta=1e-2, T=1200.0),
-    "E83_B1.84_delta_1e-3": dict(E=83.46, B=1.84, k=60.0 * 0.0072 / (3 * 83.46), delta=1e-3, T=1.0e6),
-}
-QUICK_T = {"fig4c_delta_1e-2": 1.0, "E17_B2_delta_1e-2": 1.0, "E83_B1.84_delta_1e-3": 1.0}
-
-RUNNER = r'''
-import json, sys, time
-from elastocap.dynamics.simulate import simulate
-spec = json.loads(sys.argv[1])
+SETUP = r'''
+import json, sys, yaml
+from elastocap.config import resolve_case
+cfg = yaml.safe_load(open(sys.argv[1]))
 out = {}
-for name, c in spec["cases"].items():
-    kwargs = dict(k=c["k"], contact="film", delta=c["delta"], t_end=c["T"], n_nodes=spec["n_nodes"],
-                  rtol=1e-6, max_steps=10**6, profile_times=[])
-    if spec["current"]:
-        kwargs["steady_tol"] = 1e-300
-    else:
-        kwargs["steady_tol"] = 0.0
-    t0 = time.process_time()
-    r = simulate(c["E"], c["B"], **kwargs)
-    cpu = time.process_time() - t0
-    out[name] = dict(cpu=cpu, status=str(r.status), zm=float(r.trajectory["zm"].iloc[-1]),
-                     T=float(r.trajectory["T"].iloc[-1]), steps=int(r.n_steps),
-                     newton=int(getattr(r, "n_newton", -1)), jacobians=int(getattr(r, "n_jacobians", -1)))
+for name in sys.argv[2].split(","):
+    r = resolve_case(cfg["dynamics"]["cases"][name], cfg["dynamics"]["solver"])
+    out[name] = dict(E=r["E"], B=r["B"], k=r["k"], delta=r["delta"], n_nodes=r["n_nodes"])
 print(json.dumps(out))
 '''
 
+KERNEL = r'''
+import json, sys, time
+from elastocap.dynamics.simulate import simulate
+spec = json.loads(sys.argv[1])
+simulate(5.0, 2.0, k=0.01, contact="film", delta=0.01, n_nodes=spec["n_nodes"], t_end=1e-3)
+out = {}
+for name, c in spec["cases"].items():
+    t0 = time.process_time()
+    r = simulate(c["E"], c["B"], k=c["k"], contact="film", delta=c["delta"], n_nodes=c["n_nodes"])
+    cpu = time.process_time() - t0
+    out[name] = dict(cpu=cpu, status=str(r.status), zm=float(r.trajectory["zm"].iloc[-1]),
+                     T=float(r.trajectory["T"].iloc[-1]), steps=int(r.n_steps), newton=int(r.n_newton))
+print(json.dumps(out))
+'''
 
-def run(path: Path, cases, n_nodes, current):
-    env = dict(os.environ, PYTHONPATH=str(path), OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
-               MKL_NUM_THREADS="1")
-    spec = json.dumps({"cases": cases, "n_nodes": n_nodes, "current": current})
-    check = subprocess.run([sys.executable, "-c", "import elastocap; print(elastocap.__file__)"], env=env,
-                           capture_output=True, text=True, check=True, cwd=path).stdout.strip()
-    assert check.startswith(str(path)), (check, path)
-    proc = subprocess.run([sys.executable, "-c", RUNNER, spec], env=env, capture_output=True, text=True,
+MAP = r'''
+import json, sys, yaml
+from elastocap.dynamic_map import map_points, run_point
+from elastocap.dynamics.options import DEFAULTS
+cfg = yaml.safe_load(open(sys.argv[1]))
+m = cfg["dynamics"]["map"]
+points = map_points(m)
+every = max(1, len(points) // int(sys.argv[2]))
+options = DEFAULTS.updated(**cfg["dynamics"]["solver"]).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
+rows = [run_point(p, options) for p in points.iloc[::every].to_dict("records")]
+print(json.dumps([dict(point=int(r["point"]), cpu_s=r["cpu_s"], status=r["run_status"],
+                       regime=r.get("final_regime"), zm=r.get("zm_end")) for r in rows]))
+'''
+
+
+def _env(path: Path):
+    return dict(os.environ, PYTHONPATH=str(path), OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
+                MKL_NUM_THREADS="1")
+
+
+def _python(path: Path, code: str, *args):
+    proc = subprocess.run([sys.executable, "-c", code, *args], env=_env(path), capture_output=True, text=True,
                           check=True, cwd=path)
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
-def film_statics(cases):
-    from elastocap.statics.collocation import solve_film_continued
+def kernel(path: Path, cases, repeats):
+    best = None
+    for _ in range(repeats):
+        out = _python(path, KERNEL, json.dumps({"cases": cases, "n_nodes": 81}))
+        if best is None:
+            best = out
+        else:
+            for name in out:
+                best[name]["cpu"] = min(best[name]["cpu"], out[name]["cpu"])
+    return best
 
-    return {name: float(solve_film_continued(c["E"], c["B"], c["delta"], c["E"]).zm[0]) for name, c in cases.items()}
+
+def command(path: Path, case, repeats, tmp: Path):
+    """Wall and child CPU seconds of one ``python -m elastocap simulate`` (minimum over repeats)."""
+    args = [sys.executable, "-m", "elastocap", "simulate", "--E", repr(case["E"]), "--B", repr(case["B"]),
+            "--k", repr(case["k"]), "--contact", "film", "--delta", repr(case["delta"]),
+            "--out", str(tmp / "run.csv")]
+    wall, cpu = [], []
+    for _ in range(repeats):
+        before = os.times()
+        t0 = time.perf_counter()
+        subprocess.run(args, env=_env(path), cwd=path, check=True, capture_output=True)
+        wall.append(time.perf_counter() - t0)
+        after = os.times()
+        cpu.append((after.children_user - before.children_user) + (after.children_system - before.children_system))
+    return min(wall), min(cpu)
+
+
+def idas(cases, t_ends):
+    """The film DAE through CasADi's IDAS (module docstring, item 3): {case: (cpu, final Zm, status)}."""
+    import casadi as ca
+    import numpy as np
+
+    from elastocap.dynamics.layout import StateLayout
+    from elastocap.dynamics.problem import ElastocapillaryProblem, _equations
+    from elastocap.dynamics.simulate import early_state
+    from elastocap.rigid import time_to_reach
+
+    out = {}
+    for name, c in cases.items():
+        n = c["n_nodes"]
+        lay = StateLayout(n, "I")
+        m = lay.N + 1
+        y, gdot, x, p = ca.SX.sym("y", lay.size), ca.SX.sym("gdot", m), ca.SX.sym("c", m), ca.SX.sym("p", 5)
+        R, g, _ = _equations(lay, True, y, gdot, p)
+        zmdot = ca.substitute(R["tanner"], gdot, ca.DM.zeros(m)) / p[2]
+        rates = ca.vertcat(ca.DM.zeros(lay.N), zmdot)
+        ode = ca.vertcat(-ca.substitute(R["mass"], gdot, rates), zmdot)
+        others = [key for key in R if key not in ("mass", "tanner")]
+        alg = ca.vertcat(*[R[key] for key in others], g - x)
+        problem = ElastocapillaryProblem(c["E"], c["B"], k=c["k"], n_nodes=n, film=(c["delta"], c["E"]))
+        y0 = early_state(problem, 1e-3)
+        T0 = time_to_reach(1e-3, c["E"], c["B"], c["k"])
+        F = ca.integrator("F", "idas", {"x": x, "z": y, "p": p, "ode": ode, "alg": alg}, T0, t_ends[name],
+                          {"reltol": 1e-6, "abstol": 1e-9, "suppress_algebraic": True, "calc_ic": True,
+                           "max_num_steps": 200000})
+        t0 = time.process_time()
+        try:
+            res = F(x0=problem.g(T0, y0), z0=y0, p=problem.p)
+            status, zm = "ok", float(np.asarray(res["xf"])[lay.N, -1])
+        except RuntimeError as exc:
+            status, zm = f"failed: {str(exc).splitlines()[0][:60]}", float("nan")
+        out[name] = (time.process_time() - t0, zm, status)
+    return out
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--quick", action="store_true", help="short runs (to T = 1) as a smoke test")
     parser.add_argument("--baseline", default=BASELINE, help="commit of the baseline solver")
-    parser.add_argument("--n-nodes", type=int, default=81)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--no-idas", action="store_true")
+    parser.add_argument("--map-points", type=int, default=48, help="map points sampled (0: skip the map)")
     args = parser.parse_args()
-    cases = {k: dict(v, T=QUICK_T[k]) if args.quick else dict(v) for k, v in CASES.items()}
+    config = str(ROOT / "config" / "config.yaml")
+    cases = _python(ROOT, SETUP, config, ",".join(CASES))
     with tempfile.TemporaryDirectory() as tmp:
-        archive = Path(tmp) / "baseline.tar"
+        tmp = Path(tmp)
+        archive = tmp / "baseline.tar"
         subprocess.run(["git", "-C", str(ROOT), "archive", "-o", str(archive), args.baseline, "elastocap"],
                        check=True)
+        base_dir = tmp / "baseline"
         with tarfile.open(archive) as tar:
-            tar.extractall(Path(tmp) / "baseline", filter="data")
-        base = run(Path(tmp) / "baseline", cases, args.n_nodes, current=False)
-    ours = run(ROOT, cases, args.n_nodes, current=True)
-    statics = {} if args.quick else film_statics(cases)
-    print(f"baseline: commit {args.baseline}; current: {ROOT}; n_nodes {args.n_nodes}, rtol 1e-6, one thread")
-    header = ("case", "T_end", "base s", "ours s", "ratio", "base steps", "ours steps", "base Zm", "ours Zm",
-              "|dZm|", "statics Zm", "ours us/step", "ours us/Newton it")
-    print(" | ".join(header))
+            tar.extractall(base_dir, filter="data")
+        ours, base = {}, {}
+        for _ in range(args.repeats):   # interleaved, so that both see the same load
+            for path, store in ((base_dir, base), (ROOT, ours)):
+                out = kernel(path, cases, 1)
+                for name, row in out.items():
+                    if name not in store or row["cpu"] < store[name]["cpu"]:
+                        store[name] = row
+        cmd = {name: {"base": command(base_dir, c, args.repeats, tmp), "ours": command(ROOT, c, args.repeats, tmp)}
+               for name, c in cases.items()}
+        maps = {}
+        if args.map_points:
+            maps = {"base": _python(base_dir, MAP, config, str(args.map_points)),
+                    "ours": _python(ROOT, MAP, config, str(args.map_points))}
+
+    peer = {} if args.no_idas else idas(cases, {name: ours[name]["T"] for name in cases})
+    print(f"baseline {args.baseline} vs {ROOT}; min over {args.repeats} repeats; one BLAS thread")
+    print("1. kernel, CPU s of simulate (81 nodes, rtol 1e-6, to rest)")
+    print(" | ".join(("case", "base s", "ours s", "ratio", "base steps", "ours steps", "base Newton", "ours Newton",
+                      "base Zm", "ours Zm", "|dZm|")))
     for name in cases:
         b, o = base[name], ours[name]
-        print(" | ".join([name, f"{o['T']:.4g}", f"{b['cpu']:.2f}", f"{o['cpu']:.2f}", f"{b['cpu'] / o['cpu']:.1f}",
-                          str(b["steps"]), str(o["steps"]), f"{b['zm']:.6f}", f"{o['zm']:.6f}",
-                          f"{abs(b['zm'] - o['zm']):.1e}", f"{statics.get(name, float('nan')):.6f}",
-                          f"{1e6 * o['cpu'] / o['steps']:.0f}", f"{1e6 * o['cpu'] / max(o['newton'], 1):.0f}"]))
-    total_b = sum(v["cpu"] for v in base.values())
-    total_o = sum(v["cpu"] for v in ours.values())
-    print(f"total: baseline {total_b:.2f} s, current {total_o:.2f} s, ratio {total_b / total_o:.2f} (target >= 4)")
+        print(" | ".join([name, f"{b['cpu']:.3f}", f"{o['cpu']:.3f}", f"{b['cpu'] / o['cpu']:.2f}", str(b["steps"]),
+                          str(o["steps"]), str(b["newton"]), str(o["newton"]), f"{b['zm']:.9f}", f"{o['zm']:.9f}",
+                          f"{abs(b['zm'] - o['zm']):.1e}"]))
+    tb, to = sum(v["cpu"] for v in base.values()), sum(v["cpu"] for v in ours.values())
+    print(f"kernel total: baseline {tb:.3f} s, ours {to:.3f} s, ratio {tb / to:.2f} (target >= 3)")
+    print("2. whole command python -m elastocap simulate (wall s / child CPU s)")
+    for name, v in cmd.items():
+        print(f"{name}: baseline {v['base'][0]:.2f} / {v['base'][1]:.2f}, ours {v['ours'][0]:.2f} / "
+              f"{v['ours'][1]:.2f}, wall ratio {v['base'][0] / v['ours'][0]:.2f}, CPU ratio "
+              f"{v['base'][1] / v['ours'][1]:.2f}")
+    wb, wo = sum(v["base"][0] for v in cmd.values()), sum(v["ours"][0] for v in cmd.values())
+    cb, co = sum(v["base"][1] for v in cmd.values()), sum(v["ours"][1] for v in cmd.values())
+    print(f"command total: wall ratio {wb / wo:.2f} (target >= 2), CPU ratio {cb / co:.2f}")
+    if peer:
+        print("3. peer: SUNDIALS IDAS (CasADi integrator, fixed-regime film DAE, 81 nodes) to the same end time")
+        for name, (cpu, zm, status) in peer.items():
+            print(f"{name}: IDAS {cpu:.3f} s CPU ({status}), Zm {zm:.9f} (ours {ours[name]['zm']:.9f}); "
+                  f"ours {ours[name]['cpu']:.3f} s; IDAS / ours {cpu / ours[name]['cpu']:.2f}")
+        ti = sum(v[0] for v in peer.values())
+        print(f"IDAS total {ti:.3f} s CPU; ours / IDAS {to / ti:.2f}; baseline / IDAS {tb / ti:.2f}")
+    if maps:
+        mb = sum(r["cpu_s"] for r in maps["base"]) / len(maps["base"])
+        mo = sum(r["cpu_s"] for r in maps["ours"]) / len(maps["ours"])
+        same = sum((a["status"], a["regime"]) == (b["status"], b["regime"]) for a, b in zip(maps["base"], maps["ours"]))
+        dzm = max(abs(a["zm"] - b["zm"]) for a, b in zip(maps["base"], maps["ours"]) if a["zm"] and b["zm"])
+        print(f"4. map ({len(maps['ours'])} points of dynamics.map, 41 nodes, rtol 1e-5): mean cpu_s baseline "
+              f"{mb:.3f} s, ours {mo:.3f} s (target <= 0.09), ratio {mb / mo:.2f}; status and final regime "
+              f"equal at {same}/{len(maps['ours'])} points, max |dZm| {dzm:.1e}")
 
 
 if __name__ == "__main__":

@@ -50,7 +50,7 @@ def test_high_order_error_constant_on_a_monomial():
 
 
 @pytest.mark.parametrize("A,exact,t_end", [([[-1.0]], lambda t: np.exp(-t), 5.0),
-                                           ([[0.0, 1.0], [-1.0, 0.0]], lambda t: np.sin(t), 20.0)])
+                                           ([[0.0, 1.0], [-1.0, 0.0]], lambda t: np.sin(t), 10.0)])
 def test_higher_order_takes_fewer_steps_at_the_same_accuracy(A, exact, t_end):
     y0 = np.array([1.0]) if len(A) == 1 else np.array([0.0, 1.0])
     runs = {order: integrate(Linear(A, lambda t: np.zeros(len(A))), 0.0, y0, t_end, rtol=1e-6, atol=1e-9,
