@@ -120,17 +120,26 @@ def film_regime(state: State, delta: float, factor: float):
     gives a ratio of 1; a flat zone with the cubic rise of a coalesced edge gives a ratio that falls like
     (delta / zc^3)^(1/3)). zc is where H first exceeds factor * delta (linear between nodes).
     """
+    label, zc, _ = film_zone(state, delta, factor)
+    return label, zc
+
+
+def film_zone(state: State, delta: float, factor: float):
+    """``film_regime``'s (label, zc) and the zone criterion as a continuous value whose zero is the II/III
+    label change: (mean - edge/2) / (|mean| + |edge|) of the slopes above, negative in III (1 with open tips,
+    -1 when the whole wet region touches)."""
     gap = factor * delta
     H, Z, slope = state.H, state.Z, state.slope
     if H[0] > gap:
-        return "I", 0.0
+        return "I", 0.0, 1.0
     above = np.flatnonzero(H > gap)
     if above.size == 0:
-        return "III", float(Z[-1])
+        return "III", float(Z[-1]), -1.0
     i = int(above[0])
     zc = float(Z[i - 1] + (gap - H[i - 1]) * (Z[i] - Z[i - 1]) / (H[i] - H[i - 1]))
     edge_slope = float(np.interp(zc, Z, slope))
     mean_slope = (gap - H[0]) / max(zc - float(Z[0]), 1e-300)
+    zone = (mean_slope - 0.5 * edge_slope) / max(abs(mean_slope) + abs(edge_slope), 1e-300)
     if mean_slope < 0.5 * edge_slope:
-        return "III", zc
-    return "II", 0.0
+        return "III", zc, zone
+    return "II", 0.0, zone

@@ -24,7 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from elastocap.dynamics.contact import (TRANSITIONS, film_parameters, film_regime, reaction,
+from elastocap.dynamics.contact import (TRANSITIONS, film_parameters, film_regime, film_zone, reaction,
                                         regime_events, switch_state)
 from elastocap.dynamics.options import DEFAULTS, SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem
@@ -106,8 +106,8 @@ def early_state(problem: ElastocapillaryProblem, zm0):
 
 
 class _FilmLabels:
-    """The film label (``film_regime``) of a state and the zeros at which it can change: the tip reaching or
-    leaving the film, and the zone criterion between a wedge (II) and a flat zone (III). The last state asked
+    """The film label (``contact.film_zone``) of a state and the zeros at which it can change: the tip reaching
+    or leaving the film, and the zone criterion between a wedge (II) and a flat zone (III). The last state asked
     about is remembered (by identity), so that the events and the recorded row of one step share one pass."""
 
     def __init__(self, problem: ElastocapillaryProblem, delta, factor):
@@ -120,21 +120,8 @@ class _FilmLabels:
         if y is self._y:
             return self._values
         u = self.layout.unpack(y)
-        gap = self.gap
-        label = film_regime(u, self.delta, self.factor)
-        if u.H[0] > gap:
-            zone = 1.0
-        else:
-            above = np.flatnonzero(u.H > gap)
-            if above.size == 0:
-                zone = -1.0
-            else:
-                i = int(above[0])
-                zc = u.Z[i - 1] + (gap - u.H[i - 1]) * (u.Z[i] - u.Z[i - 1]) / (u.H[i] - u.H[i - 1])
-                edge = float(np.interp(zc, u.Z, u.slope))
-                mean = (gap - u.H[0]) / max(zc - u.Z[0], 1e-300)
-                zone = (mean - 0.5 * edge) / max(abs(mean) + abs(edge), 1e-300)
-        self._y, self._values = y, (float(u.H[0]) - gap, zone, label)
+        label, zc, zone = film_zone(u, self.delta, self.factor)
+        self._y, self._values = y, (float(u.H[0]) - self.gap, zone, (label, zc))
         return self._values
 
     def label(self, y):

@@ -382,9 +382,7 @@ class BDF2:
                 out.append(None)
                 continue
             a0, _ = bdf_weights(ts[0], ts[1:q + 1])
-            lte = high_order_error(ts[:q + 2], [y[self._masked] for y in ys[:q + 2]], a0)
-            r = lte / (self.atol[self._masked] + self.rtol * np.abs(ys[0][self._masked]))
-            out.append(math.sqrt(float(np.dot(r, r)) / r.size))
+            out.append(self._err_norm(high_order_error(ts[:q + 2], ys[:q + 2], a0), ys[0]))
         return out
 
     def _accept(self, tn, ynew, gdot, rel, order):
