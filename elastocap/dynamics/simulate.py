@@ -177,15 +177,18 @@ class Run:
         return zmdot
 
     def _profile(self, problem, y, T):
+        """The sheet profile at T (wet nodes, 40 points of the dry cubic, and in III 10 points of the coalesced
+        zone at H = 0), kept as arrays; the table is built once, by ``_result``."""
         u = problem.unpack(y)
         Zd = np.linspace(u.zm, 1.0, 41)[1:]
-        rows = pd.DataFrame({"T": T, "Z": np.concatenate([u.Z, Zd]),
-                             "H": np.concatenate([u.H, problem.dry_profile(y, Zd)]),
-                             "wet": np.concatenate([np.ones(u.Z.size, bool), np.zeros(Zd.size, bool)])})
+        Z, H = [u.Z, Zd], [u.H, problem.dry_profile(y, Zd)]
+        wet = [np.ones(u.Z.size, bool), np.zeros(Zd.size, bool)]
         if u.zc > 0:
             Zcs = np.linspace(0.0, u.zc, 11)[:-1]
-            rows = pd.concat([pd.DataFrame({"T": T, "Z": Zcs, "H": 0.0, "wet": False}), rows], ignore_index=True)
-        self.profiles.append(rows)
+            Z, H, wet = [Zcs] + Z, [np.zeros(Zcs.size)] + H, [np.zeros(Zcs.size, bool)] + wet
+        Z = np.concatenate(Z)
+        self.profiles.append((np.full(Z.size, T, dtype=float), Z, np.concatenate(H).astype(float),
+                              np.concatenate(wet)))
 
     def _event(self, kind, problem, y, T, label=None):
         u = problem.unpack(y)
@@ -366,7 +369,8 @@ class Run:
     def _result(self, status, message) -> SimulationResult:
         status = RunStatus(status)
         traj = pd.DataFrame(self.rows, columns=TRAJECTORY_COLUMNS)
-        profiles = (pd.concat(self.profiles, ignore_index=True) if self.profiles
+        profiles = (pd.DataFrame({name: np.concatenate([p[i] for p in self.profiles])
+                                  for i, name in enumerate(PROFILE_COLUMNS)}) if self.profiles
                     else pd.DataFrame(columns=PROFILE_COLUMNS))
         events = pd.DataFrame(self.events, columns=EVENT_COLUMNS)
         return SimulationResult(status=status, success=status.is_success, message=message, trajectory=traj,

@@ -381,7 +381,7 @@ class BDF2:
             if q < 2 or q > self.max_order or len(ts) < q + 2:
                 out.append(None)
                 continue
-            a0, _ = bdf_weights(ts[0], ts[1:q + 1])
+            a0 = sum(1.0 / (ts[0] - tj) for tj in ts[1:q + 1])
             out.append(self._err_norm(high_order_error(ts[:q + 2], ys[:q + 2], a0), ys[0]))
         return out
 
