@@ -421,7 +421,8 @@ class BDF2:
 
     def _select_order(self, k, err, fac):
         """After k + 1 steps at order k: the order among k - 1, k, k + 1 (within 2..max_order) whose error
-        estimate allows the largest next step, and that step's factor (as scipy's BDF chooses)."""
+        estimate allows the largest next step, and that step's factor (as scipy's BDF chooses; as there, the
+        next choice comes q + 1 steps later)."""
         lower, higher = self._order_errors(k)
         best, best_fac = k, fac
         for q, e in ((k - 1, lower), (k + 1, higher)):
@@ -430,8 +431,7 @@ class BDF2:
             f = self.max_ratio if e == 0.0 else min(self.max_ratio, max(0.2, 0.9 * e ** (-1.0 / (q + 1))))
             if f > best_fac * 1.0:
                 best, best_fac = q, f
-        if best != k:
-            self._order, self._at_order = best, 0
+        self._order, self._at_order = best, 0
         return best_fac
 
     def dense_output(self, derivative=False):
