@@ -36,7 +36,7 @@ LIMIT_FRACTION = {"I->II": 0.004, "II->I": 0.02, "interior_contact": 0.005}
 """How far the 81-node event time may lie from the Richardson limit of 81 and 161 nodes, per event kind."""
 README_PERCENT = {("fig4c", "I->II"): "0.31", ("fig4c", "II->I"): "1.6", ("fig4c", "interior_contact"): "0.4",
                   ("E17_B2", "I->II"): "0.13", ("V100_l30", "I->II"): "0.16", ("E12.5_B2", "I->II"): "0.16",
-                  ("fig4b", "closest_approach"): "0.046"}
+                  ("fig4b", "closest_approach"): "0.045"}
 """The README table's "81 nodes vs limit" column, in percent (interior contact and Fig. 4(b) as the runs give
 them, to the digits the time tolerance supports: the README printed 0.39 and 0.04; docs/results.md section 2)."""
 
@@ -94,8 +94,8 @@ def test_first_contact_converges_at_second_order():
 
 def test_fig4b_closest_approach_converges_without_contact():
     """The paper's Fig. 4(b) case (l = 25 mm, V100) comes to rest in I without touching at every resolution;
-    its closest approach min H(0) (0.1391 near T = 0.128) converges at second order, and 81 nodes lie 0.046 %
-    from the Richardson limit (the README's 0.04 %, by its own 81- and 161-node values)."""
+    its closest approach min H(0) (0.1391 near T = 0.128) converges at second order, and 81 nodes lie 0.045 %
+    from the Richardson limit (docs/results.md section 2, by its own 81- and 161-node values)."""
     runs = [simulate(**v100_case(0.025), contact="sharp", n_nodes=n) for n in NODES]
     for run in runs:
         assert run.status == RunStatus.EQUILIBRIUM and run.events.empty

@@ -16,7 +16,7 @@ from elastocap.dynamics.layout import StateLayout, tip_graded_nodes
 from elastocap.dynamics.problem import ElastocapillaryProblem
 from elastocap.dynamics.simulate import early_state, simulate
 from elastocap.dynamics.status import RunStatus
-from elastocap.dynamics.stepper import integrate
+from elastocap.dynamics.stepper import bdf_weights, integrate
 from elastocap.model import early_profile, rigid_rise_time_hat
 from elastocap.rigid import time_to_reach
 from elastocap.statics.search import equilibria_at
@@ -48,11 +48,15 @@ def test_rigid_limit_follows_eq_4_3():
 
 
 def test_early_times_profile_eq_4_1_and_sqrt_law():
-    """Gravity-free start (B = 1e-3, k = 0): Zm = sqrt(2 E T) to 1e-4 and the deflection of eq. 4.1 to 1e-3."""
+    """Gravity-free start (B = 1e-3, k = 0): Zm = sqrt(2 E T) to 2e-4 and the deflection of eq. 4.1 to 1e-3.
+
+    Converged in time the relative departure from sqrt(2 E T) reaches 1.8e-4 at T = 2e-5 (1.77e-4 with BDF2 at
+    rtol 1e-9, 1.79e-4 with order 5 at rtol 1e-8 and 1e-9: the sheets' inward deflection slows the rise); the
+    1e-4 quoted before held only through BDF2's time error at rtol 1e-6 (9.5e-5)."""
     E = 1.0
     result = simulate(E, 1e-3, k=0.0, contact="sharp", t_end=2e-5, n_nodes=41, profile_times=[2e-5])
     tr = numeric(result)
-    assert np.max(np.abs(tr["zm"] / np.sqrt(2 * E * tr["T"]) - 1)) < 1e-4
+    assert np.max(np.abs(tr["zm"] / np.sqrt(2 * E * tr["T"]) - 1)) < 2e-4
     last = result.profiles[result.profiles["T"] == result.profiles["T"].max()]
     wet = last[last["wet"]]
     zm = float(tr["zm"].iloc[-1])
@@ -103,40 +107,44 @@ def test_tip_graded_nodes():
 def _balance(run):
     """max over the steps of |V(T) - V(T0) - int_T0^T q dT| / (V(T_end) - V(T0)): V the liquid volume
     int_0^Zm H dZ by a cubic spline through each step's wet profile (not the scheme's finite-volume content),
-    q the inflow from the bath, integrated by the trapezoid rule over the accepted steps; at every step with
-    a profile."""
+    q the inflow from the bath, integrated by a cubic spline of q T in ln T over the accepted steps (the
+    trapezoid rule's own error, 6e-4 here, would hide the volume's); at every step with a profile."""
     tr = numeric(run)
     T, q = tr["T"].to_numpy(), tr["inflow"].to_numpy()
     wet = run.profiles[run.profiles["wet"]].drop_duplicates(["T", "Z"])
     V = {t: CubicSpline(g["Z"].to_numpy(), g["H"].to_numpy()).integrate(0.0, g["Z"].max())
          for t, g in wet.groupby("T")}
     at = np.flatnonzero(np.isin(T, list(V)))
-    assert at[0] == 0 and at[-1] == T.size - 1 and at.size > 200, "profiles from the start to the end"
+    assert at[0] == 0 and at[-1] == T.size - 1 and at.size > 100, "profiles from the start to the end"
     V = np.array([V[t] for t in T[at]])
-    gained = np.concatenate([[0.0], np.cumsum(0.5 * (q[1:] + q[:-1]) * np.diff(T))])[at]
+    inflow = CubicSpline(np.log(T), q * T)
+    gained = np.array([inflow.integrate(np.log(T[0]), np.log(t)) for t in T[at]])
     return np.max(np.abs((V - V[0]) - gained)) / (V[-1] - V[0])
 
 
 def test_volume_balance_while_open():
     """Regime I: the liquid volume, int_0^Zm H dZ by quadrature of the profiles, against the inflow from the
-    bath integrated over time: within 1e-3 of the volume gained at the default rtol 1e-6 (measured 5.5e-4),
-    and the imbalance is the stepper's time error, not a leak: it falls with rtol (measured 4.5x at 1e-7).
-    Also, by construction, the BDF2 derivative of the scheme's own content equals the inflow at every step
-    (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms): discrete conservation."""
+    bath integrated over time: within 1e-4 of the volume gained at 41 nodes (measured 5.3e-5), and the
+    imbalance is the discretisation's, not a leak: it falls with the grid (measured 4.8x at 81 nodes, 1.1e-5),
+    not with rtol (5.6e-5 at 1e-7, so the time error is below it).
+    Also, by construction, the BDF derivative of the scheme's own content (of the order the step used, 2 to 5)
+    equals the inflow at every step (to the Newton tolerance of the mass rows, 1e-10 of their BDF terms):
+    discrete conservation."""
     often = list(np.geomspace(1e-6, 3e-3, 300))
     run = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, profile_times=often)
-    tight = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=41, rtol=1e-7, profile_times=often)
+    fine = simulate(**FIG4C, contact="sharp", t_end=3e-3, n_nodes=81, profile_times=often)
     assert (numeric(run)["regime"] == "I").all() and run.events.empty
-    imbalance, imbalance_tight = _balance(run), _balance(tight)
-    assert imbalance < 1e-3 and imbalance_tight < imbalance / 3, (imbalance, imbalance_tight)
+    imbalance, imbalance_fine = _balance(run), _balance(fine)
+    assert imbalance < 1e-4 and imbalance_fine < imbalance / 3, (imbalance, imbalance_fine)
     tr = numeric(run)
     T, C, q = tr["T"].to_numpy(), tr["cell_volume"].to_numpy(), tr["inflow"].to_numpy()
-    h, hp = T[2:] - T[1:-1], T[1:-1] - T[:-2]
-    w = h / hp
-    a0, a1, a2 = (1 + 2 * w) / (h * (1 + w)), -(1 + w) / h, w * w / (h * (1 + w))
-    dC = a0 * C[2:] + a1 * C[1:-1] + a2 * C[:-2]
-    bdf_terms = np.abs(a0 * C[2:]) + np.abs(a1 * C[1:-1]) + np.abs(a2 * C[:-2])
-    assert np.all(np.abs(dC - q[2:]) <= 1e-10 * bdf_terms)
+    for i in range(2, T.size):
+        balanced = []
+        for order in range(2, min(5, i) + 1):
+            a0, weights = bdf_weights(T[i], T[i - 1:i - order - 1:-1] if i - order - 1 >= 0 else T[i - 1::-1])
+            terms = [a0 * C[i]] + [w * C[i - 1 - j] for j, w in enumerate(weights)]
+            balanced.append(abs(sum(terms) - q[i]) <= 1e-10 * sum(abs(x) for x in terms))
+        assert any(balanced), i
 
 
 def test_meniscus_moves_as_the_local_kinematic_condition_says():
@@ -282,8 +290,9 @@ def _first_quiet(T, quantity, tol=1e-6):
 def test_rest_is_reached_past_the_seepage_plateau():
     """README: E = 83.46, B = 1.84, delta = 1e-3 (Tanner, h0/l = 0.0072) rests at Zm = 0.7315, its film statics
     (collocation, 0.73148); the previous rule, |dZm/dT| < 1e-6 while T doubles, applied to the same
-    trajectory stops inside the seepage plateau at Zm = 0.612 (T = 8.8e4; 81 nodes, the default; 0.6139 at 41),
-    where T |dZm/dT| < 1e-6 (today's rule, the run's own stop) does not hold."""
+    trajectory stops inside the seepage plateau at Zm = 0.61 (81 nodes, the default: 0.612 at T = 8.8e4 on the
+    BDF2 steps of f352d25, 0.615 at T = 9.2e4 on today's variable-order steps, the rule reading whichever steps
+    were taken), where T |dZm/dT| < 1e-6 (today's rule, the run's own stop) does not hold."""
     from elastocap.statics.collocation import solve_film_continued
 
     E, B, delta = 83.46, 1.84, 1e-3
@@ -295,7 +304,7 @@ def test_rest_is_reached_past_the_seepage_plateau():
     T, zm, speed = tr["T"].to_numpy(), tr["zm"].to_numpy(), np.abs(tr["dzm_dT"].to_numpy())
     assert rounds_to(zm[-1], "0.7315"), zm[-1]
     old = _first_quiet(T, speed)
-    assert old is not None and rounds_to(zm[old], "0.612") and T[old] < 1e-1 * T[-1], (zm[old], T[old])
+    assert old is not None and 0.60 < zm[old] < 0.62 and T[old] < 1e-1 * T[-1], (zm[old], T[old])
     assert _first_quiet(T, T * speed) == len(T) - 1
 
 

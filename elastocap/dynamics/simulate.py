@@ -23,9 +23,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
-from scipy.optimize import brentq
 
-from elastocap.dynamics.contact import (TRANSITIONS, film_parameters, film_regime, reaction,
+from elastocap.dynamics.contact import (TRANSITIONS, film_parameters, film_regime, film_zone, reaction,
                                         regime_events, switch_state)
 from elastocap.dynamics.options import DEFAULTS, SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem
@@ -33,6 +32,7 @@ from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import BDF2, Event, crossed, interpolate_event, locate_event
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
+from elastocap.roots import bracketed_root
 
 CHATTER_SWITCHES, CHATTER_SPAN = 4, 1e-4
 """Four regime switches within 1e-4 T of each other (close, reopen, close, reopen) stop a run as chattering: no
@@ -44,6 +44,9 @@ def rapid_switching(switch_times, T):
     ``CHATTER_SPAN`` T of each other at the current time T."""
     recent = list(switch_times)[-CHATTER_SWITCHES:]
     return len(recent) == CHATTER_SWITCHES and recent[-1] - recent[0] <= CHATTER_SPAN * T
+
+STEPPER_ORDER = 5
+"""Highest order of the variable-order BDF stepper (``stepper.BDF2`` with ``max_order``; 2 is plain BDF2)."""
 
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
@@ -96,33 +99,38 @@ def early_state(problem: ElastocapillaryProblem, zm0):
         return -(HN0 + lam * HN1) ** 2 * (lam / zm0 + G)
 
     if k > 0 and speed_of(0.0) > 0:
-        th = brentq(lambda t: t**3 - k * speed_of(t), 0.0, math.pi / 2, xtol=1e-15)
+        th = bracketed_root(lambda t: t**3 - k * speed_of(t), 0.0, math.pi / 2, xtol=1e-15)
     else:
         th = 0.0
     return problem.plate_state(zm0, lam_of(th) * problem.S, theta_sq=th * th)
 
 
-def _film_events(problem: ElastocapillaryProblem, gap):
-    """Zeros at which a film state's label (``film_regime``) can change: the tip reaching or leaving the film,
-    and the zone criterion between a wedge (II) and a flat zone (III)."""
-    lay = problem.layout
-    iH0 = lay.index(0, "H")
+class _FilmLabels:
+    """The film label (``contact.film_zone``) of a state and the zeros at which it can change: the tip reaching
+    or leaving the film, and the zone criterion between a wedge (II) and a flat zone (III). The last state asked
+    about is remembered (by identity), so that the events and the recorded row of one step share one pass."""
 
-    def zone(t, y):
-        u = lay.unpack(y)
-        if u.H[0] > gap:
-            return 1.0
-        above = np.flatnonzero(u.H > gap)
-        if above.size == 0:
-            return -1.0
-        i = int(above[0])
-        zc = u.Z[i - 1] + (gap - u.H[i - 1]) * (u.Z[i] - u.Z[i - 1]) / (u.H[i] - u.H[i - 1])
-        edge = float(np.interp(zc, u.Z, u.slope))
-        mean = (gap - u.H[0]) / max(zc - u.Z[0], 1e-300)
-        return (mean - 0.5 * edge) / max(abs(mean) + abs(edge), 1e-300)
+    def __init__(self, problem: ElastocapillaryProblem, delta, factor):
+        self.layout, self.delta, self.factor = problem.layout, delta, factor
+        self.gap = factor * delta
+        self._y = None
+        self._values = None
 
-    return [(Event(lambda t, y: y[iH0] - gap, direction=0.0, name="film_tip", tol=1e-13 * gap), "label"),
-            (Event(zone, direction=0.0, name="film_zone", tol=1e-12), "label")]
+    def _evaluate(self, y):
+        if y is self._y:
+            return self._values
+        u = self.layout.unpack(y)
+        label, zc, zone = film_zone(u, self.delta, self.factor)
+        self._y, self._values = y, (float(u.H[0]) - self.gap, zone, (label, zc))
+        return self._values
+
+    def label(self, y):
+        return self._evaluate(y)[2]
+
+    def events(self):
+        return [(Event(lambda t, y: self._evaluate(y)[0], direction=0.0, name="film_tip", tol=1e-13 * self.gap),
+                 "label"),
+                (Event(lambda t, y: self._evaluate(y)[1], direction=0.0, name="film_zone", tol=1e-12), "label")]
 
 
 class Run:
@@ -137,6 +145,7 @@ class Run:
         self.film = film_parameters(E, delta, film_amplitude) if contact == "film" else None
         self.film_contact_factor = options.film_contact_factor
         self.gap = self.film_contact_factor * self.film[0] if self.film else None
+        self._film_labels = None
         self.parameters = {**options.as_dict(), "E": self.E, "B": self.B, "k": self.k, "contact": contact,
                            "delta": self.film[0] if self.film else None,
                            "film_amplitude": self.film[1] if self.film else None}
@@ -151,7 +160,9 @@ class Run:
     def _labels(self, problem, y):
         if self.film is None:
             return problem.regime, float(problem.unpack(y).zc)
-        return film_regime(problem.unpack(y), self.film[0], self.film_contact_factor)
+        if self._film_labels is None:
+            self._film_labels = _FilmLabels(problem, self.film[0], self.film_contact_factor)
+        return self._film_labels.label(y)
 
     def _record(self, problem, y, T, gdot, residual, label=None, source="numeric"):
         u = problem.unpack(y)
@@ -166,15 +177,18 @@ class Run:
         return zmdot
 
     def _profile(self, problem, y, T):
+        """The sheet profile at T (wet nodes, 40 points of the dry cubic, and in III 10 points of the coalesced
+        zone at H = 0), kept as arrays; the table is built once, by ``_result``."""
         u = problem.unpack(y)
         Zd = np.linspace(u.zm, 1.0, 41)[1:]
-        rows = pd.DataFrame({"T": T, "Z": np.concatenate([u.Z, Zd]),
-                             "H": np.concatenate([u.H, problem.dry_profile(y, Zd)]),
-                             "wet": np.concatenate([np.ones(u.Z.size, bool), np.zeros(Zd.size, bool)])})
+        Z, H = [u.Z, Zd], [u.H, problem.dry_profile(y, Zd)]
+        wet = [np.ones(u.Z.size, bool), np.zeros(Zd.size, bool)]
         if u.zc > 0:
             Zcs = np.linspace(0.0, u.zc, 11)[:-1]
-            rows = pd.concat([pd.DataFrame({"T": T, "Z": Zcs, "H": 0.0, "wet": False}), rows], ignore_index=True)
-        self.profiles.append(rows)
+            Z, H, wet = [Zcs] + Z, [np.zeros(Zcs.size)] + H, [np.zeros(Zcs.size, bool)] + wet
+        Z = np.concatenate(Z)
+        self.profiles.append((np.full(Z.size, T, dtype=float), Z, np.concatenate(H).astype(float),
+                              np.concatenate(wet)))
 
     def _event(self, kind, problem, y, T, label=None):
         u = problem.unpack(y)
@@ -197,7 +211,7 @@ class Run:
     def _stepper(self, problem, t, y, h0):
         o = self.options
         return BDF2(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_mask=problem.layout.error_mask(),
-                    h0=h0, h_max_rel=o.h_max_rel)
+                    h0=h0, h_max_rel=o.h_max_rel, max_order=STEPPER_ORDER)
 
     def _count(self, stepper):
         for key in self.counters:
@@ -233,7 +247,9 @@ class Run:
     def _integrate(self, problem, y, t, pending):
         o = self.options
         stepper = self._stepper(problem, t, y, h0=1e-3 * t)
-        events = regime_events(problem) + (_film_events(problem, self.gap) if self.film else [])
+        if self.film:
+            self._film_labels = _FilmLabels(problem, self.film[0], self.film_contact_factor)
+        events = regime_events(problem) + (self._film_labels.events() if self.film else [])
         values = [float(e.function(t, y)) for e, _ in events]
         armed = [abs(v) > e.tol for v, (e, _) in zip(values, events)]
         switches = 0
@@ -353,7 +369,8 @@ class Run:
     def _result(self, status, message) -> SimulationResult:
         status = RunStatus(status)
         traj = pd.DataFrame(self.rows, columns=TRAJECTORY_COLUMNS)
-        profiles = (pd.concat(self.profiles, ignore_index=True) if self.profiles
+        profiles = (pd.DataFrame({name: np.concatenate([p[i] for p in self.profiles])
+                                  for i, name in enumerate(PROFILE_COLUMNS)}) if self.profiles
                     else pd.DataFrame(columns=PROFILE_COLUMNS))
         events = pd.DataFrame(self.events, columns=EVENT_COLUMNS)
         return SimulationResult(status=status, success=status.is_success, message=message, trajectory=traj,
