@@ -16,17 +16,21 @@ dynamics:
     zm0: 1.0e-3
     contact: film           # the paper's experiments keep a liquid film between touching sheets
     delta: 1.0e-2           # film thickness in units of h0 (1.8 um for h0 = 0.18 mm)
-  map:                      # the dynamic regime map: 24 x 16 runs to rest, film model, Tanner with h0/l = 0.0072
+  map:                      # the dynamic regime map: 48 x 32 runs to rest, film model, Tanner with h0/l = 0.0072
     grid:
-      E: {min: 1.0, max: 300.0, n: 24, spacing: log}
-      B: {min: 1.2, max: 8.0, n: 16, spacing: log}
+      E: {min: 1.0, max: 300.0, n: 48, spacing: log}
+      B: {min: 1.2, max: 8.0, n: 32, spacing: log}
     aspect: 0.0072
     tanner_gamma: 60.0
     contact: film
     delta: 1.0e-2
     n_nodes: 41             # statuses and final regimes agree with 81 nodes (README)
     rtol: 1.0e-5            # final regimes and relations agree with 1e-6 (README)
-    chunks: 8
+    chunks: 16
+    boundaries:             # every outcome change between neighbours bisected in ln E to 0.5 % of E
+      rel_tol: 0.005
+      extra_B: [2.0, 4.0]   # with the map's 1.2 and 8: the rows the README compares with the statics
+      chunks: 8
   cases:
     # Fig. 4: h0 = 0.18 mm, V100, glass sheets (Bs = 0.022 N m)
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}

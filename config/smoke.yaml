@@ -14,12 +14,13 @@ dynamics:
     n_nodes: 41
     rtol: 1.0e-5
   contact_threshold: {B: 2.0, E_range: [5.0, 40.0], rel_tol: 0.5, t_end: 0.3, n_nodes: 21}
-  map:
+  map:                      # one B row across the film contact threshold: one boundary (contact) traced
     grid:
-      E: {min: 2.0, max: 60.0, n: 2, spacing: log}
-      B: {min: 1.5, max: 4.0, n: 2, spacing: log}
+      E: {min: 8.0, max: 16.0, n: 2, spacing: log}
+      B: {min: 2.0, max: 2.0, n: 1, spacing: log}
     n_nodes: 21
     chunks: 2
+    boundaries: {rel_tol: 0.02, extra_B: [], chunks: 1}
   cases:
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
     rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}}

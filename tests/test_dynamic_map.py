@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from elastocap.dynamic_map import COLUMNS, map_points, run_chunk, summary
+from elastocap.studies.dynamic_map import COLUMNS, map_points, run_chunk, summary
 from elastocap.dynamics.options import SolverOptions
 from elastocap.params import tanner_constant
 from elastocap.statics.search import equilibria_at

@@ -1,5 +1,6 @@
 """The dynamic regime map figure: where the runs end over (E, B), beside the static map, with t*/tau_ve and
-tau_wait as colour maps. Drawn from the map table (``elastocap.dynamic_map``) and the statics regime map."""
+tau_wait as colour maps. Drawn from the map table (``elastocap.studies.dynamic_map``), its traced boundaries
+(``elastocap.studies.boundaries``) and the statics regime map."""
 
 from __future__ import annotations
 
@@ -12,6 +13,10 @@ from elastocap.plotting import style
 from elastocap.plotting.figures import _log_edges, _order_key, regime_labels
 from elastocap.plotting.style import math as sym
 
+BOUNDARY_STYLES = {"contact": ("tab:blue", "-"), "coalescence": ("tab:purple", "-"), "final_I_II": ("tab:orange", "--"),
+                   "final_II_III": ("tab:red", "--"), "relation": ("tab:green", ":")}
+STATIC_EDGES = {"static_I_upper": ("regime-I upper edge (statics)", "-"),
+                "static_II_III": ("II/III edge (statics)", "--")}
 RELATION_MARKERS = {"selected": ("o", "k"), "not_static": ("x", "k"), "not_at_rest": ("s", "m")}
 FINAL_ORDER = ("I", "II", "III", "filled", "failed")
 
@@ -30,11 +35,37 @@ def _axes(ax, E, B):
     ax.set_ylim(_log_edges(B)[[0, -1]])
 
 
-def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, formats=("png", "pdf"), dpi=150):
-    """Four panels on the map's (E, B) range: the static regimes (the Fig. 2 map), the final regime of each run
-    with the points where dynamics and statics differ marked, t*/tau_ve and tau_wait. Returns the caption."""
-    finals = table["final_regime"].fillna("failed").astype(str).where(
-        ~table["run_status"].isin(["error"]), "failed")
+def _boundary_curves(ax, boundaries, edges):
+    """The traced crossings of each kind as curves over B (the i-th crossing of a kind on each row joined),
+    beside the static edges. Returns the legend handles."""
+    handles = []
+    for column, (label, ls) in STATIC_EDGES.items():
+        ok = edges[edges[f"{column}_status"] == "ok"].sort_values("B")
+        if len(ok):
+            ax.plot(ok[column], ok["B"], color="k", ls=ls, lw=1.4)
+            handles.append(Line2D([], [], color="k", ls=ls, lw=1.4, label=label))
+    located = boundaries[boundaries["status"] == "ok"].sort_values(["kind", "B", "E_boundary"])
+    for kind, part in located.groupby("kind", sort=True):
+        colour, ls = BOUNDARY_STYLES.get(kind, ("0.3", "-."))
+        rank = part.groupby("B").cumcount()
+        for _, curve in part.groupby(rank):
+            ax.plot(curve["E_boundary"], curve["B"], color=colour, ls=ls, lw=1.1, marker=".", ms=3)
+        handles.append(Line2D([], [], color=colour, ls=ls, marker=".", ms=3,
+                              label=f"{kind.replace('_', ' ')} ({len(part)})"))
+    failed = boundaries[boundaries["status"] != "ok"]
+    if len(failed):
+        ax.plot(failed["E_boundary"], failed["B"], "^", color="m", ms=4)
+        handles.append(Line2D([], [], ls="", marker="^", color="m", label=f"not located ({len(failed)})"))
+    return handles
+
+
+def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, boundaries=None, edges=None,
+                       formats=("png", "pdf"), dpi=150):
+    """Four panels on the map's (E, B) range: the static regimes (the Fig. 2 map) with the static edges, the
+    final regime of each run with the points where dynamics and statics differ marked and the traced dynamic
+    boundaries as curves beside the static edges, t*/tau_ve and tau_wait. Returns the caption."""
+    at_rest = table["run_status"].isin(["equilibrium", "filled"])
+    finals = table["final_regime"].fillna("failed").astype(str).where(at_rest, "failed")
     E, B, _ = _grid(table, np.zeros(len(table)))
     E_lo, E_hi = _log_edges(E)[[0, -1]]
     B_lo, B_hi = _log_edges(B)[[0, -1]]
@@ -54,6 +85,10 @@ def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, formats=("png
                       rasterized=True)
         ax.legend(handles=[Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=c)
                            for c in static_cats], fontsize=7, loc="lower left", ncols=2)
+        if edges is not None:
+            for column, (label, ls) in STATIC_EDGES.items():
+                ok = edges[edges[f"{column}_status"] == "ok"].sort_values("B")
+                ax.plot(ok[column], ok["B"], color="k", ls=ls, lw=1.2)
         ax.set_title("static equilibria (compressive contact)")
         _axes(ax, E, B)
 
@@ -73,7 +108,11 @@ def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, formats=("png
                         ms=5, mew=0.9)
                 handles.append(Line2D([], [], ls="", marker=marker, color=colour, mfc="none",
                                       label=f"{relation.replace('_', ' ')} ({int(sel.sum())})"))
-        ax.legend(handles=handles, fontsize=7, loc="lower left", ncols=2)
+        first = ax.legend(handles=handles, fontsize=7, loc="lower left", ncols=2)
+        if boundaries is not None and edges is not None:
+            ax.add_artist(first)
+            ax.legend(handles=_boundary_curves(ax, boundaries, edges), fontsize=6, loc="upper right",
+                      title="boundaries", title_fontsize=6)
         ax.set_title("final regime of the dynamics")
         _axes(ax, E, B)
 
@@ -106,4 +145,8 @@ def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, formats=("png
             f"squares where it did not come to rest ({counts.get('not_at_rest', 0)}). Bottom: t*/tau_ve "
             + (f"({ts.min():.3g} to {ts.max():.3g})" if len(ts) else "(none at rest)")
             + " and tau_wait/tau_ve "
-            + (f"({tw.min():.3g} to {tw.max():.3g} where positive)" if len(tw) else "(no plateau)") + ".")
+            + (f"({tw.min():.3g} to {tw.max():.3g} where positive)" if len(tw) else "(no plateau)") + "."
+            + ("" if boundaries is None else
+               f" Curves: {int((boundaries['status'] == 'ok').sum())} traced crossings (bisected in ln E to "
+               f"{(boundaries['E_above'] - boundaries['E_below']).div(boundaries['E_boundary']).max():.2g} of E at "
+               f"most) by kind, beside the static regime-I upper edge (solid black) and II/III edge (dashed)."))

@@ -60,4 +60,7 @@ def all_outputs():
     if config["dynamics"]["map"]["enabled"]:
         outputs += ["results/dynamics/map.parquet", "results/tables/dynamic_map_summary.csv"]
         outputs += figure_files("dynamic_regime_map")
+        if config["dynamics"]["map"]["boundaries"]["enabled"]:
+            outputs += ["results/dynamics/boundaries.csv", "results/tables/dynamic_boundaries.csv",
+                        "results/tables/dynamic_boundaries_summary.csv"]
     return outputs

@@ -1,6 +1,9 @@
 DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py")
 MAP_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
-                     PACKAGE / "analysis" / "measures.py", PACKAGE / "dynamic_map.py")
+                     PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "dynamic_map.py")
+BOUNDARIES_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
+                            PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "dynamic_map.py",
+                            PACKAGE / "studies" / "boundaries.py")
 
 
 rule dynamics_simulate:
@@ -38,14 +41,17 @@ rule dynamics_contact_threshold:
 
 
 MAP = config["dynamics"]["map"]
+MAP_RUNS = {key: value for key, value in MAP.items() if key != "boundaries"}
 MAP_CHUNKS = range(MAP["chunks"])
+BOUNDARIES = MAP["boundaries"]
+BOUNDARY_CHUNKS = range(BOUNDARIES["chunks"])
 
 
 rule dynamics_map_chunk:
     output:
         "results/dynamics/map/chunk_{chunk}.parquet",
     params:
-        map=canonical(MAP),
+        map=canonical(MAP_RUNS),
         solver=canonical(config["dynamics"]["solver"]),
         allow_tensile=config["statics"]["allow_tensile"],
         code=MAP_CODE,
@@ -66,3 +72,41 @@ rule dynamics_map_merge:
         "logs/dynamics/map/merge.log",
     script:
         "../scripts/dynamics_map_merge.py"
+
+
+rule dynamics_boundaries_chunk:
+    input:
+        map="results/dynamics/map.parquet",
+    output:
+        crossings="results/dynamics/boundaries/chunk_{chunk}.csv",
+        runs="results/dynamics/boundaries/runs_{chunk}.parquet",
+    params:
+        map=canonical(MAP_RUNS),
+        boundaries=canonical(BOUNDARIES),
+        solver=canonical(config["dynamics"]["solver"]),
+        allow_tensile=config["statics"]["allow_tensile"],
+        code=BOUNDARIES_CODE,
+    log:
+        "logs/dynamics/boundaries/chunk_{chunk}.log",
+    script:
+        "../scripts/dynamics_boundaries_chunk.py"
+
+
+rule dynamics_boundaries_merge:
+    input:
+        crossings=expand("results/dynamics/boundaries/chunk_{chunk}.csv", chunk=BOUNDARY_CHUNKS),
+        runs=expand("results/dynamics/boundaries/runs_{chunk}.parquet", chunk=BOUNDARY_CHUNKS),
+    output:
+        crossings="results/dynamics/boundaries.csv",
+        runs="results/dynamics/boundary_runs.parquet",
+        against_statics="results/tables/dynamic_boundaries.csv",
+        summary="results/tables/dynamic_boundaries_summary.csv",
+    params:
+        map=canonical(MAP_RUNS),
+        boundaries=canonical(BOUNDARIES),
+        allow_tensile=config["statics"]["allow_tensile"],
+        code=BOUNDARIES_CODE,
+    log:
+        "logs/dynamics/boundaries/merge.log",
+    script:
+        "../scripts/dynamics_boundaries_merge.py"

@@ -149,8 +149,15 @@ rule figure_regime_map_dynamics:
         "../scripts/figure_regime_map_dynamics.py"
 
 
+def dynamic_boundary_inputs(wildcards):
+    if not config["dynamics"]["map"]["boundaries"]["enabled"]:
+        return {}
+    return {"boundaries": "results/dynamics/boundaries.csv", "edges": "results/tables/dynamic_boundaries.csv"}
+
+
 rule figure_dynamic_regime_map:
     input:
+        unpack(dynamic_boundary_inputs),
         map="results/dynamics/map.parquet",
         regime_map="results/statics/regime_map.parquet",
         equilibria="results/statics/equilibria.parquet",

@@ -175,7 +175,7 @@ properties:
             type: object
             additionalProperties: false
             required: [E, B]
-            default: {E: {min: 1.0, max: 300.0, n: 24, spacing: log}, B: {min: 1.2, max: 8.0, n: 16, spacing: log}}
+            default: {E: {min: 1.0, max: 300.0, n: 48, spacing: log}, B: {min: 1.2, max: 8.0, n: 32, spacing: log}}
             properties:
               E: {$ref: "#/$defs/axis"}
               B: {$ref: "#/$defs/axis"}
@@ -188,7 +188,25 @@ properties:
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-5,
                  description: "local error tolerance of the map's runs (final regimes and relations agree with 1e-6)"}
-          chunks: {type: integer, minimum: 1, maximum: 100000, default: 8}
+          chunks: {type: integer, minimum: 1, maximum: 100000, default: 16}
+          boundaries:
+            type: object
+            additionalProperties: false
+            default: {}
+            description: >
+              the map's boundaries traced: on every B row (and extra_B), each pair of neighbouring points whose
+              outcome (contact, coalescence, final regime, relation to the statics) differs is bisected in ln E
+              until the bracket is below rel_tol of E; B rows split into chunks jobs
+            properties:
+              enabled: {type: boolean, default: true}
+              rel_tol: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.005,
+                        description: "largest bracket (E_above - E_below) / E_boundary of a located crossing"}
+              extra_B:
+                type: array
+                items: {$ref: "#/$defs/positive"}
+                default: [2.0, 4.0]
+                description: B rows traced beside the map's own (each runs the map's E axis first)
+              chunks: {type: integer, minimum: 1, maximum: 100000, default: 8}
         default: {}
       cases:
         type: object

@@ -1,7 +1,7 @@
 import pandas as pd
 
 from _common import setup_log
-from elastocap.dynamic_map import summary
+from elastocap.studies.dynamic_map import summary
 from elastocap.io import read_table, write_table
 
 log = setup_log(snakemake)

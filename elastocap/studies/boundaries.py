@@ -1,0 +1,242 @@
+"""Boundaries of the dynamic regime map traced as curves: on each B row, every pair of neighbouring map points
+whose outcome differs is bisected in ln E until the bracket is below ``rel_tol`` of E.
+
+Outcomes (``outcome``), each giving its own boundary kind:
+
+* ``contact``: the sheets touch on the way (the film label reaches II or III) or not;
+* ``coalescence``: the label reaches III on the way or not;
+* ``final``: the label of the end state (I, II, III, or filled); the kind names the pair in regime order,
+  ``final_I_II``, ``final_II_III``, ``final_I_III``, ...;
+* ``relation``: how the end state relates to the statics (same / selected / not_static, ``dynamic_map``).
+
+Every run is a map run (``dynamic_map.run_point`` with the map's options): a bisection run at a map point's E
+reproduces that point. The bisection keeps the bracket whose ends have the two outcomes; a midpoint with a third
+outcome splits it into two crossings, each bisected on (the runs before the split are counted in the first).
+Runs are cached per row, so kinds whose brackets coincide share their runs; ``n_runs`` counts the runs each
+crossing's bisection asked for. A run that does not end at rest stops its bisection: the crossing is a row with
+that run's ``RunStatus`` and reason, its bracket as far as it got. A neighbour pair with a map point not at rest
+is one row per outcome family with that point's status. ``status`` is ``ok`` for a located crossing.
+
+Static edges on the same rows (``static_edges``): the upper edge of regime I (``statics.edge``) and the II/III
+edge, the smallest E with a regime-III equilibrium, each by bisection in ln E on the exact enumeration.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from elastocap.config import grid_axis
+from elastocap.statics import exact
+from elastocap.statics.branch import REGIME_ORDER
+from elastocap.statics.edge import regime_I_upper_edge
+from elastocap.studies.dynamic_map import (AT_REST, COLUMNS as MAP_COLUMNS, as_table, end_label, points_at, relate,
+                                           run_point, statics_at)
+
+FAMILIES = ("contact", "coalescence", "final", "relation")
+COLUMNS = ["B", "kind", "E_below", "E_above", "E_boundary", "outcome_below", "outcome_above", "n_runs", "status",
+           "reason"]
+RUN_COLUMNS = MAP_COLUMNS + ["role"]
+REL_TOL = 0.005
+EDGE_COLUMNS = ["B", "static_I_upper", "static_I_upper_status", "static_II_III", "static_II_III_status"]
+
+
+def outcome(row: dict, family: str) -> str:
+    """The outcome of one run (a map row) for one family (module docstring)."""
+    if family == "contact":
+        return "touches" if row["touched"] else "no_contact"
+    if family == "coalescence":
+        return "coalesces" if row["coalesced"] else "no_coalescence"
+    if family == "final":
+        return end_label(row)
+    if family == "relation":
+        return str(row["relation"])
+    raise ValueError(f"unknown outcome family {family!r}; known: {FAMILIES}")
+
+
+def kind(family: str, below: str, above: str) -> str:
+    """The boundary kind of a crossing between two outcomes of ``family``."""
+    if family != "final":
+        return family
+    pair = sorted((below, above), key=lambda r: (REGIME_ORDER.index(r) if r in REGIME_ORDER else len(REGIME_ORDER), r))
+    return "final_" + "_".join(pair)
+
+
+def bracket_width(E_lo: float, E_hi: float) -> float:
+    """(E_hi - E_lo) / sqrt(E_lo E_hi): the bracket as a fraction of E."""
+    return (E_hi - E_lo) / math.sqrt(E_lo * E_hi)
+
+
+class RowTracer:
+    """The runs of one B row (cached by E) and the bisection of its crossings."""
+
+    def __init__(self, B: float, cfg: dict, options, allow_tensile=False, rel_tol=REL_TOL):
+        self.B, self.cfg, self.options = float(B), cfg, options
+        self.allow_tensile, self.rel_tol = allow_tensile, rel_tol
+        self.rows: dict[float, dict] = {}
+        self.runs: list[dict] = []
+
+    def add(self, row: dict) -> None:
+        self.rows[float(row["E"])] = row
+
+    def run(self, E: float) -> dict:
+        if E not in self.rows:
+            point = points_at([E], [self.B], self.cfg).iloc[0].to_dict()
+            row = run_point(point, self.options) | {"role": "bisection"}
+            self.runs.append(row)
+            self.add(row)
+        return self.rows[E]
+
+    def outcome(self, E: float, family: str) -> str | None:
+        """The run's outcome, None if it did not end at rest."""
+        row = self.rows[E]
+        if row["run_status"] not in AT_REST:
+            return None
+        if family == "relation" and not isinstance(row.get("relation"), str):
+            row.update(relate(row, statics_at([E], [self.B], self.allow_tensile)[0]))
+        return outcome(row, family)
+
+    def _crossing(self, family, E_lo, a, E_hi, b, n_runs, status="ok", reason=""):
+        return {"B": self.B, "kind": kind(family, a, b), "E_below": E_lo, "E_above": E_hi,
+                "E_boundary": math.sqrt(E_lo * E_hi), "outcome_below": a, "outcome_above": b, "n_runs": n_runs,
+                "status": status, "reason": reason}
+
+    def _failed(self, family, E_lo, a, E_hi, b, n_runs, E_failed):
+        row = self.rows[E_failed]
+        reason = f"the run at E = {E_failed:.8g} ended {row['run_status']}: {row['reason']}"
+        return self._crossing(family, E_lo, a, E_hi, b, n_runs, str(row["run_status"]), reason)
+
+    def bisect(self, family: str, E_lo: float, a: str, E_hi: float, b: str, n_runs: int = 0) -> list[dict]:
+        while bracket_width(E_lo, E_hi) >= self.rel_tol:
+            E_mid = math.sqrt(E_lo * E_hi)
+            self.run(E_mid)
+            n_runs += 1
+            mid = self.outcome(E_mid, family)
+            if mid is None:
+                return [self._failed(family, E_lo, a, E_hi, b, n_runs, E_mid)]
+            if mid == a:
+                E_lo = E_mid
+            elif mid == b:
+                E_hi = E_mid
+            else:
+                return self.bisect(family, E_lo, a, E_mid, mid, n_runs) + self.bisect(family, E_mid, mid, E_hi, b)
+        return [self._crossing(family, E_lo, a, E_hi, b, n_runs)]
+
+    def trace(self, E_axis) -> list[dict]:
+        """Every crossing between neighbouring points of ``E_axis`` (all of them already in ``rows``)."""
+        crossings = []
+        for E_lo, E_hi in zip(E_axis[:-1], E_axis[1:]):
+            for family in FAMILIES:
+                a, b = self.outcome(E_lo, family), self.outcome(E_hi, family)
+                if a is None or b is None:
+                    E_bad = E_lo if a is None else E_hi
+                    crossings.append(self._failed(family, E_lo, a or str(self.rows[E_lo]["run_status"]), E_hi,
+                                                  b or str(self.rows[E_hi]["run_status"]), 0, E_bad))
+                elif a != b:
+                    crossings += self.bisect(family, E_lo, a, E_hi, b)
+        return crossings
+
+
+def boundary_rows(cfg: dict) -> np.ndarray:
+    """The B rows traced: the map's B axis and ``boundaries.extra_B`` (sorted, without repeats)."""
+    rows = list(grid_axis(cfg["grid"]["B"]))
+    for B in cfg.get("boundaries", {}).get("extra_B", []):
+        if not np.any(np.isclose(rows, B, rtol=1e-9, atol=0.0)):
+            rows.append(float(B))
+    return np.array(sorted(rows))
+
+
+def trace_rows(B_rows, cfg: dict, options, map_table: pd.DataFrame | None = None, *, allow_tensile=False,
+               rel_tol=REL_TOL) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The crossings (``COLUMNS``) of each B row and every run made for them (``RUN_COLUMNS``; role ``row`` for
+    a row's own points where the map has no such row, ``bisection`` for the rest). The row's points are the
+    map's E axis; their runs are taken from ``map_table`` where it has the row."""
+    E_axis = grid_axis(cfg["grid"]["E"])
+    crossings, runs = [], []
+    for B in B_rows:
+        tracer = RowTracer(B, cfg, options, allow_tensile, rel_tol)
+        known = map_table[np.isclose(map_table["B"], B, rtol=1e-12, atol=0.0)] if map_table is not None else None
+        if known is not None and len(known) == len(E_axis):
+            for row in known.sort_values("E").to_dict("records"):
+                tracer.add(row)
+        else:
+            points = points_at(E_axis, np.full(E_axis.size, float(B)), cfg)
+            statics = statics_at(points["E"], points["B"], allow_tensile)
+            for point, static in zip(points.to_dict("records"), statics):
+                row = relate(run_point(point, options), static) | {"role": "row"}
+                tracer.runs.append(row)
+                tracer.add(row)
+        E_row = sorted(tracer.rows)
+        crossings += tracer.trace(E_row)
+        runs += tracer.runs
+    runs_table = as_table(runs)
+    runs_table["role"] = [r["role"] for r in runs]
+    return pd.DataFrame(crossings, columns=COLUMNS), runs_table[RUN_COLUMNS]
+
+
+def _lowest_E_with(regime: str, B, E_range, allow_tensile=False, rtol=1e-6):
+    B = np.asarray(B, dtype=float)
+    lo, hi = np.full(B.shape, math.log(E_range[0])), np.full(B.shape, math.log(E_range[1]))
+
+    def has(logE):
+        br = exact.enumerate_equilibria(np.exp(logE), B, allow_tensile=allow_tensile)
+        return np.bincount(br.point[br.regime == regime], minlength=B.size) > 0
+
+    bracketed = ~has(lo) & has(hi)
+    for _ in range(int(math.ceil(math.log2((hi[0] - lo[0]) / rtol)))):
+        mid = 0.5 * (lo + hi)
+        inside = has(mid)
+        hi, lo = np.where(inside, mid, hi), np.where(inside, lo, mid)
+    status = np.where(bracketed, "ok", "not_bracketed")
+    return np.exp(0.5 * (lo + hi)), status
+
+
+def static_edges(B, *, allow_tensile=False, E_range=(0.1, 1.0e4)) -> pd.DataFrame:
+    """The static regime-I upper edge and II/III edge at each B (``EDGE_COLUMNS``; status ``ok`` where bracketed
+    in ``E_range``)."""
+    B = np.asarray(B, dtype=float)
+    upper = regime_I_upper_edge(B, E_range=E_range, allow_tensile=allow_tensile)
+    E_III, status_III = _lowest_E_with("III", B, E_range, allow_tensile)
+    return pd.DataFrame({"B": B, "static_I_upper": upper["E_edge"].to_numpy(),
+                         "static_I_upper_status": upper["status"].to_numpy(), "static_II_III": E_III,
+                         "static_II_III_status": status_III})[EDGE_COLUMNS]
+
+
+def against_statics(crossings: pd.DataFrame, edges: pd.DataFrame) -> pd.DataFrame:
+    """One row per B: the static edges and, for each boundary kind found, its located E_boundary values
+    ('; '-joined where a row crosses a kind more than once; failed crossings left out)."""
+    ok = crossings[crossings["status"] == "ok"]
+    kinds = sorted(ok["kind"].unique(), key=lambda k: (FAMILIES.index(k.split("_")[0]) if k.split("_")[0] in
+                                                      FAMILIES else len(FAMILIES), k))
+    rows = []
+    for edge in edges.to_dict("records"):
+        at = ok[np.isclose(ok["B"], edge["B"], rtol=1e-9, atol=0.0)].sort_values("E_boundary")
+        row = dict(edge)
+        for k in kinds:
+            values = at.loc[at["kind"] == k, "E_boundary"]
+            row[f"dynamic_{k}"] = "; ".join(f"{v:.5g}" for v in values)
+        rows.append(row)
+    return pd.DataFrame(rows, columns=EDGE_COLUMNS + [f"dynamic_{k}" for k in kinds])
+
+
+def summary(crossings: pd.DataFrame, runs: pd.DataFrame) -> pd.DataFrame:
+    """Counts of crossings by kind and status, bisection runs and their CPU."""
+    rows = [("n_rows", int(crossings["B"].nunique()) if len(crossings) else 0), ("n_crossings", len(crossings))]
+    for column in ("kind", "status"):
+        for value, count in crossings[column].value_counts().sort_index().items():
+            rows.append((f"{column}={value}", int(count)))
+    rows.append(("n_runs", len(runs)))
+    for role, part in runs.groupby("role"):
+        rows.append((f"n_runs_{role}", len(part)))
+        rows.append((f"cpu_s_{role}", float(part["cpu_s"].sum())))
+    for value, count in runs["run_status"].value_counts().sort_index().items():
+        rows.append((f"run_status={value}", int(count)))
+    rows.append(("cpu_s_total", float(runs["cpu_s"].sum()) if len(runs) else 0.0))
+    rows.append(("max_bracket_width", float(bracket_width_of(crossings).max()) if len(crossings) else math.nan))
+    return pd.DataFrame(rows, columns=["quantity", "value"])
+
+
+def bracket_width_of(crossings: pd.DataFrame) -> pd.Series:
+    return (crossings["E_above"] - crossings["E_below"]) / crossings["E_boundary"]
