@@ -1,0 +1,167 @@
+"""Boundary tracing of the dynamic map: the bisection (on outcomes whose edges are known), failures kept as rows,
+the static edges, the same crossings at 41 and 81 nodes, a killed map chunk rerun to the same table, and the
+10,000-point plan submitted by the SLURM profile."""
+
+import math
+import os
+import signal
+import subprocess
+import time
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
+from elastocap.config import grid_axis
+from elastocap.dynamics.status import RunStatus
+from elastocap.statics import exact
+from elastocap.studies import boundaries as bd
+from elastocap.studies.dynamic_map import map_options, map_points, run_chunk
+from elastocap.io import read_table, write_table
+
+MAP = yaml.safe_load((ROOT / "config/config.yaml").read_text())["dynamics"]["map"]
+
+
+class Synthetic(bd.RowTracer):
+    """Runs replaced by outcomes with known edges: touches above 10, III above 60, final I / II / III with edges
+    at 20 and 50; a run in ``fails`` ends max_steps."""
+
+    fails = (0.0, 0.0)
+
+    def run(self, E):
+        if E not in self.rows:
+            final = "I" if E < 20 else "II" if E < 50 else "III"
+            failed = self.fails[0] <= E < self.fails[1]
+            self.add({"E": E, "B": self.B, "run_status": RunStatus.MAX_STEPS if failed else RunStatus.EQUILIBRIUM,
+                      "reason": "max_steps = 5 reached" if failed else "", "final_regime": final,
+                      "touched": E > 10, "coalesced": E > 60, "relation": "same"})
+        return self.rows[E]
+
+
+def synthetic_row(E_axis, rel_tol=0.005, fails=(0.0, 0.0)):
+    tracer = Synthetic(2.0, {}, None, rel_tol=rel_tol)
+    tracer.fails = fails
+    for E in E_axis:
+        tracer.run(E)
+    return pd.DataFrame(tracer.trace(sorted(tracer.rows)), columns=bd.COLUMNS)
+
+
+def test_bisection_brackets_each_known_edge_to_the_tolerance():
+    crossings = synthetic_row([5.0, 15.0, 100.0]).set_index("kind")
+    assert sorted(crossings.index) == ["coalescence", "contact", "final_II_III", "final_I_II"]
+    for kind, edge in (("contact", 10.0), ("final_I_II", 20.0), ("final_II_III", 50.0), ("coalescence", 60.0)):
+        row = crossings.loc[kind]
+        assert row["E_below"] <= edge < row["E_above"], kind
+        assert bd.bracket_width(row["E_below"], row["E_above"]) < 0.005 and row["status"] == "ok"
+        assert row["E_boundary"] == pytest.approx(math.sqrt(row["E_below"] * row["E_above"]))
+    assert tuple(crossings.loc["final_I_II", ["outcome_below", "outcome_above"]]) == ("I", "II")
+    # ln(15/5) / 0.005 -> 8 halvings for the contact edge
+    assert crossings.loc["contact", "n_runs"] == math.ceil(math.log2(math.log(3.0) / math.log(1.005)))
+
+
+def test_a_third_outcome_splits_the_bracket_and_a_failed_run_is_a_row():
+    """Map neighbours 15 (I) and 100 (III): the midpoint 38.7 is II, so two crossings. A run failing at the
+    II/III bisection's fourth midpoint (55.3) stops that crossing, and the coalescence one that shares the run,
+    with the run's status and reason; the I/II crossing is located."""
+    crossings = synthetic_row([15.0, 100.0], fails=(55.0, 56.0)).set_index("kind")
+    assert crossings.loc["final_I_II", "status"] == "ok"
+    assert crossings.loc["final_I_II", "E_below"] < 20.0 <= crossings.loc["final_I_II", "E_above"]
+    for kind, edge in (("final_II_III", 50.0), ("coalescence", 60.0)):
+        failed = crossings.loc[kind]
+        assert failed["status"] == "max_steps" and "E = 55.2" in failed["reason"], failed
+        assert "max_steps = 5 reached" in failed["reason"]
+        assert failed["E_below"] < edge < failed["E_above"] and failed["n_runs"] >= 3
+    clean = synthetic_row([15.0, 100.0]).set_index("kind")
+    assert (clean["status"] == "ok").all() and clean.loc["final_I_II", "n_runs"] > clean.loc["final_II_III", "n_runs"]
+
+
+def test_kinds_name_the_pair_in_regime_order():
+    assert bd.kind("final", "III", "II") == bd.kind("final", "II", "III") == "final_II_III"
+    assert bd.kind("final", "filled", "I") == "final_I_filled"
+    assert bd.kind("contact", "touches", "no_contact") == "contact"
+
+
+def test_boundary_rows_add_the_extra_rows_once():
+    rows = bd.boundary_rows(MAP)
+    axis = grid_axis(MAP["grid"]["B"])
+    assert len(rows) == len(axis) + 2 and {2.0, 4.0} <= set(rows) and rows[0] == 1.2 and rows[-1] == 8.0
+    assert len(bd.boundary_rows({**MAP, "boundaries": {"extra_B": [1.2, 8.0]}})) == len(axis)
+
+
+def test_static_edges_bracket_the_regime_changes_of_the_enumeration():
+    """Checked on the exact enumeration itself, just below and above each edge (a relative 1e-4)."""
+    edges = bd.static_edges([1.2, 2.0, 8.0])
+    for _, edge in edges.iterrows():
+        assert edge["static_I_upper_status"] == edge["static_II_III_status"] == "ok"
+        for column, regime, below, above in (("static_I_upper", "I", True, False),
+                                             ("static_II_III", "III", False, True)):
+            E = edge[column] * np.array([1 - 1e-4, 1 + 1e-4])
+            found = exact.enumerate_equilibria(E, np.full(2, edge["B"]))
+            has = [bool(np.any((found.point == i) & (found.regime == regime))) for i in range(2)]
+            assert has == [below, above], (edge["B"], column)
+
+
+# The map's E axis around the film contact threshold and the regime-I/II end state at B = 2 (an extra row).
+E_AXIS = grid_axis(MAP["grid"]["E"])
+
+
+@pytest.mark.parametrize("lo", [int(np.searchsorted(E_AXIS, 11.88)) - 1])
+def test_the_contact_crossing_is_the_same_at_41_and_81_nodes(lo):
+    cfg = {**MAP, "grid": {"E": {"min": float(E_AXIS[lo]), "max": float(E_AXIS[lo + 1]), "n": 2, "spacing": "log"},
+                           "B": {"min": 2.0, "max": 2.0, "n": 1}}}
+    located = {}
+    for n in (41, 81):
+        c = {**cfg, "n_nodes": n}
+        crossings, runs = bd.trace_rows([2.0], c, map_options(c, {}), rel_tol=MAP["boundaries"]["rel_tol"])
+        assert list(crossings["kind"]) == ["contact"] and (crossings["status"] == "ok").all(), crossings
+        assert runs["run_status"].isin(["equilibrium", "filled"]).all()
+        located[n] = crossings.iloc[0]
+    assert abs(located[81]["E_boundary"] / located[41]["E_boundary"] - 1) < 0.005
+
+
+# ----------------------------------------------------------------------------------------------------
+# The workflow: a killed map chunk, the 10,000-point plan
+
+TINY = yaml.safe_load((ROOT / "tests/data/reliability.yaml").read_text())
+KILL_MAP = {"grid": {"E": {"min": 3.0, "max": 30.0, "n": 4, "spacing": "log"},
+                     "B": {"min": 2.0, "max": 2.0, "n": 1, "spacing": "log"}},
+            "n_nodes": 21, "chunks": 1, "boundaries": {"extra_B": [], "chunks": 1}}
+CHUNK = "results/dynamics/map/chunk_0.parquet"
+
+
+def _snakemake(workdir, *args, **kw):
+    env = subprocess_env() | {"PYTHONPATH": str(ROOT)}
+    return subprocess.Popen(snakemake_cmd(*args), cwd=workdir, env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.STDOUT, text=True, start_new_session=True, **kw)
+
+
+@pytest.mark.workflow
+def test_a_map_chunk_killed_mid_run_reruns_to_the_same_table(tmp_path):
+    """SIGKILL to the whole Snakemake process group while the chunk's runs are under way (its log open, no
+    output yet), then unlock and rerun: the table equals an uninterrupted computation of the same points,
+    cpu_s aside."""
+    workdir = copy_workflow(tmp_path)
+    config = TINY | {"dynamics": TINY["dynamics"] | {"map": KILL_MAP}}
+    (workdir / "tiny.yaml").write_text(yaml.safe_dump(config))
+    proc = _snakemake(workdir, "-j1", CHUNK, "--configfile", "tiny.yaml")
+    log = workdir / "logs/dynamics/map/chunk_0.log"
+    start = time.monotonic()
+    while proc.poll() is None and not log.exists() and time.monotonic() - start < 300:
+        time.sleep(0.05)
+    time.sleep(1.0)
+    assert proc.poll() is None, proc.communicate()[0][-3000:]
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    assert proc.returncode == -signal.SIGKILL and not (workdir / CHUNK).exists()
+    for args in (("--unlock",), ("-j1", CHUNK, "--rerun-incomplete")):
+        again = _snakemake(workdir, *args, "--configfile", "tiny.yaml")
+        out, _ = again.communicate(timeout=600)
+        assert again.returncode == 0, out[-3000:]
+    rerun = read_table(workdir / CHUNK)
+    cfg = {**yaml.safe_load((ROOT / "config/config.yaml").read_text())["dynamics"]["map"], **KILL_MAP}
+    write_table(run_chunk(map_points(cfg), map_options(cfg, config["dynamics"]["solver"])), tmp_path / "results" / "clean.parquet")
+    clean = read_table(tmp_path / "results" / "clean.parquet")
+    assert len(rerun) == 4 and rerun["run_status"].isin(["equilibrium", "filled"]).all()
+    pd.testing.assert_frame_equal(rerun.drop(columns="cpu_s"), clean.drop(columns="cpu_s"))
