@@ -51,6 +51,7 @@ localrules:
     figure_dynamic_regime_map,
     figure_film_thickness,
     dynamics_map_merge,
+    dynamics_boundaries_merge,
 
 
 rule all:

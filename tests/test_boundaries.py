@@ -165,3 +165,49 @@ def test_a_map_chunk_killed_mid_run_reruns_to_the_same_table(tmp_path):
     clean = read_table(tmp_path / "results" / "clean.parquet")
     assert len(rerun) == 4 and rerun["run_status"].isin(["equilibrium", "filled"]).all()
     pd.testing.assert_frame_equal(rerun.drop(columns="cpu_s"), clean.drop(columns="cpu_s"))
+
+
+WORST_POINT_CPU_S = 2.0
+"""Above the costliest point of the default map measured (README: 0.26 to 1.94 s CPU a point at 41 nodes)."""
+BISECTION_RUNS_PER_ROW = 40
+"""Above the bisection runs of one B row (about five crossings of five or six runs each)."""
+
+
+@pytest.mark.workflow
+def test_the_10k_map_plan_under_the_slurm_profile(tmp_path):
+    """Dry run of config/map_10k.yaml over the default configuration with profiles/slurm: one array task per
+    map chunk and per boundary chunk, each with the profile's resources, and a chunk's runs well inside its
+    runtime at the costliest point measured."""
+    import shutil
+
+    from test_reliability import job_blocks
+    from test_workflow import planned
+
+    workdir = copy_workflow(tmp_path)
+    shutil.copytree(ROOT / "profiles", workdir / "profiles")
+    proc = _snakemake(workdir, "-n", "--profile", "profiles/slurm", "--configfile", "config/config.yaml",
+                      "config/map_10k.yaml")
+    out, _ = proc.communicate(timeout=600)
+    assert proc.returncode == 0, out[-4000:]
+    big = yaml.safe_load((ROOT / "config/map_10k.yaml").read_text())["dynamics"]["map"]
+    profile = yaml.safe_load((ROOT / "profiles/slurm/config.yaml").read_text())
+    n_points = big["grid"]["E"]["n"] * big["grid"]["B"]["n"]
+    n_rows = big["grid"]["B"]["n"] + len(big["boundaries"]["extra_B"])
+    assert n_points >= 10_000
+    jobs = planned(out)
+    arrays = set(profile["slurm-array-jobs"].split(","))
+    for rule, tasks, work in (("dynamics_map_chunk", big["chunks"], n_points),
+                              ("dynamics_boundaries_chunk", big["boundaries"]["chunks"], n_rows)):
+        assert rule in arrays and jobs[rule] == tasks, (rule, jobs)
+        resources = profile["set-resources"][rule]
+        blocks = job_blocks(out, rule)
+        assert len(blocks) == tasks
+        for block in blocks:
+            text = "\n".join(block)
+            assert f"mem_mb={resources['mem_mb']}," in text and f"runtime={resources['runtime']}," in text, text
+            assert f"cpus_per_task={resources['cpus_per_task']}" in text, text
+        per_task = math.ceil(work / tasks)
+        row_runs = big["grid"]["E"]["n"] + BISECTION_RUNS_PER_ROW
+        runs_per_task = per_task if rule == "dynamics_map_chunk" else per_task * row_runs
+        assert runs_per_task * WORST_POINT_CPU_S < 60 * resources["runtime"], (rule, runs_per_task)
+    assert not (workdir / "results").exists()

@@ -131,3 +131,22 @@ def test_report_builds(smoke):
     html = (smoke / "results/report.html").read_text(errors="replace")
     for name in ("fig2_regime_map", "fig4_regimes", "paper_comparison"):
         assert name in html, name
+
+
+def test_smoke_traces_one_boundary(smoke):
+    """config/smoke.yaml: one B row of two map points across the film contact threshold, so one crossing."""
+    import pandas as pd
+
+    from elastocap.studies.boundaries import COLUMNS, bracket_width
+
+    cfg = yaml.safe_load((smoke / "config/smoke.yaml").read_text())["dynamics"]["map"]
+    crossings = pd.read_csv(smoke / "results/dynamics/boundaries.csv")
+    assert list(crossings.columns) == COLUMNS and len(crossings) == 1, crossings
+    (row,) = crossings.itertuples()
+    assert row.kind == "contact" and row.status == "ok" and row.n_runs >= 1
+    assert cfg["grid"]["E"]["min"] < row.E_below < row.E_above < cfg["grid"]["E"]["max"]
+    assert bracket_width(row.E_below, row.E_above) < cfg["boundaries"]["rel_tol"]
+    runs = pd.read_parquet(smoke / "results/dynamics/boundary_runs.parquet")
+    assert len(runs) == row.n_runs and runs["run_status"].isin(["equilibrium", "filled"]).all()
+    against = pd.read_csv(smoke / "results/tables/dynamic_boundaries.csv")
+    assert {"static_I_upper", "static_II_III", "dynamic_contact"} <= set(against.columns)
