@@ -29,9 +29,9 @@ def main():
     config = yaml.safe_load(open(args.config))
     cfg = config["dynamics"]["map"]
     tables = []
-    for n in args.nodes:
-        c = {**cfg, "n_nodes": n}
-        for B in args.B:
+    for B in args.B:
+        for n in args.nodes:
+            c = {**cfg, "n_nodes": n}
             start = time.process_time()
             crossings, runs = trace_rows([B], c, map_options(c, config["dynamics"]["solver"]),
                                          rel_tol=cfg["boundaries"]["rel_tol"])
@@ -40,7 +40,9 @@ def main():
             crossings["row_runs"], crossings["row_cpu_s"] = len(runs), runs["cpu_s"].sum()
             print(f"n_nodes {n} B {B}: {len(crossings)} crossings, {len(runs)} runs, "
                   f"{runs['cpu_s'].sum():.1f} s run CPU ({time.process_time() - start:.1f} s)", flush=True)
+            print(crossings.drop(columns=["reason"]).to_string(), flush=True)
             tables.append(crossings)
+            pd.concat(tables, ignore_index=True).to_csv(args.out, index=False)
     table = pd.concat(tables, ignore_index=True)
     table.to_csv(args.out, index=False)
     lo, hi = (table[table["n_nodes"] == n].set_index(["B", "kind", "rank"]) for n in args.nodes)

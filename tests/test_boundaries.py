@@ -211,3 +211,19 @@ def test_the_10k_map_plan_under_the_slurm_profile(tmp_path):
         runs_per_task = per_task if rule == "dynamics_map_chunk" else per_task * row_runs
         assert runs_per_task * WORST_POINT_CPU_S < 60 * resources["runtime"], (rule, runs_per_task)
     assert not (workdir / "results").exists()
+
+
+def _merged(base, overlay):
+    out = dict(base)
+    for key, value in overlay.items():
+        out[key] = _merged(base[key], value) if isinstance(value, dict) and isinstance(base.get(key), dict) else value
+    return out
+
+
+def test_map_10k_overlay_is_a_valid_configuration():
+    from elastocap.config import check_config, load_schema
+
+    config = _merged(yaml.safe_load((ROOT / "config/config.yaml").read_text()),
+                     yaml.safe_load((ROOT / "config/map_10k.yaml").read_text()))
+    assert check_config(config, load_schema(ROOT / "workflow/schemas/config.schema.yaml")) == []
+    assert config["dynamics"]["map"]["n_nodes"] == MAP["n_nodes"] and config["dynamics"]["cases"]

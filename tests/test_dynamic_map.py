@@ -86,3 +86,31 @@ def test_selection_among_coexisting_branches_and_a_film_label_the_statics_lack(n
     assert only["regime"] == "I" and only["h_tip"] < 1.5 * 0.01
     assert edge["relation"] == "not_static" and edge["final_regime"] == "II"
     assert abs(edge["zm_end"] - only["zm"]) < 1e-3
+
+
+def test_the_figure_draws_the_traced_boundaries_beside_the_static_edges(tmp_path):
+    """A synthetic 4 x 3 map with two crossings a row and one failed crossing: the figure is written and its
+    caption counts the located crossings."""
+    from elastocap.plotting.dynamic_map import dynamic_regime_map
+    from elastocap.studies.boundaries import COLUMNS as BOUNDARY_COLUMNS, EDGE_COLUMNS
+
+    E, B = np.meshgrid([2.0, 8.0, 30.0, 120.0], [1.5, 3.0, 6.0])
+    final = np.where(E < 10, "I", np.where(E < 50, "II", "III")).ravel()
+    table = pd.DataFrame({"E": E.ravel(), "B": B.ravel(), "run_status": "equilibrium", "final_regime": final,
+                          "relation": "same", "t_star_over_tau_ve": 1.0, "tau_wait": 0.0})
+    statics = pd.DataFrame({"E": E.ravel(), "B": B.ravel(), "has_I": final == "I", "has_II": final == "II",
+                            "has_III": final == "III", "filled": False, "combination": final, "point": range(12)})
+    equilibria = pd.DataFrame({"point": range(12), "E": E.ravel(), "B": B.ravel(), "regime": final,
+                               "stable": True, "zm": 0.5, "zc": 0.0})
+    rows = []
+    for b in (1.5, 3.0, 6.0):
+        rows.append([b, "final_I_II", 9.0, 9.04, 9.02, "I", "II", 5, "ok", ""])
+        rows.append([b, "final_II_III", 49.0, 49.2, 49.1, "II", "III", 5, "ok", ""])
+    rows.append([3.0, "contact", 5.0, 8.0, 6.3, "no_contact", "max_steps", 2, "max_steps", "the run at E = 6.3"])
+    boundaries = pd.DataFrame(rows, columns=BOUNDARY_COLUMNS)
+    edges = pd.DataFrame({"B": [1.5, 3.0, 6.0], "static_I_upper": [10.0, 9.0, 8.0], "static_I_upper_status": "ok",
+                          "static_II_III": [60.0, 50.0, 40.0], "static_II_III_status": "ok"})[EDGE_COLUMNS]
+    caption = dynamic_regime_map(table, statics, equilibria, tmp_path / "map", boundaries=boundaries, edges=edges,
+                                 formats=("png",), dpi=40)
+    assert (tmp_path / "map.png").stat().st_size > 0
+    assert "6 traced crossings" in caption and "II/III edge" in caption
