@@ -26,7 +26,7 @@ MAP = yaml.safe_load((ROOT / "config/config.yaml").read_text())["dynamics"]["map
 
 class Synthetic(bd.RowTracer):
     """Runs replaced by outcomes with known edges: touches above 10, III above 60, final I / II / III with edges
-    at 20 and 50; a run in ``fails`` ends max_steps."""
+    at 20 and 50, not on a static branch in [20, 22) (inside a map cell); a run in ``fails`` ends max_steps."""
 
     fails = (0.0, 0.0)
 
@@ -36,7 +36,8 @@ class Synthetic(bd.RowTracer):
             failed = self.fails[0] <= E < self.fails[1]
             self.add({"E": E, "B": self.B, "run_status": RunStatus.MAX_STEPS if failed else RunStatus.EQUILIBRIUM,
                       "reason": "max_steps = 5 reached" if failed else "", "final_regime": final,
-                      "touched": E > 10, "coalesced": E > 60, "relation": "same"})
+                      "touched": E > 10, "coalesced": E > 60,
+                      "relation": "not_static" if 20 <= E < 22 else "same"})
         return self.rows[E]
 
 
@@ -49,8 +50,10 @@ def synthetic_row(E_axis, rel_tol=0.005, fails=(0.0, 0.0)):
 
 
 def test_bisection_brackets_each_known_edge_to_the_tolerance():
-    crossings = synthetic_row([5.0, 15.0, 100.0]).set_index("kind")
-    assert sorted(crossings.index) == ["coalescence", "contact", "final_II_III", "final_I_II"]
+    crossings = synthetic_row([5.0, 15.0, 100.0])
+    assert list(crossings["kind"]) == ["contact", "final_I_II", "relation", "relation", "final_II_III",
+                                       "coalescence"]
+    crossings = crossings[crossings["kind"] != "relation"].set_index("kind")
     for kind, edge in (("contact", 10.0), ("final_I_II", 20.0), ("final_II_III", 50.0), ("coalescence", 60.0)):
         row = crossings.loc[kind]
         assert row["E_below"] <= edge < row["E_above"], kind
@@ -75,6 +78,20 @@ def test_a_third_outcome_splits_the_bracket_and_a_failed_run_is_a_row():
         assert failed["E_below"] < edge < failed["E_above"] and failed["n_runs"] >= 3
     clean = synthetic_row([15.0, 100.0]).set_index("kind")
     assert (clean["status"] == "ok").all() and clean.loc["final_I_II", "n_runs"] > clean.loc["final_II_III", "n_runs"]
+
+
+def test_an_outcome_changing_inside_a_map_cell_beside_a_crossing_is_traced():
+    """Map neighbours 15 and 30 agree on the relation; the final I/II crossing at 20 brings runs into the cell,
+    and the relation window [20, 22) is traced from them: its lower end inside the located I/II bracket (no new
+    run), its upper end bisected."""
+    crossings = synthetic_row([15.0, 30.0])
+    relation = crossings[crossings["kind"] == "relation"].reset_index(drop=True)
+    assert list(crossings["kind"]) == ["final_I_II", "relation", "relation"], crossings
+    assert tuple(relation.loc[0, ["outcome_below", "outcome_above", "n_runs"]]) == ("same", "not_static", 0)
+    assert relation.loc[0, "E_below"] < 20.0 <= relation.loc[0, "E_above"]
+    assert relation.loc[1, "E_below"] < 22.0 <= relation.loc[1, "E_above"] and relation.loc[1, "n_runs"] > 0
+    assert (bd.bracket_width(relation["E_below"], relation["E_above"]) < 0.005).all()
+    assert set(crossings["kind"]) == set(synthetic_row([15.0, 20.5, 30.0])["kind"])
 
 
 def test_kinds_name_the_pair_in_regime_order():

@@ -13,7 +13,10 @@ Every run is a map run (``dynamic_map.run_point`` with the map's options): a bis
 reproduces that point. The bisection keeps the bracket whose ends have the two outcomes; a midpoint with a third
 outcome splits it into two crossings, each bisected on (the runs before the split are counted in the first).
 Runs are cached per row, so kinds whose brackets coincide share their runs; ``n_runs`` counts the runs each
-crossing's bisection asked for. A run that does not end at rest stops its bisection: the crossing is a row with
+crossing's bisection asked for. The ends of the located crossings join the row's points and the neighbours are
+compared again (``RowTracer.trace``), so that an outcome changing inside a map cell beside a located crossing
+(the relation where the film label turns II on a static I branch, between the dynamic and static I/II edges)
+is traced as well; a change found inside an already located bracket is a crossing with ``n_runs`` 0. A run that does not end at rest stops its bisection: the crossing is a row with
 that run's ``RunStatus`` and reason, its bracket as far as it got. A neighbour pair with a map point not at rest
 is one row per outcome family with that point's status. ``status`` is ``ok`` for a located crossing.
 
@@ -66,7 +69,7 @@ def kind(family: str, below: str, above: str) -> str:
 
 def bracket_width(E_lo: float, E_hi: float) -> float:
     """(E_hi - E_lo) / sqrt(E_lo E_hi): the bracket as a fraction of E."""
-    return (E_hi - E_lo) / math.sqrt(E_lo * E_hi)
+    return (E_hi - E_lo) / np.sqrt(E_lo * E_hi)
 
 
 class RowTracer:
@@ -124,11 +127,17 @@ class RowTracer:
                 return self.bisect(family, E_lo, a, E_mid, mid, n_runs) + self.bisect(family, E_mid, mid, E_hi, b)
         return [self._crossing(family, E_lo, a, E_hi, b, n_runs)]
 
-    def trace(self, E_axis) -> list[dict]:
-        """Every crossing between neighbouring points of ``E_axis`` (all of them already in ``rows``)."""
+    def _pass(self, points, compared, located) -> list[dict]:
+        """Crossings between neighbours of ``points`` for every family, except pairs already ``compared`` or
+        inside the bracket of a crossing of the same family already ``located`` (both sets of
+        (family, E_lo, E_hi))."""
         crossings = []
-        for E_lo, E_hi in zip(E_axis[:-1], E_axis[1:]):
+        for E_lo, E_hi in zip(points[:-1], points[1:]):
             for family in FAMILIES:
+                if (family, E_lo, E_hi) in compared or any(
+                        f == family and lo <= E_lo and E_hi <= hi for f, lo, hi in located):
+                    continue
+                compared.add((family, E_lo, E_hi))
                 a, b = self.outcome(E_lo, family), self.outcome(E_hi, family)
                 if a is None or b is None:
                     E_bad = E_lo if a is None else E_hi
@@ -136,7 +145,30 @@ class RowTracer:
                                                   b or str(self.rows[E_hi]["run_status"]), 0, E_bad))
                 elif a != b:
                     crossings += self.bisect(family, E_lo, a, E_hi, b)
+        for c in crossings:
+            located.add((_family(c["kind"]), c["E_below"], c["E_above"]))
         return crossings
+
+    def trace(self, E_axis) -> list[dict]:
+        """Every crossing between neighbouring points of ``E_axis`` (all of them already in ``rows``), then
+        between neighbours among those points and the ends of the crossings located, until none is new: an
+        outcome that changes inside another kind's bracket (as the relation does where the final regime
+        changes) or inside a map cell beside a located crossing is traced too."""
+        compared: set = set()
+        located: set = set()
+        points = sorted(float(E) for E in E_axis)
+        crossings = self._pass(points, compared, located)
+        while True:
+            ends = {E for c in crossings for E in (c["E_below"], c["E_above"])}
+            finer = sorted(set(points) | ends)
+            if finer == points:
+                return sorted(crossings, key=lambda c: (c["E_boundary"], FAMILIES.index(_family(c["kind"]))))
+            points = finer
+            crossings += self._pass(points, compared, located)
+
+
+def _family(kind_name: str) -> str:
+    return "final" if kind_name.startswith("final_") else kind_name
 
 
 def boundary_rows(cfg: dict) -> np.ndarray:
