@@ -22,7 +22,7 @@ from elastocap.studies.dynamic_map import map_options
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--B", type=float, nargs="+", default=[1.2, 2.0, 4.0, 8.0])
-    ap.add_argument("--nodes", type=int, nargs=2, default=[41, 81])
+    ap.add_argument("--nodes", type=int, nargs="+", default=[41, 81])
     ap.add_argument("--config", default="config/config.yaml")
     ap.add_argument("--out", default="boundaries_resolution.csv")
     args = ap.parse_args()
@@ -44,7 +44,8 @@ def main():
             tables.append(crossings)
             pd.concat(tables, ignore_index=True).to_csv(args.out, index=False)
     table = pd.concat(tables, ignore_index=True)
-    table.to_csv(args.out, index=False)
+    if len(args.nodes) < 2:
+        return
     lo, hi = (table[table["n_nodes"] == n].set_index(["B", "kind", "rank"]) for n in args.nodes)
     both = lo[["E_boundary", "outcome_below", "outcome_above", "status"]].join(
         hi[["E_boundary", "outcome_below", "outcome_above", "status"]], how="outer", lsuffix=f"_{args.nodes[0]}",
