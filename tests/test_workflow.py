@@ -150,3 +150,9 @@ def test_smoke_traces_one_boundary(smoke):
     assert len(runs) == row.n_runs and runs["run_status"].isin(["equilibrium", "filled"]).all()
     against = pd.read_csv(smoke / "results/tables/dynamic_boundaries.csv")
     assert {"static_I_upper", "static_II_III", "dynamic_contact"} <= set(against.columns)
+
+
+def test_boundary_change_plans_only_the_boundaries_and_their_figure(smoke):
+    jobs = dry_run_with(smoke, lambda c: c["dynamics"]["map"]["boundaries"].update(rel_tol=0.03))
+    assert set(jobs) == {"dynamics_boundaries_chunk", "dynamics_boundaries_merge", "figure_dynamic_regime_map",
+                         "all"}, jobs
