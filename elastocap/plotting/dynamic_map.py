@@ -14,7 +14,9 @@ from elastocap.plotting.figures import _log_edges, _order_key, regime_labels
 from elastocap.plotting.style import math as sym
 
 BOUNDARY_STYLES = {"contact": ("tab:blue", "-"), "coalescence": ("tab:purple", "-"), "final_I_II": ("tab:orange", "--"),
-                   "final_II_III": ("tab:red", "--"), "relation": ("tab:green", ":")}
+                   "final_II_III": ("tab:red", "--"), "relation": ("tab:green", "")}
+"""Colour and line style of each boundary kind (no line: markers only, as for the relation, which mostly sits on
+a static edge or on another kind's curve)."""
 STATIC_EDGES = {"static_I_upper": ("regime-I upper edge (statics)", "-"),
                 "static_II_III": ("II/III edge (statics)", "--")}
 RELATION_MARKERS = {"selected": ("o", "k"), "not_static": ("x", "k"), "not_at_rest": ("s", "m")}
@@ -48,9 +50,10 @@ def _boundary_curves(ax, boundaries, edges):
     for kind, part in located.groupby("kind", sort=True):
         colour, ls = BOUNDARY_STYLES.get(kind, ("0.3", "-."))
         rank = part.groupby("B").cumcount()
+        marker = "." if ls else "x"
         for _, curve in part.groupby(rank):
-            ax.plot(curve["E_boundary"], curve["B"], color=colour, ls=ls, lw=1.1, marker=".", ms=3)
-        handles.append(Line2D([], [], color=colour, ls=ls, marker=".", ms=3,
+            ax.plot(curve["E_boundary"], curve["B"], color=colour, ls=ls, lw=1.1, marker=marker, ms=3)
+        handles.append(Line2D([], [], color=colour, ls=ls, marker=marker, ms=3,
                               label=f"{kind.replace('_', ' ')} ({len(part)})"))
     failed = boundaries[boundaries["status"] != "ok"]
     if len(failed):
