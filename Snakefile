@@ -54,6 +54,7 @@ localrules:
     dynamics_threshold_scaling,
     figure_threshold_scaling,
     figure_branch_diagrams,
+    dynamics_boundaries_merge,
 
 
 rule all:

@@ -68,7 +68,7 @@ print(json.dumps(out))
 
 MAP = r'''
 import json, sys, yaml
-from elastocap.dynamic_map import map_points, run_point
+from elastocap.studies.dynamic_map import map_points, run_point
 from elastocap.dynamics.options import DEFAULTS
 cfg = yaml.safe_load(open(sys.argv[1]))
 m = cfg["dynamics"]["map"]

@@ -26,12 +26,13 @@ dynamics:
       - {name: sharp, contact: sharp, sides: [below]}
       - {name: film_1e-2, contact: film, delta: 1.0e-2, sides: [above]}
   tanner_sensitivity: {check: null}   # the smoke's solver is already at the check resolution
-  map:
+  map:                      # one B row across the film contact threshold: one boundary (contact) traced
     grid:
-      E: {min: 2.0, max: 60.0, n: 2, spacing: log}
-      B: {min: 1.5, max: 4.0, n: 2, spacing: log}
+      E: {min: 8.0, max: 16.0, n: 2, spacing: log}
+      B: {min: 2.0, max: 2.0, n: 1, spacing: log}
     n_nodes: 21
     chunks: 2
+    boundaries: {rel_tol: 0.02, extra_B: [], chunks: 1}
   cases:
     fig4a: {dimensional: {length: 0.022, h0: 0.00018, fluid: V100}}
     rigid: {dimensionless: {E: 0.001, B: 2.0, k: 0.0}}

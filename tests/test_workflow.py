@@ -116,8 +116,9 @@ def test_smoke_dynamics_tables_and_figures(smoke):
 
 
 def test_smoke_dynamic_map_has_one_row_per_point(smoke):
-    """One row per point, and every run comes to rest on the static branch of its (E, B): the four smoke
-    points (E = 2, 60 at B = 1.5, 4) have one branch each, I at E = 2 and II at E = 60."""
+    """One row per point, and every run comes to rest on the static branch of its (E, B): the two smoke points
+    (E = 8, 16 at B = 2, either side of the film's contact threshold 11.82, below the regime-I edge 17.8) have
+    one branch each, I; the run at E = 16 touches on the way and reopens, the one at E = 8 does not touch."""
     import pandas as pd
 
     grid = yaml.safe_load((smoke / "config/smoke.yaml").read_text())["dynamics"]["map"]["grid"]
@@ -127,7 +128,8 @@ def test_smoke_dynamic_map_has_one_row_per_point(smoke):
     assert (table["run_status"] == "equilibrium").all(), table[["E", "B", "run_status", "reason"]]
     assert (table["relation"] == "same").all(), table[["E", "B", "relation"]]
     assert (table["final_regime"] == table["static_regime"]).all()
-    assert list(table.sort_values(["B", "E"])["final_regime"]) == ["I", "II", "I", "II"]
+    ordered = table.sort_values(["B", "E"])
+    assert list(ordered["final_regime"]) == ["I", "I"] and list(ordered["touched"]) == [False, True]
     assert (smoke / "results/tables/dynamic_map_summary.csv").stat().st_size > 0
 
 
@@ -170,3 +172,28 @@ def test_report_builds(smoke):
     html = (smoke / "results/report.html").read_text(errors="replace")
     for name in ("fig2_regime_map", "fig4_regimes", "paper_comparison"):
         assert name in html, name
+
+
+def test_smoke_traces_one_boundary(smoke):
+    """config/smoke.yaml: one B row of two map points across the film contact threshold, so one crossing."""
+    import pandas as pd
+
+    from elastocap.studies.boundaries import COLUMNS, bracket_width
+
+    cfg = yaml.safe_load((smoke / "config/smoke.yaml").read_text())["dynamics"]["map"]
+    crossings = pd.read_csv(smoke / "results/dynamics/boundaries.csv")
+    assert list(crossings.columns) == COLUMNS and len(crossings) == 1, crossings
+    (row,) = crossings.itertuples()
+    assert row.kind == "contact" and row.status == "ok" and row.n_runs >= 1
+    assert cfg["grid"]["E"]["min"] < row.E_below < row.E_above < cfg["grid"]["E"]["max"]
+    assert bracket_width(row.E_below, row.E_above) < cfg["boundaries"]["rel_tol"]
+    runs = pd.read_parquet(smoke / "results/dynamics/boundary_runs.parquet")
+    assert len(runs) == row.n_runs and runs["run_status"].isin(["equilibrium", "filled"]).all()
+    against = pd.read_csv(smoke / "results/tables/dynamic_boundaries.csv")
+    assert {"static_I_upper", "static_II_III", "dynamic_contact"} <= set(against.columns)
+
+
+def test_boundary_change_plans_only_the_boundaries_and_their_figure(smoke):
+    jobs = dry_run_with(smoke, lambda c: c["dynamics"]["map"]["boundaries"].update(rel_tol=0.03))
+    assert set(jobs) == {"dynamics_boundaries_chunk", "dynamics_boundaries_merge", "figure_dynamic_regime_map",
+                         "all"}, jobs
