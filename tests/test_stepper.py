@@ -112,6 +112,15 @@ def test_event_location():
     assert abs(res.y[0]) < 1e-10
 
 
+def test_event_starting_on_its_zero_is_not_armed():
+    """y = 1e-12 cos t starts within the tolerance (1e-9) of a falling event's zero and crosses it at pi/2 and
+    3 pi/2 without leaving that band: the event is not armed and never fires (armed, it would fire at pi/2)."""
+    ev = Event(lambda t, y: y[0], direction=-1, name="zero", tol=1e-9)
+    res = integrate(Linear([[0.0, 1.0], [-1.0, 0.0]], lambda t: np.zeros(2)), 0.0, np.array([1e-12, 0.0]),
+                    5.0, rtol=1e-8, atol=1e-11, h0=1e-5, events=[ev])
+    assert res.status == "t_end" and res.event is None
+
+
 def test_callback_stops_the_integration():
     seen = []
 

@@ -15,7 +15,7 @@ iteration stalls; the matrix is refactored when ``a0`` changes. An iterate has c
 residual is below ``newton_tol`` relative to the sum of the magnitudes of that row's terms.
 
 Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
-``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (A, B)`` values on ``problem.pattern``,
+``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (R_y, R_gdot g_y)`` values on ``problem.pattern``,
 ``factorise(values) -> object with solve(rhs)``, ``row_scale(y, gterms)`` (per row, the sum of the magnitudes
 of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``.
 """
@@ -40,8 +40,8 @@ REFRESH_RATE = 0.1
 factor per iteration."""
 """A factorisation is reused while a0 stays within this factor of the a0 it was made with (SUNDIALS IDA)."""
 
-__all__ = ["DAEProblem", "BDF2", "Event", "IntegrationResult", "integrate", "bdf_coefficients", "locate_event",
-           "interpolate_event", "crossed"]
+__all__ = ["DAEProblem", "BDF2", "Event", "EventSet", "IntegrationResult", "integrate", "bdf_coefficients",
+           "locate_event", "interpolate_event", "crossed"]
 
 
 class DAEProblem:
@@ -238,8 +238,8 @@ class BDF2:
 
     # ---- Newton ----------------------------------------------------------------------------------------
     def _factor(self, a0):
-        A, B = self._lin
-        self._fac = self.problem.factorise(A + a0 * B)
+        R_y, R_gdot_g_y = self._lin
+        self._fac = self.problem.factorise(R_y + a0 * R_gdot_g_y)
         self._fac_a0 = a0
         self.n_factorisations += 1
 
@@ -518,14 +518,54 @@ def crossed(event: Event, v0, v, armed):
     return (v < -event.tol) if event.direction < 0 else (v > event.tol) if event.direction > 0 else False
 
 
+class EventSet:
+    """The events watched over a run, written once for every caller: each event's value at the last accepted
+    point (``values``) and at the one before (``before``), and whether it is armed. An event that starts on its
+    zero (within ``tol``) is not armed: it fires only when it moves clearly to the far side (``crossed``), and
+    it arms once it has left its zero."""
+
+    def __init__(self, events, t, y):
+        self.events = list(events)
+        self.values = self._evaluate(t, y)
+        self.before = list(self.values)
+        self.armed = [abs(v) > e.tol for v, e in zip(self.values, self.events)]
+
+    def _evaluate(self, t, y):
+        return [float(e.function(t, y)) for e in self.events]
+
+    def update(self, t, y):
+        """Values at the accepted point (t, y); the indices, in order, of the events that fired since the last."""
+        self.before, self.values, fired = self.values, [], []
+        for j, e in enumerate(self.events):
+            v = float(e.function(t, y))
+            self.values.append(v)
+            if crossed(e, self.before[j], v, self.armed[j]):
+                fired.append(j)
+            if not self.armed[j]:
+                self.armed[j] = abs(v) > e.tol
+        return fired
+
+    def locate(self, stepper: BDF2, j, t0):
+        """Stop ``stepper`` at the zero of event j inside its last step (from t0); the values are then those at
+        the located point, and event j, on its zero, is disarmed. False if the zero could not be reached."""
+        if not locate_event(stepper, self.events[j], t0, self.before[j]):
+            return False
+        self.values = self._evaluate(stepper.t, stepper.y)
+        self.armed[j] = False
+        return True
+
+    def disarm(self, indices):
+        for j in indices:
+            self.armed[j] = False
+
+
 def integrate(problem, t0, y0, t_end, *, events=(), callback=None, **options):
     """Integrate from (t0, y0) (consistent) to t_end; stop at the first event or a callback's string.
 
     ``options`` go to ``BDF2``. ``callback(stepper)`` is called on every accepted point.
     """
     stepper = BDF2(problem, t0, y0, **options)
-    values = [float(e.function(t0, stepper.y)) for e in events]
-    armed = [abs(v) > e.tol for v, e in zip(values, events)]
+    watched = EventSet(events, t0, stepper.y)
     status, message, name = "t_end", "reached t_end", None
     while stepper.t < t_end * (1 - 1e-15) - 1e-300:
         t_old = stepper.t
@@ -533,25 +573,16 @@ def integrate(problem, t0, y0, t_end, *, events=(), callback=None, **options):
         if not ok:
             status = stepper.status
             break
-        fired = None
-        new = []
-        for j, e in enumerate(events):
-            v = float(e.function(stepper.t, stepper.y))
-            new.append(v)
-            if crossed(e, values[j], v, armed[j]) and fired is None:
-                fired = j
-            if not armed[j]:
-                armed[j] = abs(v) > e.tol
-        if fired is not None:
-            if not locate_event(stepper, events[fired], t_old, values[fired]):
-                status, message = "event_location_failed", f"could not locate event {events[fired].name}"
+        fired = watched.update(stepper.t, stepper.y)
+        if fired:
+            name = watched.events[fired[0]].name
+            if not watched.locate(stepper, fired[0], t_old):
+                status, message, name = "event_location_failed", f"could not locate event {name}", None
                 break
             if callback is not None:
                 callback(stepper)
-            status, name = "event", events[fired].name
-            message = f"event {name} at t={stepper.t:.10g}"
+            status, message = "event", f"event {name} at t={stepper.t:.10g}"
             break
-        values = new
         if callback is not None:
             out = callback(stepper)
             if isinstance(out, str):
