@@ -13,8 +13,8 @@ from elastocap import params
 from elastocap.analysis.measures import _first_crossing
 from elastocap.dynamics.contact import interior_minimum
 from elastocap.dynamics.layout import StateLayout, tip_graded_nodes
-from elastocap.dynamics.problem import ElastocapillaryProblem
-from elastocap.dynamics.simulate import early_state, simulate
+from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
+from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import bdf_weights, integrate
 from elastocap.model import early_profile, rigid_rise_time_hat

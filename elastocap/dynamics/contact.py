@@ -18,16 +18,23 @@ Interior minima are the minima of the cubic Hermite interpolant of (H, H') on in
 sign from - to +, the first interval (at the tip or at the contact edge) excluded: a local minimum of the
 smooth solution, located to O(dZ^4), so that the event does not depend on where the nodes fall.
 
+Each event of ``regime_events`` carries its outcome: a ``NextRegime`` (the run switches and goes on) or a
+terminal ``RunStatus`` (the run stops).
+
 Film model: one formulation, no switching; its states get the sharp labels (``film_regime``) so that regimes,
-events and figures mean the same thing for both models.
+events and figures mean the same thing for both models. ``FilmLabels`` gives the label of a state and the event
+functions whose zeros are the label changes (records, not restarts).
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from elastocap.dynamics.layout import State
 from elastocap.dynamics.problem import ElastocapillaryProblem
+from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import Event
 
 FILL_LEVEL = 1.0 - 1e-4
@@ -35,7 +42,13 @@ INTERIOR_CONTACT_GAP = 1e-4
 """A gap this small at an interior minimum counts as an interior contact. The squeeze film there slows the
 approach without bound (the time to close a smooth minimum diverges), so a gap, not H = 0, marks it."""
 
-TRANSITIONS = {"I->II": "II", "II->I": "I", "II->III": "III", "III->II": "II"}
+
+
+@dataclass(frozen=True)
+class NextRegime:
+    """Outcome of a regime event that switches the sharp model to ``regime`` ("I", "II" or "III")."""
+
+    regime: str
 
 
 def film_parameters(E, delta, amplitude):
@@ -73,23 +86,24 @@ def reaction(problem: ElastocapillaryProblem, y) -> float:
 
 
 def regime_events(problem: ElastocapillaryProblem):
-    """Events that end the current regime: list of (Event, next regime or terminal status)."""
+    """Events that end the current regime: list of (Event, outcome), the outcome a ``NextRegime`` or a terminal
+    ``RunStatus``."""
     lay = problem.layout
-    fill = (Event(lambda t, y: FILL_LEVEL - y[lay.izm], direction=-1, name="filled"), "filled")
+    fill = (Event(lambda t, y: FILL_LEVEL - y[lay.izm], direction=-1, name="filled"), RunStatus.FILLED)
     if problem.film is not None:
         return [fill]
     interior = (Event(lambda t, y: interior_minimum(lay.unpack(y)) - INTERIOR_CONTACT_GAP, direction=-1,
-                      name="interior_contact", tol=1e-13), "interior_contact")
+                      name="interior_contact", tol=1e-13), RunStatus.INTERIOR_CONTACT)
     H0, slope0, shear0 = lay.index(0, "H"), lay.index(0, "slope"), lay.index(0, "shear")
     if problem.regime == "I":
-        events = [(Event(lambda t, y: y[H0], direction=-1, name="I->II", tol=1e-13), "II")]
+        events = [(Event(lambda t, y: y[H0], direction=-1, name="I->II", tol=1e-13), NextRegime("II"))]
     elif problem.regime == "II":
-        events = [(Event(lambda t, y: y[shear0], direction=-1, name="II->I", tol=1e-11), "I"),
-                  (Event(lambda t, y: y[slope0], direction=-1, name="II->III", tol=1e-13), "III")]
+        events = [(Event(lambda t, y: y[shear0], direction=-1, name="II->I", tol=1e-11), NextRegime("I")),
+                  (Event(lambda t, y: y[slope0], direction=-1, name="II->III", tol=1e-13), NextRegime("III"))]
     else:
-        events = [(Event(lambda t, y: y[lay.izc], direction=-1, name="III->II", tol=1e-13), "II"),
+        events = [(Event(lambda t, y: y[lay.izc], direction=-1, name="III->II", tol=1e-13), NextRegime("II")),
                   (Event(lambda t, y: y[shear0], direction=-1, name="edge_released", tol=1e-11),
-                   "edge_released")]
+                   RunStatus.EDGE_RELEASED)]
     return events + [interior, fill]
 
 
@@ -143,3 +157,44 @@ def film_zone(state: State, delta: float, factor: float):
     if mean_slope < 0.5 * edge_slope:
         return "III", zc, zone
     return "II", 0.0, zone
+
+
+class FilmLabels:
+    """The film label (``film_zone``) of a state and the zeros at which it can change: the tip reaching or
+    leaving the film, and the zone criterion between a wedge (II) and a flat zone (III). The last state asked
+    about is remembered (by identity), so that the events and the recorded row of one step share one pass."""
+
+    def __init__(self, problem: ElastocapillaryProblem, delta, factor):
+        self.layout, self.delta, self.factor = problem.layout, delta, factor
+        self.gap = factor * delta
+        self._y = None
+        self._values = None
+
+    def _evaluate(self, y):
+        if y is self._y:
+            return self._values
+        u = self.layout.unpack(y)
+        label, zc, zone = film_zone(u, self.delta, self.factor)
+        self._y, self._values = y, (float(u.H[0]) - self.gap, zone, (label, zc))
+        return self._values
+
+    def label(self, y):
+        """(label, zc) of the state y."""
+        return self._evaluate(y)[2]
+
+    def events(self):
+        """The label-change events: the tip gap at the film (``film_tip``) and the zone criterion (``film_zone``)."""
+        return [Event(lambda t, y: self._evaluate(y)[0], direction=0.0, name="film_tip", tol=1e-13 * self.gap),
+                Event(lambda t, y: self._evaluate(y)[1], direction=0.0, name="film_zone", tol=1e-12)]
+
+    def across(self, name, value_before, state: State):
+        """The (label, zc) just past a located zero of the label event ``name`` (the located state may sit a
+        rounding error short of it): the side the event function crossed to decides."""
+        if name == "film_tip":
+            if value_before < 0:
+                return "I", 0.0
+            return film_regime(state, self.delta, self.factor * (1 + 1e-9))
+        label, zc = film_regime(state, self.delta, self.factor)
+        if label == "I":
+            return label, zc
+        return ("III", zc) if value_before > 0 else ("II", 0.0)

@@ -45,6 +45,7 @@ E, B, k and the film parameters are inputs.
 from __future__ import annotations
 
 import functools
+import math
 
 import casadi as ca
 import numpy as np
@@ -53,6 +54,7 @@ import scipy.sparse.linalg as spla
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern
 from elastocap.model import disjoining_pressure
+from elastocap.roots import bracketed_root
 
 N_GROUPS = N_FIELDS + 3
 """Unknowns grouped by size: the five node fields, Zm, theta_d^2, Zc."""
@@ -353,3 +355,31 @@ class ElastocapillaryProblem:
         u = self.unpack(y)
         d = np.asarray(Z) - u.zm
         return u.H[-1] + u.slope[-1] * d + u.moment[-1] * d**2 / 2 + u.shear[-1] * d**3 / 6
+
+
+def early_state(problem: ElastocapillaryProblem, zm0):
+    """Consistent start at Zm = zm0 (paper eq. 4.1 generalised to the discrete plate and to Tanner's law): linear
+    pressure, static plate, Laplace + Tanner with the kinematic speed."""
+    E, k, G = problem.E, problem.k, problem.G
+    lay = problem.layout
+    iH_N = lay.index(lay.N, "H")
+    y0 = problem.plate_state(zm0, np.zeros(lay.n_nodes))
+    y1 = problem.plate_state(zm0, problem.S)
+    HN0, HN1 = y0[iH_N], y1[iH_N] - y0[iH_N]
+
+    def lam_of(th):
+        """Pressure gradient lam with lam H(Zm) = -E cos(th), H(Zm) = HN0 + lam HN1 (the root near -E cos/HN0)."""
+        c = E * math.cos(th)
+        if HN1 == 0.0:
+            return -c / HN0
+        return -2.0 * c / (HN0 + math.sqrt(HN0 * HN0 - 4.0 * HN1 * c))
+
+    def speed_of(th):
+        lam = lam_of(th)
+        return -(HN0 + lam * HN1) ** 2 * (lam / zm0 + G)
+
+    if k > 0 and speed_of(0.0) > 0:
+        th = bracketed_root(lambda theta: theta**3 - k * speed_of(theta), 0.0, math.pi / 2, xtol=1e-15)
+    else:
+        th = 0.0
+    return problem.plate_state(zm0, lam_of(th) * problem.S, theta_sq=th * th)

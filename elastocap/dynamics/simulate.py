@@ -1,15 +1,18 @@
 """One dynamic run of elastocapillary rise (paper sections 3-4; model.md section 3).
 
-Start: the early-time solution (paper eq. 4.1 generalised to the discrete plate and to Tanner's law): at
-``Zm = zm0`` the pressure is linear in Z (no flux divergence while the gap is uniform), the plate takes its
-static shape under it, and the start time ``T0`` is the rigid-sheet rise time to ``zm0`` with the same contact
-angle law, ``dZm/dT = E cos(theta_d)/Zm - E B`` (paper eq. 4.2 in these units). Rows for ``T < T0`` come from
-that analytic law (column ``source = "analytic"``).
+Start: the early-time solution (``problem.early_state``; paper eq. 4.1 generalised to the discrete plate and to
+Tanner's law): at ``Zm = zm0`` the pressure is linear in Z (no flux divergence while the gap is uniform), the
+plate takes its static shape under it, and the start time ``T0`` is the rigid-sheet rise time to ``zm0`` with the
+same contact angle law, ``dZm/dT = E cos(theta_d)/Zm - E B`` (paper eq. 4.2 in these units). Rows for ``T < T0``
+come from that analytic law (column ``source = "analytic"``).
 
-A ``Run`` owns the state of one integration: the current regime's problem and stepper, the rows, profiles and
-events recorded so far, and the rest test. Sharp-model regime switches are events (``contact.py``); film runs
-never switch, but their rows carry the sharp labels of ``contact.film_regime`` and its label changes are located
-as events too, so that both models report regimes, events and contact times alike.
+A ``Run`` owns the state of one integration: the rows, profiles and events recorded so far, the counters, the
+rest test and the regime switches. It integrates regime after regime (``_integrate``), each with its own
+problem, stepper and ``stepper.EventSet`` (``_regime``); an accepted step is recorded (``_record_step``), a
+regime event ends the regime (``_regime_end``: a switch, chattering or a terminal status), and rest or ``t_end``
+stop the run (``_stop``). Sharp-model regime switches are events (``contact.py``); film runs never switch, but
+their rows carry the sharp labels of ``contact.FilmLabels`` and its label changes are located as events too, so
+that both models report regimes, events and contact times alike.
 
 Rest: ``T |dZm/dT| < steady_tol`` at every accepted step while T doubles (``options.SolverOptions``). In the
 sealed regimes of the sharp model that is ``stalled_sealed``: no liquid can enter, so a meniscus at rest there
@@ -24,15 +27,13 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from elastocap.dynamics.contact import (TRANSITIONS, film_parameters, film_regime, film_zone, reaction,
-                                        regime_events, switch_state)
+from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, regime_events, switch_state
 from elastocap.dynamics.options import DEFAULTS, SolverOptions
-from elastocap.dynamics.problem import ElastocapillaryProblem
+from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.status import RunStatus
-from elastocap.dynamics.stepper import BDF2, Event, crossed, interpolate_event, locate_event
+from elastocap.dynamics.stepper import BDF2, EventSet, interpolate_event
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
-from elastocap.roots import bracketed_root
 
 CHATTER_SWITCHES, CHATTER_SPAN = 4, 1e-4
 """Four regime switches within 1e-4 T of each other (close, reopen, close, reopen) stop a run as chattering: no
@@ -78,61 +79,6 @@ def rigid_speed(zm, E, B, k):
     return speed, float(tanner_angle(speed, k))
 
 
-def early_state(problem: ElastocapillaryProblem, zm0):
-    """Consistent start at Zm = zm0: linear pressure, static plate, Laplace + Tanner with the kinematic speed."""
-    E, k, G = problem.E, problem.k, problem.G
-    lay = problem.layout
-    iH_N = lay.index(lay.N, "H")
-    y0 = problem.plate_state(zm0, np.zeros(lay.n_nodes))
-    y1 = problem.plate_state(zm0, problem.S)
-    HN0, HN1 = y0[iH_N], y1[iH_N] - y0[iH_N]
-
-    def lam_of(th):
-        """Pressure gradient lam with lam H(Zm) = -E cos(th), H(Zm) = HN0 + lam HN1 (the root near -E cos/HN0)."""
-        c = E * math.cos(th)
-        if HN1 == 0.0:
-            return -c / HN0
-        return -2.0 * c / (HN0 + math.sqrt(HN0 * HN0 - 4.0 * HN1 * c))
-
-    def speed_of(th):
-        lam = lam_of(th)
-        return -(HN0 + lam * HN1) ** 2 * (lam / zm0 + G)
-
-    if k > 0 and speed_of(0.0) > 0:
-        th = bracketed_root(lambda t: t**3 - k * speed_of(t), 0.0, math.pi / 2, xtol=1e-15)
-    else:
-        th = 0.0
-    return problem.plate_state(zm0, lam_of(th) * problem.S, theta_sq=th * th)
-
-
-class _FilmLabels:
-    """The film label (``contact.film_zone``) of a state and the zeros at which it can change: the tip reaching
-    or leaving the film, and the zone criterion between a wedge (II) and a flat zone (III). The last state asked
-    about is remembered (by identity), so that the events and the recorded row of one step share one pass."""
-
-    def __init__(self, problem: ElastocapillaryProblem, delta, factor):
-        self.layout, self.delta, self.factor = problem.layout, delta, factor
-        self.gap = factor * delta
-        self._y = None
-        self._values = None
-
-    def _evaluate(self, y):
-        if y is self._y:
-            return self._values
-        u = self.layout.unpack(y)
-        label, zc, zone = film_zone(u, self.delta, self.factor)
-        self._y, self._values = y, (float(u.H[0]) - self.gap, zone, (label, zc))
-        return self._values
-
-    def label(self, y):
-        return self._evaluate(y)[2]
-
-    def events(self):
-        return [(Event(lambda t, y: self._evaluate(y)[0], direction=0.0, name="film_tip", tol=1e-13 * self.gap),
-                 "label"),
-                (Event(lambda t, y: self._evaluate(y)[1], direction=0.0, name="film_zone", tol=1e-12), "label")]
-
-
 class Run:
     """One dynamic run from the early-time state to rest, a terminal event, or ``t_end`` (module docstring)."""
 
@@ -144,8 +90,7 @@ class Run:
             raise ValueError(f"contact must be 'sharp' or 'film', got {contact!r}")
         self.film = film_parameters(E, delta, film_amplitude) if contact == "film" else None
         self.film_contact_factor = options.film_contact_factor
-        self.gap = self.film_contact_factor * self.film[0] if self.film else None
-        self._film_labels = None
+        self.film_labels = None
         self.parameters = {**options.as_dict(), "E": self.E, "B": self.B, "k": self.k, "contact": contact,
                            "delta": self.film[0] if self.film else None,
                            "film_amplitude": self.film[1] if self.film else None}
@@ -153,16 +98,14 @@ class Run:
         self.rows, self.profiles, self.events = [], [], []
         self.counters = dict(n_steps=0, n_rejected=0, n_newton=0, n_jacobians=0, n_factorisations=0)
         self.quiet_since = None
+        self.switches = 0
         self.label = "I"
-        self.label_zc = 0.0
 
     # ---- recording -----------------------------------------------------------------------------------
     def _labels(self, problem, y):
         if self.film is None:
             return problem.regime, float(problem.unpack(y).zc)
-        if self._film_labels is None:
-            self._film_labels = _FilmLabels(problem, self.film[0], self.film_contact_factor)
-        return self._film_labels.label(y)
+        return self.film_labels.label(y)
 
     def _record(self, problem, y, T, gdot, residual, label=None, source="numeric"):
         u = problem.unpack(y)
@@ -226,113 +169,126 @@ class Run:
         T0 = time_to_reach(o.zm0, E, B, k)
         self._analytic_rows(o.zm0, T0)
         problem = ElastocapillaryProblem(E, B, k=k, n_nodes=o.n_nodes, regime="I", film=self.film)
+        if self.film:
+            self.film_labels = FilmLabels(problem, self.film[0], self.film_contact_factor)
         try:
             y = early_state(problem, o.zm0)
         except (ValueError, RuntimeError, ArithmeticError) as exc:
             return self._result(RunStatus.INITIALISATION_FAILED, f"early state: {exc}")
         self._record(problem, y, T0, None, np.nan)
         self._profile(problem, y, T0)
-        if self.profile_times is not None:
-            pending = sorted(float(p) for p in self.profile_times if p > T0)
-        else:
-            first = math.ceil(o.profiles_per_decade * math.log10(T0))
-            last = math.floor(o.profiles_per_decade * math.log10(o.t_end))
-            pending = [10.0 ** (j / o.profiles_per_decade) for j in range(first, last + 1)]
-            pending = [p for p in pending if p > T0]
-        status, message = self._integrate(problem, y, T0, pending)
+        status, message = self._integrate(problem, y, T0, self._profile_schedule(T0))
         if status not in (RunStatus.T_END, RunStatus.EQUILIBRIUM):
             self.rows[-1]["status"] = str(status)
         return self._result(status, message)
 
-    def _integrate(self, problem, y, t, pending):
+    def _profile_schedule(self, T0):
+        """Times after T0 at which a profile is due: the given ones, or ``profiles_per_decade`` up to t_end."""
         o = self.options
-        stepper = self._stepper(problem, t, y, h0=1e-3 * t)
-        if self.film:
-            self._film_labels = _FilmLabels(problem, self.film[0], self.film_contact_factor)
-        events = regime_events(problem) + (self._film_labels.events() if self.film else [])
-        values = [float(e.function(t, y)) for e, _ in events]
-        armed = [abs(v) > e.tol for v, (e, _) in zip(values, events)]
-        switches = 0
+        if self.profile_times is not None:
+            return sorted(float(p) for p in self.profile_times if p > T0)
+        first = math.ceil(o.profiles_per_decade * math.log10(T0))
+        last = math.floor(o.profiles_per_decade * math.log10(o.t_end))
+        pending = [10.0 ** (j / o.profiles_per_decade) for j in range(first, last + 1)]
+        return [p for p in pending if p > T0]
+
+    def _integrate(self, problem, y, T, pending):
+        """Regime after regime from (T, y) until the run stops: (status, message). Each regime's stepper is
+        counted once, when the regime ends."""
+        h0 = 1e-3 * T
+        while True:
+            stepper = self._stepper(problem, T, y, h0)
+            outcome, message = self._regime(problem, stepper, self._watch(problem, T, y), pending)
+            self._count(stepper)
+            if isinstance(outcome, RunStatus):
+                return outcome, message
+            T = stepper.t
+            problem, y = self._switch(problem, stepper.y, outcome.regime)
+            h0 = max(1e-8 * T, 1e-14)
+
+    def _watch(self, problem, T, y):
+        """The events of a regime, as an ``EventSet`` at (T, y), and their outcomes: ``contact.regime_events``'
+        (a ``NextRegime`` or a terminal ``RunStatus``), then the film's label events (outcome None)."""
+        ended = regime_events(problem)
+        labels = self.film_labels.events() if self.film else []
+        return EventSet([e for e, _ in ended] + labels, T, y), [o for _, o in ended] + [None] * len(labels)
+
+    def _regime(self, problem, stepper, watched, pending):
+        """Accepted steps in one regime until it ends: (outcome, message), the outcome a ``NextRegime`` or the
+        run's final ``RunStatus``. A regime event is located (the step ends on its zero); film label events in
+        a step are records (``_label_changes``)."""
+        o = self.options
+        events, outcomes = watched
         while True:
             if self.counters["n_steps"] + stepper.n_steps >= o.max_steps:
-                self._count(stepper)
                 return RunStatus.MAX_STEPS, f"max_steps={o.max_steps} reached at T={stepper.t:.6g}"
             t_old = stepper.t
             ok, message = stepper.step(o.t_end)
             if not ok:
-                self._count(stepper)
                 return RunStatus(stepper.status), message
-            switch, labels, new = None, [], []
-            for j, (e, target) in enumerate(events):
-                v = float(e.function(stepper.t, stepper.y))
-                new.append(v)
-                if crossed(e, values[j], v, armed[j]):
-                    if target == "label":
-                        labels.append(j)
-                    elif switch is None:
-                        switch = j
-                if not armed[j]:
-                    armed[j] = abs(v) > e.tol
-            if switch is not None:
-                event, _ = events[switch]
-                if not locate_event(stepper, event, t_old, values[switch]):
-                    self._count(stepper)
-                    return RunStatus.EVENT_LOCATION_FAILED, f"could not locate event {event.name}"
-                new = [float(e.function(stepper.t, stepper.y)) for e, _ in events]
-                armed[switch] = False
-                labels = []
-            elif labels:
-                self._label_changes(problem, stepper, [(events[j][0], values[j]) for j in labels], t_old)
-                for j in labels:
-                    armed[j] = False
-            fired = switch
-            T, y = stepper.t, stepper.y
-            values = new
-            zmdot = self._record(problem, y, T, stepper.gdot, stepper.newton_residual)
-            while pending and T >= pending[0]:
-                pending.pop(0)
-                self._profile(problem, y, T)
-            if self.film is not None and self.rows[-1]["regime"] != self.label:
-                kind = f"{self.label}->{self.rows[-1]['regime']}"
-                self.label = self.rows[-1]["regime"]
-                self._event(kind, problem, y, T)
-            if fired is not None:
-                event, target = events[fired]
-                self._event(event.name, problem, y, T)
-                self._profile(problem, y, T)
-                if target not in TRANSITIONS.values():
-                    self._count(stepper)
-                    return RunStatus(target), f"{event.name} at T={T:.6g}"
-                switches += 1
-                if switches >= o.max_switches or rapid_switching([e["T"] for e in self.events], T):
-                    self._count(stepper)
-                    return RunStatus.CHATTERING, f"{switches} regime switches; last {event.name} at T={T:.6g}"
-                self._count(stepper)
-                new_problem = ElastocapillaryProblem(self.E, self.B, k=self.k, n_nodes=o.n_nodes, regime=target)
-                y = switch_state(problem, new_problem, y)
-                problem = new_problem
-                self.rows[-1]["regime"] = target
-                stepper = self._stepper(problem, T, y, h0=max(1e-8 * T, 1e-14))
-                events = regime_events(problem)
-                values = [float(e.function(T, y)) for e, _ in events]
-                armed = [abs(v) > e.tol for v, (e, _) in zip(values, events)]
-                self.quiet_since = None
-                continue
-            if T * abs(zmdot) < o.steady_tol:
-                if self.quiet_since is None:
-                    self.quiet_since = T
-                elif T >= 2.0 * self.quiet_since:
-                    self._count(stepper)
-                    self._profile(problem, y, T)
-                    if problem.sealed:
-                        return RunStatus.STALLED_SEALED, f"at rest in the sealed regime {problem.regime} at T={T:.6g}"
-                    return RunStatus.EQUILIBRIUM, f"at rest at T={T:.6g}"
-            else:
-                self.quiet_since = None
-            if T >= o.t_end * (1 - 1e-12):
-                self._count(stepper)
-                self._profile(problem, y, T)
-                return RunStatus.T_END, f"reached t_end = {o.t_end:g}"
+            fired = events.update(stepper.t, stepper.y)
+            ended = [j for j in fired if outcomes[j] is not None]
+            if ended and not events.locate(stepper, ended[0], t_old):
+                return RunStatus.EVENT_LOCATION_FAILED, f"could not locate event {events.events[ended[0]].name}"
+            if fired and not ended:
+                self._label_changes(problem, stepper, [(events.events[j], events.before[j]) for j in fired], t_old)
+                events.disarm(fired)
+            zmdot = self._record_step(problem, stepper, pending)
+            if ended:
+                return self._regime_end(problem, stepper, events.events[ended[0]], outcomes[ended[0]])
+            stop = self._stop(problem, stepper.t, stepper.y, zmdot)
+            if stop is not None:
+                return stop
+
+    def _record_step(self, problem, stepper, pending):
+        """The row of an accepted step, the profiles due by then, and the film label change it shows; dZm/dT."""
+        T, y = stepper.t, stepper.y
+        zmdot = self._record(problem, y, T, stepper.gdot, stepper.newton_residual)
+        while pending and T >= pending[0]:
+            pending.pop(0)
+            self._profile(problem, y, T)
+        if self.film is not None and self.rows[-1]["regime"] != self.label:
+            kind = f"{self.label}->{self.rows[-1]['regime']}"
+            self.label = self.rows[-1]["regime"]
+            self._event(kind, problem, y, T)
+        return zmdot
+
+    def _regime_end(self, problem, stepper, event, outcome):
+        """A regime event at the last step: recorded with a profile; (outcome, message), chattering when the
+        switches are too many or too close (``rapid_switching``)."""
+        T, y = stepper.t, stepper.y
+        self._event(event.name, problem, y, T)
+        self._profile(problem, y, T)
+        if isinstance(outcome, RunStatus):
+            return outcome, f"{event.name} at T={T:.6g}"
+        self.switches += 1
+        if self.switches >= self.options.max_switches or rapid_switching([e["T"] for e in self.events], T):
+            return RunStatus.CHATTERING, f"{self.switches} regime switches; last {event.name} at T={T:.6g}"
+        return outcome, f"{event.name} at T={T:.6g}"
+
+    def _switch(self, problem, y, regime):
+        """The problem of the next regime and the state carried into it (``contact.switch_state``)."""
+        new = ElastocapillaryProblem(self.E, self.B, k=self.k, n_nodes=self.options.n_nodes, regime=regime)
+        self.rows[-1]["regime"] = regime
+        self.quiet_since = None
+        return new, switch_state(problem, new, y)
+
+    def _stop(self, problem, T, y, zmdot):
+        """The rest test (module docstring) and t_end after an accepted step: (status, message), or None."""
+        o = self.options
+        if not T * abs(zmdot) < o.steady_tol:
+            self.quiet_since = None
+        elif self.quiet_since is None:
+            self.quiet_since = T
+        elif T >= 2.0 * self.quiet_since:
+            self._profile(problem, y, T)
+            if problem.sealed:
+                return RunStatus.STALLED_SEALED, f"at rest in the sealed regime {problem.regime} at T={T:.6g}"
+            return RunStatus.EQUILIBRIUM, f"at rest at T={T:.6g}"
+        if T >= o.t_end * (1 - 1e-12):
+            self._profile(problem, y, T)
+            return RunStatus.T_END, f"reached t_end = {o.t_end:g}"
+        return None
 
     def _label_changes(self, problem, stepper, fired, t_old):
         """Film label events inside the last step: each located on the dense output (the step is kept: no
@@ -343,7 +299,7 @@ class Run:
             if te >= stepper.t:
                 continue
             ye = dense(te)
-            label = self._film_label_across(name, v0, problem, ye)
+            label = self.film_labels.across(name, v0, problem.unpack(ye))
             if label[0] == self.label:
                 continue
             gdot = np.zeros(problem.m)
@@ -351,20 +307,6 @@ class Run:
             self._record(problem, ye, te, gdot, np.nan, label, source="interpolated")
             self._event(f"{self.label}->{label[0]}", problem, ye, te, label)
             self.label = label[0]
-
-    def _film_label_across(self, name, value_before, problem, y):
-        """The film label just past a located zero of a film event (the located state may sit a rounding
-        error short of it): the side the event function crossed to decides."""
-        u = problem.unpack(y)
-        if name == "film_tip":
-            if value_before < 0:
-                return "I", 0.0
-            label, zc = film_regime(u, self.film[0], self.film_contact_factor * (1 + 1e-9))
-            return label, zc
-        label, zc = film_regime(u, self.film[0], self.film_contact_factor)
-        if label == "I":
-            return label, zc
-        return ("III", zc) if value_before > 0 else ("II", 0.0)
 
     def _result(self, status, message) -> SimulationResult:
         status = RunStatus(status)
