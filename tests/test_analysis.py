@@ -8,7 +8,7 @@ import pytest
 from scipy.integrate import quad
 
 from helpers import classical_zhat
-from elastocap.analysis import measures as ms
+from elastocap.analysis import crossover as xo, measures as ms, measures_row as mr, primitives as pr
 from elastocap import rigid
 from elastocap.model import rigid_rise_time_hat, tanner_angle
 
@@ -153,10 +153,10 @@ def test_t_prime_on_synthetic_departure(sign, direction):
     T = np.geomspace(1e-6, 0.5, 3000)
     zr = classical_zhat(T * E * B**2) / B
     zm = zr * (1 + sign * 0.05 * (T / T_dep) ** 2)
-    m = ms.t_prime(trajectory(T, zm), {"E": E, "B": B, "k": 0.0})
+    m = xo.t_prime(trajectory(T, zm), {"E": E, "B": B, "k": 0.0})
     assert m.ok and m.details["direction"] == direction
     assert m.value == pytest.approx(T_dep, rel=1e-3)
-    m10 = ms.t_prime(trajectory(T, zm), {"E": E, "B": B, "k": 0.0}, departure=0.2)
+    m10 = xo.t_prime(trajectory(T, zm), {"E": E, "B": B, "k": 0.0}, departure=0.2)
     assert m10.value == pytest.approx(2 * T_dep, rel=1e-3)
 
 
@@ -166,9 +166,9 @@ def test_t_prime_uses_the_initial_state_and_the_same_contact_law():
     zr = rigid.rigid_rise(E, B, k, T, zm0=zm0)
     assert zr[0] == pytest.approx(zm0, rel=1e-9)
     zm = zr * (1 - 0.05 * (T / T_dep) ** 3)
-    m = ms.t_prime(trajectory(T, zm), {"E": E, "B": B, "k": k})
+    m = xo.t_prime(trajectory(T, zm), {"E": E, "B": B, "k": k})
     assert m.value == pytest.approx(T_dep, rel=1e-3) and m.details["direction"] == "below"
-    rigid_itself = ms.t_prime(trajectory(T, zr), {"E": E, "B": B, "k": k})
+    rigid_itself = xo.t_prime(trajectory(T, zr), {"E": E, "B": B, "k": k})
     assert math.isnan(rigid_itself.value) and "never departs" in rigid_itself.reason
 
 
@@ -192,19 +192,19 @@ def test_broken_power_law_recovered():
     T = jittered_times()
     zm = broken_law(T)
     assert np.allclose(C1 * T_CROSS**0.5, C2 * T_CROSS ** (1 / 3))
-    Tn, n = ms.local_exponent(T, zm)
+    Tn, n = pr.local_exponent(T, zm)
     np.testing.assert_allclose(n[Tn < T_CROSS / 1.5], 0.5, atol=1e-3)
     np.testing.assert_allclose(n[Tn > T_CROSS * 1.5], 1 / 3, atol=1e-3)
 
-    early = ms.fit_power_law(T, zm, (1e-5, T_CROSS / 2), E_FIG6)
-    wedge = ms.fit_power_law(T, zm, (2 * T_CROSS, 0.5), E_FIG6)
+    early = pr.fit_power_law(T, zm, (1e-5, T_CROSS / 2), E_FIG6)
+    wedge = pr.fit_power_law(T, zm, (2 * T_CROSS, 0.5), E_FIG6)
     assert early.exponent == pytest.approx(0.5, abs=1e-3) and early.prefactor == pytest.approx(C1, abs=1e-3)
     assert wedge.exponent == pytest.approx(1 / 3, abs=1e-3) and wedge.prefactor == pytest.approx(C2, abs=1e-3)
-    assert ms.crossover_time(early, wedge).value == pytest.approx(T_CROSS, rel=1e-3)
-    fixed = ms.fit_power_law(T, zm, (2 * T_CROSS, 0.5), E_FIG6, exponent=1 / 3)
+    assert pr.crossover_time(early, wedge).value == pytest.approx(T_CROSS, rel=1e-3)
+    fixed = pr.fit_power_law(T, zm, (2 * T_CROSS, 0.5), E_FIG6, exponent=1 / 3)
     assert fixed.prefactor == pytest.approx(C2, abs=1e-3)
 
-    broken = ms.fit_broken_power_law(T, zm, E_FIG6)
+    broken = pr.fit_broken_power_law(T, zm, E_FIG6)
     assert broken.ok
     np.testing.assert_allclose(broken.exponents, (0.5, 1 / 3), atol=1e-3)
     np.testing.assert_allclose(broken.prefactors, (C1, C2), atol=1e-3)
@@ -214,7 +214,7 @@ def test_broken_power_law_recovered():
 def test_broken_power_law_with_small_noise():
     T = jittered_times(seed=2)
     noise = 1 + 1e-4 * np.random.default_rng(3).standard_normal(T.size)
-    broken = ms.fit_broken_power_law(T, broken_law(T) * noise, E_FIG6)
+    broken = pr.fit_broken_power_law(T, broken_law(T) * noise, E_FIG6)
     np.testing.assert_allclose(broken.exponents, (0.5, 1 / 3), atol=1e-3)
     np.testing.assert_allclose(broken.prefactors, (C1, C2), rtol=1e-3)
     assert broken.crossover == pytest.approx(T_CROSS, rel=1e-2)
@@ -222,9 +222,9 @@ def test_broken_power_law_with_small_noise():
 
 def test_fit_reports_empty_window():
     T = jittered_times(n=50)
-    fit = ms.fit_power_law(T, broken_law(T), (2.0, 3.0), E_FIG6)
+    fit = pr.fit_power_law(T, broken_law(T), (2.0, 3.0), E_FIG6)
     assert not fit.ok and math.isnan(fit.exponent) and "samples in window" in fit.reason
-    assert not ms.crossover_time(fit, fit).ok
+    assert not pr.crossover_time(fit, fit).ok
 
 
 def test_local_exponent_second_order_on_nonuniform_samples():
@@ -235,7 +235,7 @@ def test_local_exponent_second_order_on_nonuniform_samples():
         x = np.sort(np.concatenate(([-6.0, 1.0], rng.uniform(-6.0, 1.0, n_samples - 2))))
         zhat = np.array([classical_zhat([10**xi])[0] for xi in x])
         that = 10**x
-        Tn, n = ms.local_exponent(that, zhat)
+        Tn, n = pr.local_exponent(that, zhat)
         exact = that * (1 / zhat - 1) / zhat
         errors.append(np.max(np.abs(n - exact)[5:-5]))
     assert errors[-1] < 1e-3
@@ -246,7 +246,7 @@ def test_local_exponent_from_speed_is_exact_and_skips_bad_rows():
     T = np.array([0.0, 1e-3, 1e-3, 2e-3, np.nan, 4e-3])
     zm = np.array([0.0, 0.1, 0.1, 0.2, 0.3, 0.4])
     speed = np.array([np.inf, 100.0, 100.0, 100.0, 1.0, 100.0])
-    Tn, n = ms.local_exponent(T, zm, dzm_dT=speed)
+    Tn, n = pr.local_exponent(T, zm, dzm_dT=speed)
     np.testing.assert_array_equal(Tn, [1e-3, 2e-3, 4e-3])
     np.testing.assert_allclose(n, 1.0)
 
@@ -254,17 +254,17 @@ def test_local_exponent_from_speed_is_exact_and_skips_bad_rows():
 def test_smoothed_exponent_tames_noise():
     T = jittered_times(n=2000, lo=1e-4, hi=1e-1, seed=5)
     zm = T**0.25 * (1 + 1e-4 * np.random.default_rng(6).standard_normal(T.size))
-    raw = ms.local_exponent(T, zm)[1]
-    smooth = ms.local_exponent(T, zm, smoothing=0.5)[1]
+    raw = pr.local_exponent(T, zm)[1]
+    smooth = pr.local_exponent(T, zm, smoothing=0.5)[1]
     assert np.std(smooth - 0.25) < 0.1 * np.std(raw - 0.25)
     assert abs(np.mean(smooth) - 0.25) < 1e-3
 
 
 def test_fit_scaling_prefactor():
     E = np.array([5.0, 10.0, 20.0, 40.0])
-    m = ms.fit_scaling(E, 0.25 * E**-1.5, -1.5)
+    m = pr.fit_scaling(E, 0.25 * E**-1.5, -1.5)
     assert m.value == pytest.approx(0.25, rel=1e-12)
-    assert not ms.fit_scaling([np.nan], [1.0], -1.5).ok
+    assert not pr.fit_scaling([np.nan], [1.0], -1.5).ok
 
 
 # --- tau_wait ---------------------------------------------------------------------------------------
@@ -318,15 +318,15 @@ def test_t_contact():
     assert ms.t_contact(film, contact_gap=0.02).value == pytest.approx(T[T >= 0.3][0])
 
 
-# --- summarise --------------------------------------------------------------------------------------
+# --- measures_row --------------------------------------------------------------------------------------
 
-def test_summarise_classical_rise():
+def test_measures_row_classical_rise():
     E, B = 0.5, 2.0
     traj = classical_trajectory(E, B)
     tau_r = 40.0
     params = {"case": "rigid", "E": E, "B": B, "k": 0.0, "tau_r": tau_r, "tau_ve": B**2 * E * tau_r,
               "length": 0.01, "h0": 1.8e-4, "fluid": "V100"}
-    row = ms.summarise(traj, params, {"t_star_fraction": 0.99, "fits": {"early": [1e-9, 1e-7]}})
+    row = mr.measures_row(traj, params, {"t_star_fraction": 0.99, "fits": {"early": [1e-9, 1e-7]}})
     assert row["t_star_over_tau_r"] == pytest.approx(3.615, abs=1e-3)
     assert row["t_star_s"] == pytest.approx(row["t_star_over_tau_r"] * tau_r)
     assert row["t_star_reason"] == ""
@@ -335,10 +335,10 @@ def test_summarise_classical_rise():
     assert row["fit_early_exponent"] == pytest.approx(0.5, abs=1e-3)
     assert row["fit_early_prefactor"] == pytest.approx(1.0, abs=1e-3)
     with pytest.raises(ValueError, match="unknown analysis keys"):
-        ms.summarise(traj, params, {"t_star_fractoin": 0.9})
-    row_eq = ms.summarise(traj, dict(params, zm_equilibrium=1 / B), {"final_value": "equilibrium"})
+        mr.measures_row(traj, params, {"t_star_fractoin": 0.9})
+    row_eq = mr.measures_row(traj, dict(params, zm_equilibrium=1 / B), {"final_value": "equilibrium"})
     assert row_eq["zm_final_source"] == "supplied"
-    missing = ms.summarise(traj, params, {"final_value": "equilibrium"})
+    missing = mr.measures_row(traj, params, {"final_value": "equilibrium"})
     assert math.isnan(missing["t_star"]) and "zm_equilibrium" in missing["t_star_reason"]
 
 
@@ -351,12 +351,12 @@ def test_matching_equilibrium_picks_the_nearest_branch():
     assert not ms.matching_equilibrium(eq, 100.0, 1.9, 0.5).ok
 
 
-def test_summarise_ignores_the_infinite_speed_of_the_start_row():
+def test_measures_row_ignores_the_infinite_speed_of_the_start_row():
     E, B = 0.5, 2.0
     traj = classical_trajectory(E, B)
     zhat = traj["zm"] * B
     traj["dzm_dT"] = np.where(zhat > 0, E * B * (1 / np.where(zhat > 0, zhat, 1) - 1), np.inf)
-    row = ms.summarise(traj, {"E": E, "B": B, "k": 0.0})
+    row = mr.measures_row(traj, {"E": E, "B": B, "k": 0.0})
     assert row["exponent_source"] == "speed" and row["t_star_reason"] == ""
 
 

@@ -9,7 +9,7 @@ import pytest
 
 from helpers import classical_zhat
 from elastocap.analysis import crossover
-from elastocap.analysis.measures import fit_scaling
+from elastocap.analysis.primitives import fit_scaling
 
 T_975_1DOF = 12.706204736174707      # Student's t quantile 0.975 with one degree of freedom (tables)
 

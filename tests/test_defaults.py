@@ -12,7 +12,7 @@ SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")["properties"]
 
 
 def test_analysis_defaults_are_the_schema_defaults():
-    from elastocap.analysis.measures import ANALYSIS_DEFAULTS
+    from elastocap.analysis.measures_row import ANALYSIS_DEFAULTS
 
     analysis = SCHEMA["analysis"]["properties"]
     assert set(analysis) == set(ANALYSIS_DEFAULTS)

@@ -10,7 +10,7 @@ from scipy.interpolate import CubicSpline
 from helpers import FIG4C, classical_zhat, rounds_to
 
 from elastocap import params
-from elastocap.analysis.measures import _first_crossing
+from elastocap.analysis.primitives import first_crossing
 from elastocap.dynamics.contact import interior_minimum
 from elastocap.dynamics.layout import StateLayout, tip_graded_nodes
 from elastocap.dynamics.problem import ElastocapillaryProblem
@@ -43,7 +43,7 @@ def test_rigid_limit_follows_eq_4_3():
     assert np.max(np.abs(z_hat - exact)) < 4.5e-6
     assert 0 < z_hat[-1] - 1 < 1e-6
     # Zhat = 0.99 at That = 3.6152 (eq. 4.3), located on the dense solution (Hermite with the solver's speed)
-    t99 = _first_crossing(t_hat, z_hat, 0.99, tr["dzm_dT"].to_numpy() * B / (E * B * B))
+    t99 = first_crossing(t_hat, z_hat, 0.99, tr["dzm_dT"].to_numpy() * B / (E * B * B))
     assert abs(t99 - rigid_rise_time_hat(0.99)) < 5e-4
 
 

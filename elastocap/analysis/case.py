@@ -1,4 +1,4 @@
-"""All measures of one dynamic case: the row of the measures table (``measures.summarise``) completed with the
+"""All measures of one dynamic case: the row of the measures table (``measures_row.measures_row``) completed with the
 run's status and events, the static branches at its (E, B) and, for film runs at rest, the film statics.
 
 Uses the statics (``statics.api.equilibria``, ``statics.collocation.solve_film_continued``) beside the trajectory;
@@ -10,7 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from elastocap.analysis.measures import matching_equilibrium, rigid_curve, summarise
+from elastocap.analysis.measures import matching_equilibrium, rigid_curve
+from elastocap.analysis.measures_row import measures_row
 from elastocap.dynamics.contact import INTERIOR_CONTACT_GAP
 
 
@@ -34,7 +35,7 @@ def case_measures(trajectory: pd.DataFrame, result: dict, events: pd.DataFrame, 
     match = matching_equilibrium(statics, run["E"], run["B"], zm_end) if len(statics) and not film else None
     if match is not None and not match.reason:
         params["zm_equilibrium"] = match.value
-    row = summarise(trajectory, params, dict(analysis))
+    row = measures_row(trajectory, params, dict(analysis))
     if result["status"] == "interior_contact" and len(trajectory) and not np.isfinite(row["t_contact"]):
         row.update(t_contact=float(trajectory["T"].iloc[-1]), t_contact_reason="",
                    t_contact_note=f"interior contact (gap {INTERIOR_CONTACT_GAP:g} above open tips)")

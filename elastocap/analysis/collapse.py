@@ -25,7 +25,7 @@ from elastocap import paper
 from elastocap.rigid import early_prefactor, early_prefactor_ode, early_prefactor_time, rigid_rise
 import json
 
-from elastocap.analysis.measures import Measure, _fail, _first_crossing, _trajectory_arrays, interpolate_zm
+from elastocap.analysis.primitives import Measure, fail, first_crossing, interpolate_zm, trajectory_arrays
 from elastocap.params import resolve_fluid
 
 
@@ -57,17 +57,17 @@ def departure_from_collapse(trajectory, E, B, k, tol=0.05):
     bending = Zm / Zm_r - 1 (the run against the rigid rise); ``cause`` is the part of larger magnitude.
     ``direction`` says whether the run leaves above or below the curve.
     """
-    _, T, zm, _ = _trajectory_arrays(trajectory)
+    _, T, zm, _ = trajectory_arrays(trajectory)
     use = (T > 0) & (zm > 0)
     T, zm = T[use], zm[use]
     if T.size < 2:
-        return _fail("fewer than two samples with T > 0 and Zm > 0")
+        return fail("fewer than two samples with T > 0 and Zm > 0")
     alpha = collapse_alpha(T, E, k)
     ratio = zm / (alpha * np.sqrt(2.0 * E * T))
     dev = np.abs(ratio - 1.0)
-    value = _first_crossing(T, dev, tol)
+    value = first_crossing(T, dev, tol)
     if value is None:
-        return _fail(f"never leaves the collapse by {100 * tol:g} % (max {100 * dev.max():.3g} % up to "
+        return fail(f"never leaves the collapse by {100 * tol:g} % (max {100 * dev.max():.3g} % up to "
                      f"T = {T[-1]:.6g})", max_deviation=float(dev.max()))
     z = float(np.interp(value, T, zm))
     a = float(collapse_alpha(value, E, k))
@@ -133,22 +133,22 @@ def at_density(case: dict, fluid: str) -> dict:
 def collapse_difference(runs: dict) -> Measure:
     """The largest difference of Zm / sqrt(2E) between the runs of ``runs`` (name -> (trajectory, E)) at equal
     T: max over T of (max - min over the runs), at every sample time of any run inside the common range of
-    T > 0, each run evaluated there by ``measures.interpolate_zm``. details: the T of the maximum, the pair of
+    T > 0, each run evaluated there by ``primitives.interpolate_zm``. details: the T of the maximum, the pair of
     runs, the same difference relative to the mean of Zm / sqrt(2E) at that T ("relative") and the largest
     relative difference over T ("max_relative")."""
     if len(runs) < 2:
-        return _fail(f"{len(runs)} run(s): nothing to compare")
+        return fail(f"{len(runs)} run(s): nothing to compare")
     times = {}
     for name, (trajectory, _) in runs.items():
-        _, T, _, _ = _trajectory_arrays(trajectory)
+        _, T, _, _ = trajectory_arrays(trajectory)
         times[name] = T[T > 0]
         if times[name].size < 2:
-            return _fail(f"run {name} has fewer than two samples with T > 0")
+            return fail(f"run {name} has fewer than two samples with T > 0")
     lo, hi = max(t[0] for t in times.values()), min(t[-1] for t in times.values())
     T = np.unique(np.concatenate(list(times.values())))
     T = T[(T >= lo) & (T <= hi)]
     if T.size == 0:
-        return _fail("the runs share no time range")
+        return fail("the runs share no time range")
     names = list(runs)
     y = np.array([interpolate_zm(runs[n][0], T) / math.sqrt(2.0 * float(runs[n][1])) for n in names])
     spread = y.max(axis=0) - y.min(axis=0)

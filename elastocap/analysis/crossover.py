@@ -1,10 +1,10 @@
 """The cross-over time T' with its sensitivity to the departure threshold (paper §2.3 and Fig. 5 inset).
 
-T' is the first T at which Zm leaves the rigid-sheet rise with the same Tanner law (``measures.t_prime``);
+T' is the first T at which Zm leaves the rigid-sheet rise with the same Tanner law (``t_prime``);
 the paper does not state by how much. ``t_prime_thresholds`` gives T' of one run at several thresholds
 (with zm / l_ec there: l_ec / l = E^(-1/4), so zm / l_ec = Zm E^(1/4); the paper's "zm ~ 0.5 l_ec"), and
 ``t_prime_prefactor`` fits c in T' = c E^(-3/2) over many runs at each threshold, with a confidence
-interval (``measures.fit_scaling``: geometric mean of T' E^(3/2), Student's t interval on the logs);
+interval (``primitives.fit_scaling``: geometric mean of T' E^(3/2), Student's t interval on the logs);
 ``t_prime_exponent`` fits the exponent itself (ln T' against ln E, free slope) against the paper's -3/2.
 """
 
@@ -19,7 +19,7 @@ from scipy.special import stdtrit
 
 from elastocap import paper
 from elastocap.rigid import rigid_rise
-from elastocap.analysis.measures import Measure, _trajectory_arrays, fit_scaling, t_prime
+from elastocap.analysis.primitives import Measure, fail, first_crossing, fit_scaling, trajectory_arrays
 
 DEPARTURES = (0.01, 0.05, 0.10)
 
@@ -31,6 +31,44 @@ PREFACTOR_COLUMNS = ["departure", "prefactor", "ci_low", "ci_high", "confidence"
                      "zm_over_lec", "zm_over_lec_ci_low", "zm_over_lec_ci_high", "reason"]
 
 
+def t_prime(trajectory, params, *, departure=0.05, rigid_zm=None, t_min=0.0):
+    """T': the first T at which Zm departs from the rigid-sheet rise by a relative amount ``departure``.
+
+    The comparison is |Zm(T) - Zm_r(T)| / Zm_r(T) >= departure with Zm_r the rigid-sheet rise with the
+    same Tanner contact-angle law (``rigid.rigid_rise`` with the case's E, B, k), started from the
+    trajectory's first state (T_0, Zm_0); ``rigid_zm`` may supply Zm_r at the trajectory's rows instead.
+    A failure of the rigid-sheet prediction is a failed measure with its reason. Samples with T <= ``t_min``
+    are ignored. Linear interpolation of the relative deviation in T.
+    ``details['direction']`` says whether the meniscus departs above or below the rigid rise.
+    """
+    idx, T, zm, _ = trajectory_arrays(trajectory)
+    if T.size < 2:
+        return fail("fewer than two samples")
+    if rigid_zm is None:
+        E, B, k = float(params["E"]), float(params["B"]), float(params.get("k", 0.0))
+        if B > 0 and zm[0] >= 1.0 / B:
+            return fail(f"initial zm {zm[0]:.6g} is at or above the rigid equilibrium 1/B")
+        try:
+            zr = rigid_rise(E, B, k, T - T[0], zm0=max(float(zm[0]), 0.0))
+        except (ValueError, RuntimeError) as exc:
+            return fail(f"rigid-sheet prediction failed: {exc}")
+    else:
+        zr = np.asarray(rigid_zm, dtype=float)[idx]
+    use = (T > t_min) & (zr > 0) & np.isfinite(zr)
+    if use.sum() < 1:
+        return fail("no sample with T > t_min and a positive rigid prediction")
+    Tu, rel = T[use], (zm[use] - zr[use]) / zr[use]
+    value = first_crossing(Tu, np.abs(rel), departure)
+    if value is None:
+        return fail(f"never departs from the rigid rise by {100 * departure:g} % "
+                     f"(max {100 * np.abs(rel).max():.3g} % up to T = {Tu[-1]:.6g})")
+    i = int(np.flatnonzero(np.abs(rel) >= departure)[0])
+    direction = "above" if rel[i] > 0 else "below"
+    zm_at = float(np.interp(value, T, zm))
+    note = "departed at the first compared sample" if value == Tu[0] else ""
+    return Measure(value, note=note, details=dict(direction=direction, zm=zm_at))
+
+
 def t_prime_thresholds(trajectory, params, departures=DEPARTURES, *, t_min=0.0):
     """T' of one run at each relative departure in ``departures`` (paper Fig. 5 inset), as a table with
     ``THRESHOLD_COLUMNS``: T_prime (NaN with the reason when the run never departs by that much), whether
@@ -38,10 +76,10 @@ def t_prime_thresholds(trajectory, params, departures=DEPARTURES, *, t_min=0.0):
     (the paper's prefactor 0.25 for one run).
 
     The rigid rise (``rigid.rigid_rise`` with the run's E, B, k, from its first state as in
-    ``measures.t_prime``) is computed once and passed to ``t_prime`` for every threshold.
+    ``t_prime``) is computed once and passed to ``t_prime`` for every threshold.
     """
     E, B, k = float(params["E"]), float(params["B"]), float(params.get("k", 0.0))
-    idx, T, zm, _ = _trajectory_arrays(trajectory)
+    idx, T, zm, _ = trajectory_arrays(trajectory)
     rigid_zm, failure = None, ""
     if T.size >= 2 and not (B > 0 and zm[0] >= 1.0 / B):
         rigid_zm = np.full(len(trajectory), math.nan)
@@ -77,7 +115,7 @@ def t_prime_prefactor(thresholds, *, confidence=0.95):
     counted in the reason).
 
     Method: c is the geometric mean of T' E^(3/2); its ``confidence`` interval is Student's t on
-    ln(T' E^(3/2)) with n - 1 degrees of freedom (``measures.fit_scaling``). The same is given for
+    ln(T' E^(3/2)) with n - 1 degrees of freedom (``primitives.fit_scaling``). The same is given for
     zm / l_ec at T' (paper: about 0.5). Returns a table with ``PREFACTOR_COLUMNS``, one row a threshold.
     """
     rows = []
@@ -144,5 +182,5 @@ def t_prime_exponent(thresholds, *, confidence=0.95, paper_exponent=paper.T_PRIM
     return pd.DataFrame(rows, columns=EXPONENT_COLUMNS)
 
 
-__all__ = ["DEPARTURES", "THRESHOLD_COLUMNS", "PREFACTOR_COLUMNS", "EXPONENT_COLUMNS", "t_prime_exponent", "t_prime_thresholds", "representative_cases",
+__all__ = ["DEPARTURES", "t_prime", "THRESHOLD_COLUMNS", "PREFACTOR_COLUMNS", "EXPONENT_COLUMNS", "t_prime_exponent", "t_prime_thresholds", "representative_cases",
            "t_prime_prefactor"]

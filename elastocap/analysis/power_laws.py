@@ -4,7 +4,7 @@ The paper reads its power laws off Fig. 6 (E = 11.4, B = 2): Zm = 0.65 sqrt(2E) 
 law Zm = 0.28 sqrt(2E) T^(1/3) after T', and Zm ~ T^(1/13) with prefactor 0.11 late. Fitting fixed windows
 mixes stages; here a stage's exponent is where n(T) has a plateau.
 
-n(T). From the solver's meniscus speed, n = T (dZm/dT) / Zm at each row (``measures.local_exponent`` with
+n(T). From the solver's meniscus speed, n = T (dZm/dT) / Zm at each row (``primitives.local_exponent`` with
 the dzm_dT column), never from differences of rows. Rows without a finite speed are left out; rows with
 source = "analytic" (the early rigid-sheet law a run starts from) are samples like any other.
 
@@ -16,7 +16,7 @@ the earliest), then recursively the longest in the samples before it and in thos
 long enough. The plateau's exponent is the median of n weighted by trapezoid weights in ln T (robust to the
 ends of the run, which may reach into a transition), its T range is [T_from, T_to] (first and last
 sample), and its prefactor c is that of Zm = c sqrt(2E) T^n with n fixed at the exponent, fitted over
-[T_from, T_to] (``measures.fit_power_law``: weighted least squares of ln(Zm / sqrt(2E)) in ln T).
+[T_from, T_to] (``primitives.fit_power_law``: weighted least squares of ln(Zm / sqrt(2E)) in ln T).
 
 Stages. The paper's stages are early (1/2, 0.65), wedge (1/3, 0.28) and late (1/13, 0.11) (``PAPER_STAGES``).
 Two more reference exponents occur in the runs and are not paper stages (``OTHER_STAGES``): capped (1; the
@@ -33,6 +33,10 @@ plateau is the longest one found (same criterion) among the samples with T0 <= T
 the stage is "no_plateau" with the range n sweeps over the window, the window as T_from, T_to, and the
 exponent of a free fit over the window in the reason. Plateaus found outside the windows that are nearest
 to a windowed stage are reported as "secondary".
+
+Fixed-window fits (``window_fits``, the fit_* and alpha columns of the measures table, configuration key
+``analysis.fits``): a free fit of Zm = c sqrt(2E) T^n over each named window, and the early prefactor alpha with
+n fixed at 1/2 over the window named early. The paper comparison uses the plateau exponents, not these.
 """
 
 from __future__ import annotations
@@ -45,7 +49,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap import paper
-from elastocap.analysis.measures import _log_weights, fit_power_law, local_exponent
+from elastocap.analysis.primitives import fit_power_law, local_exponent, log_weights, trajectory_arrays
 
 
 @dataclass(frozen=True)
@@ -160,7 +164,7 @@ def find_plateaus(trajectory, E, *, tol=TOL, min_decades=MIN_DECADES, window=Non
     out = []
     for i, j in flat_runs(T, n, tol=tol, min_decades=min_decades):
         Ts, ns = T[i:j + 1], n[i:j + 1]
-        exponent = _weighted_median(ns, _log_weights(np.log(Ts)))
+        exponent = _weighted_median(ns, log_weights(np.log(Ts)))
         fit = fit_power_law(trajectory["T"].to_numpy(float), trajectory["zm"].to_numpy(float),
                             (Ts[0], Ts[-1]), E, exponent=exponent)
         out.append(Plateau(float(Ts[0]), float(Ts[-1]), exponent, float(ns.min()), float(ns.max()),
@@ -284,5 +288,36 @@ def power_law_table(trajectory, E, *, case="", tol=TOL, min_decades=MIN_DECADES,
     return pd.DataFrame(rows, columns=POWER_LAW_COLUMNS)
 
 
+
+WINDOW_FIT_FIELDS = ("T0", "T1", "exponent", "prefactor", "n_points", "rms", "reason")
+
+
+def window_fit_columns(windows):
+    """The columns of ``window_fits`` for the named windows: fit_<name>_<field> per window (sorted by name),
+    then alpha and alpha_reason."""
+    return [f"fit_{name}_{f}" for name in sorted(windows) for f in WINDOW_FIT_FIELDS] + ["alpha", "alpha_reason"]
+
+
+def window_fits(trajectory, E, windows):
+    """Free fits of Zm = c sqrt(2E) T^n over each window of ``windows`` = {name: (T0, T1)}
+    (``primitives.fit_power_law``) and alpha, the prefactor with n = 1/2 over the window named early (NaN with
+    the reason without one), as a dict with the columns ``window_fit_columns(windows)``."""
+    _, T, zm, _ = trajectory_arrays(trajectory)
+    out = {}
+    for name, window in sorted(windows.items()):
+        fit = fit_power_law(T, zm, window, E)
+        out.update({f"fit_{name}_T0": float(window[0]), f"fit_{name}_T1": float(window[1]),
+                    f"fit_{name}_exponent": fit.exponent, f"fit_{name}_prefactor": fit.prefactor,
+                    f"fit_{name}_n_points": fit.n_points, f"fit_{name}_rms": fit.rms_residual,
+                    f"fit_{name}_reason": fit.reason})
+    if "early" in windows:
+        alpha = fit_power_law(T, zm, windows["early"], E, exponent=0.5)
+        out["alpha"], out["alpha_reason"] = alpha.prefactor, alpha.reason
+    else:
+        out["alpha"], out["alpha_reason"] = math.nan, "no window named early in analysis.fits"
+    return out
+
+
 __all__ = ["Stage", "PAPER_STAGES", "OTHER_STAGES", "POWER_LAW_COLUMNS", "Plateau", "exponent_samples",
-           "flat_runs", "find_plateaus", "power_law_table"]
+           "flat_runs", "find_plateaus", "power_law_table",
+           "WINDOW_FIT_FIELDS", "window_fit_columns", "window_fits"]

@@ -19,7 +19,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from elastocap.analysis.measures import Measure, _fail, interpolate_zm, _trajectory_arrays
+from elastocap.analysis.primitives import Measure, fail, interpolate_zm, trajectory_arrays
 from elastocap.params import TANNER_GAMMA
 
 SIMILAR_TOL = 0.10
@@ -52,17 +52,17 @@ def with_tanner_gamma(case: dict, gamma: float) -> dict:
 
 def max_relative_difference(trajectory: pd.DataFrame, reference: pd.DataFrame, *, T_min=0.0) -> Measure:
     """max |Zm(T) - Zm_ref(T)| / Zm_ref(T) over the samples of both runs in their common range of T > T_min,
-    each run evaluated there by ``measures.interpolate_zm``; details give the T of the maximum and the range."""
-    _, T1, _, _ = _trajectory_arrays(trajectory)
-    _, T0, _, _ = _trajectory_arrays(reference)
+    each run evaluated there by ``primitives.interpolate_zm``; details give the T of the maximum and the range."""
+    _, T1, _, _ = trajectory_arrays(trajectory)
+    _, T0, _, _ = trajectory_arrays(reference)
     T1, T0 = T1[T1 > max(T_min, 0.0)], T0[T0 > max(T_min, 0.0)]
     if T1.size < 2 or T0.size < 2:
-        return _fail(f"fewer than two samples with T > {max(T_min, 0.0):g} in a run")
+        return fail(f"fewer than two samples with T > {max(T_min, 0.0):g} in a run")
     lo, hi = max(T0[0], T1[0]), min(T0[-1], T1[-1])
     T = np.unique(np.concatenate([T0, T1]))
     T = T[(T >= lo) & (T <= hi)]
     if T.size == 0:
-        return _fail("the runs share no time range")
+        return fail("the runs share no time range")
     z, z0 = interpolate_zm(trajectory, T), interpolate_zm(reference, T)
     rel = np.abs(z - z0) / z0
     i = int(np.nanargmax(rel))

@@ -326,7 +326,7 @@ def fig3(measures, out_stem, *, h0=0.18e-3, default_delta=None, default_contact=
     (b) t*/tau_r against B^2 E with t* = 3.6 tau_r (dotted) and t*/tau_r = B^2 E (solid).
 
     ``measures``: one row per case with length, h0, fluid, t_star_s, t_star_over_tau_r, B2E (from
-    ``measures.summarise``), t_star_reason and, optionally, contact and delta. One series per fluid joins the
+    ``measures_row.measures_row``), t_star_reason and, optionally, contact and delta. One series per fluid joins the
     runs at ``default_contact`` and ``default_delta`` (the configured defaults) as the paper draws it; the
     runs at other film thicknesses (the delta ladders) and the sharp runs are faded markers coloured by delta,
     joined by no line.

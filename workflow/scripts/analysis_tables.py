@@ -6,7 +6,7 @@ from elastocap import paper
 from elastocap.analysis.collapse import alpha_curve, departure_from_collapse
 from elastocap.analysis.crossover import (DEPARTURES, representative_cases, t_prime_exponent, t_prime_prefactor,
                                          t_prime_thresholds)
-from elastocap.analysis.measures import ANALYSIS_DEFAULTS
+from elastocap.analysis.measures_row import ANALYSIS_DEFAULTS
 from elastocap.analysis.power_laws import power_law_table
 from elastocap.io import read_json, read_table, write_table
 
