@@ -342,6 +342,17 @@ def test_measures_row_classical_rise():
     assert math.isnan(missing["t_star"]) and "zm_equilibrium" in missing["t_star_reason"]
 
 
+def test_measures_row_has_the_same_columns_whatever_the_case_gives():
+    E, B = 0.5, 2.0
+    traj = classical_trajectory(E, B)
+    dimensional = {"E": E, "B": B, "k": 0.0, "tau_ve": 20.0, "tau_r": 40.0}
+    for params, config in (({"E": E, "B": B}, {}), (dimensional, {}), (dimensional, {"fits": {"late": [0.3, 3.0]}})):
+        row = mr.measures_row(traj, params, config)
+        assert list(row) == mr.row_columns(config)
+    bare = mr.measures_row(traj, {"E": E, "B": B}, {"fits": {"late": [0.3, 3.0]}})
+    assert math.isnan(bare["t_star_s"]) and math.isnan(bare["alpha"]) and "early" in bare["alpha_reason"]
+
+
 def test_matching_equilibrium_picks_the_nearest_branch():
     eq = pd.DataFrame({"E": [12.0, 12.0, 12.0, 7.2], "B": [1.9, 1.9, 1.9, 1.7], "regime": ["I", "II", "II", "I"],
                        "zm": [0.45, 0.52, 0.60, 0.55], "stable": [True, True, False, True]})

@@ -83,7 +83,7 @@ def _touched(row):
 def compare_runs(case, gamma, reference_gamma, measures: dict, reference_measures: dict,
                  trajectory: pd.DataFrame, reference_trajectory: pd.DataFrame) -> dict:
     """One row of the sensitivity table (``COLUMNS``): the run of ``case`` at ``gamma`` against the run at
-    ``reference_gamma``; ``measures`` are the rows of ``case.case_measures`` of the two runs."""
+    ``reference_gamma``; ``measures`` are the rows of ``studies.case.case_measures`` of the two runs."""
     m, r = measures, reference_measures
     diff = max_relative_difference(trajectory, reference_trajectory)
     T_tanner = float(r["k"]) ** 2 * float(r["E"])

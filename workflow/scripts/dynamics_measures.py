@@ -1,7 +1,7 @@
 import pandas as pd
 
 from _common import setup_log
-from elastocap.analysis.case import case_measures, rigid_comparison
+from elastocap.studies.case import case_measures, rigid_comparison
 from elastocap.io import read_json, read_table, write_json, write_table
 
 log = setup_log(snakemake)

@@ -3,7 +3,7 @@ import math
 import pandas as pd
 
 from _common import setup_log
-from elastocap.analysis.case import case_measures
+from elastocap.studies.case import case_measures
 from elastocap.analysis.comparison import threshold_row_at_B
 from elastocap.analysis.tanner_sensitivity import CHECK_COLUMNS, COLUMNS, compare_runs, compare_thresholds, verdict, \
     with_check
