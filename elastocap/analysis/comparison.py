@@ -255,12 +255,9 @@ def _tanner_gamma(table):
     return Computed(value, note, text)
 
 
-def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
-                    fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
-                    film_thickness=None, edge=None, early_window=None,
-                    default_delta=None, touching_case=None, t_prime_departure=0.05, t_prime_exponent=None,
-                    tanner_sensitivity=None, viscosity_collapse=None):
-    """id -> Computed(value, note, reason) for every row of PAPER (module docstring)."""
+def _fig2_values(regime_map, example_profiles, edge_exponents, examples, conventions, edge):
+    """Fig. 2 (statics): the grid, the example points' regimes, the regime bounds at B = 2, the conventions and
+    the regime-I edge exponents."""
     out = {}
     nE, nB = regime_map["E"].nunique(), regime_map["B"].nunique()
     out["fig2_points"] = Computed(len(regime_map), "grid points in results/statics/regime_map.parquet",
@@ -270,6 +267,14 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
         reason = _conventions_reason(conventions, "example") if key == "fig2_example_II" else "unexplained"
         out[key] = Computed(_example_regimes(example_profiles, E, B), "every admissible branch at the exact point",
                             reason)
+    out.update(_fig2_bounds_B2(regime_map, conventions))
+    out["fig2_conventions"] = _fig2_conventions(conventions)
+    out.update(_fig2_edge(edge_exponents, edge))
+    return out
+
+
+def _fig2_bounds_B2(regime_map, conventions):
+    out = {}
     row, b = _row_at_B(regime_map, 2.0)
     E_I = row.loc[row["has_I"], "E"]
     out["fig2_I_upper_B2"] = Computed(float(E_I.max()) if len(E_I) else math.nan,
@@ -283,14 +288,20 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
     coexist_reason = _conventions_reason(conventions, "coexist")
     out["fig2_coexist_lo_B2"] = Computed(float(both.min()) if len(both) else math.nan, note, coexist_reason)
     out["fig2_coexist_hi_B2"] = Computed(float(both.max()) if len(both) else math.nan, note, coexist_reason)
-    if conventions is not None and len(conventions):
-        good = conventions[conventions["all_three"].astype(bool)]
-        out["fig2_conventions"] = Computed(
-            "some" if len(good) else "none", f"{len(good)} of {len(conventions)} conventions (fig2_conventions.csv)",
-            f"the best reading gets {int(conventions[['I_for_E_below_10', 'I_II_coexist_10_to_30', 'II_at_12_1p9']].sum(axis=1).max())}"
-            " of the three statements; " + _conventions_reason(conventions, "coexist"))
-    else:
-        out["fig2_conventions"] = Computed(math.nan, "no convention table")
+    return out
+
+
+def _fig2_conventions(conventions):
+    if conventions is None or not len(conventions):
+        return Computed(math.nan, "no convention table")
+    good = conventions[conventions["all_three"].astype(bool)]
+    best = int(conventions[list(STATEMENT_COLUMNS.values())].sum(axis=1).max())
+    return Computed("some" if len(good) else "none", f"{len(good)} of {len(conventions)} conventions (fig2_conventions.csv)",
+                    f"the best reading gets {best} of the three statements; " + _conventions_reason(conventions, "coexist"))
+
+
+def _fig2_edge(edge_exponents, edge):
+    out = {}
     fits = edge_exponents.set_index("window")
     for key, window, exponent in (("fig2_edge_small_B", "small_B", -1.0), ("fig2_edge_large_B", "large_B", 1.0)):
         if window in fits.index:
@@ -299,11 +310,22 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                                 f"{r['B_max']:g}", _edge_reason(edge, (float(r["B_min"]), float(r["B_max"])), exponent))
         else:
             out[key] = Computed(math.nan, f"no {window} window in the edge fits")
+    return out
 
+
+def _runs_at_rest(measures, default_delta):
+    """The runs at rest (sharp, and film at ``default_delta`` when given) and the phrase that says so."""
     m = measures
     rest = m[m["run_status"] == "equilibrium"] if "run_status" in m else m.iloc[:0]
     if default_delta is not None and "delta" in rest:
         rest = rest[np.isclose(rest["delta"].astype(float), default_delta) | ~np.isfinite(rest["delta"].astype(float))]
+    which = "" if default_delta is None else f" (film at the default delta = {default_delta:g}, and sharp)"
+    return rest, which
+
+
+def _fig3_values(measures, default_delta, film_thickness):
+    """Fig. 3: t* in units of tau_r for B^2 E <= 10 (against the rigid rise) and of tau_ve above."""
+    rest, which = _runs_at_rest(measures, default_delta)
     small, large = rest[rest["B2E"] <= 10], rest[rest["B2E"] > 10]
     if len(small):
         rigid = [_rigid_t_star_over_tau_r(r["E"], r["B"], r["k"], 50.0 / (r["B"] ** 2 * r["E"]))
@@ -320,9 +342,8 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
             reason += ": unexplained"
     else:
         reason = "no run at rest with B^2 E <= 10"
-    which = "" if default_delta is None else f" (film at the default delta = {default_delta:g}, and sharp)"
-    out["fig3_rigid"] = Computed(float(small["t_star_over_tau_r"].median()) if len(small) else math.nan,
-                                 f"median over {len(small)} runs at rest with B^2 E <= 10{which}", reason)
+    out = {"fig3_rigid": Computed(float(small["t_star_over_tau_r"].median()) if len(small) else math.nan,
+                                  f"median over {len(small)} runs at rest with B^2 E <= 10{which}", reason)}
     ratio = large["t_star"].astype(float)
     reason = (f"t*/tau_ve spans {ratio.min():.3g} to {ratio.max():.3g} over {len(ratio)} runs at rest with "
               f"B^2 E > 10 ({', '.join(sorted(set(str(c) for c in large.get('contact', []))))})"
@@ -335,8 +356,13 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
     out["fig3_viscoelastic"] = Computed(float(ratio.median()) if len(ratio) else math.nan,
                                         f"median t*/tau_ve over {len(ratio)} runs at rest with B^2 E > 10{which}",
                                         reason)
+    return out
 
+
+def _fig5_alpha(measures, early_window):
+    """The t' at which the exact early prefactor alpha(t') equals the paper's 0.65 (Fig. 5 a)."""
     t065 = early_prefactor_time(paper.ALPHA)
+    m = measures
     tk = m[(m["k"] > 0)] if "k" in m else m.iloc[:0]
     if len(tk) and early_window is not None:
         lo = (early_window[0] / (tk["k"] ** 2 * tk["E"])).min()
@@ -347,67 +373,99 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                 f"where alpha = {a_lo:.3g} to {a_hi:.3g}")
     else:
         note = "exact alpha(t') of the gravity-free rigid rise (rigid.early_prefactor_time)"
-    out["fig5_alpha_t"] = Computed(float(t065), note)
+    return Computed(float(t065), note)
 
-    if t_prime_fits is not None and len(t_prime_fits):
-        f = t_prime_fits.set_index("departure")
-        d5 = min(f.index, key=lambda d: abs(d - t_prime_departure))
-        spread_c = "; ".join(f"c = {f.loc[d, 'prefactor']:.3g} [{f.loc[d, 'ci_low']:.3g}, {f.loc[d, 'ci_high']:.3g}] "
-                             f"at {100 * d:g} %" for d in f.index)
-        spread_z = "; ".join(f"{f.loc[d, 'zm_over_lec']:.3g} at {100 * d:g} %" for d in f.index)
-        out["fig5_Tprime"] = Computed(float(f.loc[d5, "prefactor"]),
-                                      f"geometric mean of T' E^(3/2) over {int(f.loc[d5, 'n_runs'])} runs at a "
-                                      f"{100 * d5:g} % departure from the rigid rise with the same Tanner law",
-                                      _threshold_reason(f["prefactor"], paper.REPORTED["fig5_Tprime"][2], spread_c))
-        out["fig5_zm_prime"] = Computed(float(f.loc[d5, "zm_over_lec"]), f"at {100 * d5:g} % departure",
-                                        _threshold_reason(f["zm_over_lec"], paper.REPORTED["fig5_zm_prime"][2],
-                                                          f"zm/l_ec = {spread_z}"))
-    else:
-        out["fig5_Tprime"] = Computed(math.nan, "no T' table")
-        out["fig5_zm_prime"] = Computed(math.nan, "no T' table")
-    out["fig5_Tprime_exponent"] = _t_prime_exponent(t_prime_exponent, t_prime_departure)
-    out["fig5_viscosity_collapse"] = _viscosity_collapse(viscosity_collapse)
-    out["tanner_gamma_similar"] = _tanner_gamma(tanner_sensitivity)
-    if len(rest):
-        top = rest.loc[rest["E"].idxmax()]
-        statuses = m.groupby(m.get("contact", pd.Series("sharp", index=m.index)))["run_status"].agg(
-            lambda s: ", ".join(f"{v} {c}" for v, c in s.value_counts().sort_index().items()))
-        at_rest = int((m["run_status"] == "equilibrium").sum())
-        out["fig5_max_E"] = Computed(float(top["E"]), f"largest E among the {len(rest)} runs at rest{which} "
-                                     f"({at_rest} of {len(m)} runs at rest in all) "
-                                     f"(case {top['case']}, {top.get('contact', '')})",
-                                     "statuses by model: " + "; ".join(f"{k}: {v}" for k, v in statuses.items()))
-    else:
-        out["fig5_max_E"] = Computed(math.nan, f"none of {len(m)} runs came to rest")
 
-    for stage in ("early", "wedge", "late"):
-        out[f"fig6_{stage}_exponent"] = _stage(power_laws, fig6_case, stage, "exponent")
-        out[f"fig6_{stage}_prefactor"] = _stage(power_laws, fig6_case, stage, "prefactor")
-    out["fig6_touching_late"] = _post_contact_plateau(power_laws, _case(m, touching_case) if touching_case else None,
-                                                      touching_case)
-    r6 = _case(m, fig6_case)
+def _fig5_t_prime(t_prime_fits, t_prime_departure):
+    """T' = c E^(-3/2) and zm / l_ec at T' (Fig. 5 inset) at the configured departure, with the spread over the
+    departure thresholds (crossover.t_prime_prefactor)."""
+    if t_prime_fits is None or not len(t_prime_fits):
+        return {"fig5_Tprime": Computed(math.nan, "no T' table"), "fig5_zm_prime": Computed(math.nan, "no T' table")}
+    f = t_prime_fits.set_index("departure")
+    d5 = min(f.index, key=lambda d: abs(d - t_prime_departure))
+    spread_c = "; ".join(f"c = {f.loc[d, 'prefactor']:.3g} [{f.loc[d, 'ci_low']:.3g}, {f.loc[d, 'ci_high']:.3g}] "
+                         f"at {100 * d:g} %" for d in f.index)
+    spread_z = "; ".join(f"{f.loc[d, 'zm_over_lec']:.3g} at {100 * d:g} %" for d in f.index)
+    return {"fig5_Tprime": Computed(float(f.loc[d5, "prefactor"]),
+                                    f"geometric mean of T' E^(3/2) over {int(f.loc[d5, 'n_runs'])} runs at a "
+                                    f"{100 * d5:g} % departure from the rigid rise with the same Tanner law",
+                                    _threshold_reason(f["prefactor"], paper.REPORTED["fig5_Tprime"][2], spread_c)),
+            "fig5_zm_prime": Computed(float(f.loc[d5, "zm_over_lec"]), f"at {100 * d5:g} % departure",
+                                      _threshold_reason(f["zm_over_lec"], paper.REPORTED["fig5_zm_prime"][2],
+                                                        f"zm/l_ec = {spread_z}"))}
+
+
+def _fig5_max_E(measures, default_delta):
+    """The largest E among the runs at rest (the paper's Fig. 5 reaches E = 40), with the statuses by model."""
+    m = measures
+    rest, which = _runs_at_rest(m, default_delta)
+    if not len(rest):
+        return Computed(math.nan, f"none of {len(m)} runs came to rest")
+    top = rest.loc[rest["E"].idxmax()]
+    statuses = m.groupby(m.get("contact", pd.Series("sharp", index=m.index)))["run_status"].agg(
+        lambda s: ", ".join(f"{v} {c}" for v, c in s.value_counts().sort_index().items()))
+    at_rest = int((m["run_status"] == "equilibrium").sum())
+    return Computed(float(top["E"]), f"largest E among the {len(rest)} runs at rest{which} "
+                    f"({at_rest} of {len(m)} runs at rest in all) "
+                    f"(case {top['case']}, {top.get('contact', '')})",
+                    "statuses by model: " + "; ".join(f"{k}: {v}" for k, v in statuses.items()))
+
+
+def _fig5_values(measures, early_window, t_prime_fits, t_prime_departure, t_prime_exponent, viscosity_collapse,
+                 default_delta):
+    """Fig. 5: alpha(t'), T' with its prefactor and free exponent, the collapse of the oils and the E range."""
+    return {"fig5_alpha_t": _fig5_alpha(measures, early_window), **_fig5_t_prime(t_prime_fits, t_prime_departure),
+            "fig5_Tprime_exponent": _t_prime_exponent(t_prime_exponent, t_prime_departure),
+            "fig5_viscosity_collapse": _viscosity_collapse(viscosity_collapse),
+            "fig5_max_E": _fig5_max_E(measures, default_delta)}
+
+
+def _fig6_contact(row, case, contact_threshold):
+    """Whether the Fig. 6 case touches and when, with its closest approach and the contact threshold at B = 2."""
+    if row is None:
+        missing = Computed(math.nan, f"case {case!r} not in the measures table")
+        return {"fig6_contact": missing, "fig6_touch": missing}
     thr = threshold_row_at_B(contact_threshold, 2.0)
     thr_text = (f"the contact threshold at B = 2 is E = {float(thr['E_threshold']):.4g}" if thr is not None
                 and thr.get("status", "") == "ok" else "no contact threshold computed")
-    if r6 is None:
-        out["fig6_contact"] = Computed(math.nan, f"case {fig6_case!r} not in the measures table")
-        out["fig6_touch"] = Computed(math.nan, f"case {fig6_case!r} not in the measures table")
-    else:
-        touched = math.isfinite(float(r6.get("t_contact", math.nan)))
-        approach = f"closest approach min H(0) = {float(r6['h_tip_min']):.4g} at T = {float(r6['T_h_tip_min']):.4g}"
-        why = f"{approach}; case E = {float(r6['E']):.4g}, {thr_text}"
-        out["fig6_contact"] = Computed(float(r6["t_contact"]) if touched else math.nan,
-                                       "first row labelled II or III" if touched else "the sheets never touch", why)
-        out["fig6_touch"] = Computed("yes" if touched else "no", approach, why)
-    if thr is not None and thr.get("status", "") == "ok":
-        out["contact_threshold_B2"] = Computed(float(thr["E_threshold"]),
-                                               f"bisection: no contact at E = {float(thr['E_below']):.4g}, contact at "
-                                               f"E = {float(thr['E_above']):.4g} (h0/l = {float(thr['aspect']):g}, sharp "
-                                               "model)", "unexplained")
-    elif thr is not None:
-        out["contact_threshold_B2"] = Computed(math.nan, f"{thr.get('status', '')}: {thr.get('reason', '')}")
+    touched = math.isfinite(float(row.get("t_contact", math.nan)))
+    approach = f"closest approach min H(0) = {float(row['h_tip_min']):.4g} at T = {float(row['T_h_tip_min']):.4g}"
+    why = f"{approach}; case E = {float(row['E']):.4g}, {thr_text}"
+    return {"fig6_contact": Computed(float(row["t_contact"]) if touched else math.nan,
+                                     "first row labelled II or III" if touched else "the sheets never touch", why),
+            "fig6_touch": Computed("yes" if touched else "no", approach, why)}
+
+
+def _fig6_values(measures, power_laws, fig6_case, touching_case, contact_threshold):
+    """Fig. 6: the plateau exponents and prefactors of the Fig. 6 case (power_laws.csv), the plateau after contact
+    of the touching case, and whether the Fig. 6 case touches."""
+    out = {}
+    for stage in ("early", "wedge", "late"):
+        out[f"fig6_{stage}_exponent"] = _stage(power_laws, fig6_case, stage, "exponent")
+        out[f"fig6_{stage}_prefactor"] = _stage(power_laws, fig6_case, stage, "prefactor")
+    out["fig6_touching_late"] = _post_contact_plateau(
+        power_laws, _case(measures, touching_case) if touching_case else None, touching_case)
+    out.update(_fig6_contact(_case(measures, fig6_case), fig6_case, contact_threshold))
+    return out
+
+
+def _contact_threshold_values(contact_threshold):
+    """The contact threshold E_c at B = 2 (the row of contact_threshold.csv nearest B = 2)."""
+    thr = threshold_row_at_B(contact_threshold, 2.0)
+    if thr is None:
+        return {}
+    if thr.get("status", "") != "ok":
+        return {"contact_threshold_B2": Computed(math.nan, f"{thr.get('status', '')}: {thr.get('reason', '')}")}
+    return {"contact_threshold_B2": Computed(
+        float(thr["E_threshold"]), f"bisection: no contact at E = {float(thr['E_below']):.4g}, contact at "
+        f"E = {float(thr['E_above']):.4g} (h0/l = {float(thr['aspect']):g}, sharp model)", "unexplained")}
+
+
+def _fig4_values(measures, fig4_cases):
+    """Fig. 4: the final regime of each of the three Fig. 4 cases, with its events and static branches."""
+    out = {}
     for key, case in zip(("fig4a_final", "fig4b_final", "fig4c_final"), fig4_cases):
-        r = _case(m, case)
+        r = _case(measures, case)
         if r is None:
             out[key] = Computed(math.nan, f"case {case!r} not in the measures table")
             continue
@@ -416,6 +474,23 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                             f"case {case} ({r.get('contact', '')}): {r.get('run_status', '')}",
                             f"events {events}; static branches at its (E, B): {r.get('static_regimes', '')}")
     return out
+
+
+def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
+                    fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
+                    film_thickness=None, edge=None, early_window=None,
+                    default_delta=None, touching_case=None, t_prime_departure=0.05, t_prime_exponent=None,
+                    tanner_sensitivity=None, viscosity_collapse=None):
+    """id -> Computed(value, note, reason) for every row of PAPER (module docstring): the values of each figure
+    and claim group, one function each."""
+    return {**_fig2_values(regime_map, example_profiles, edge_exponents, examples, conventions, edge),
+            **_fig3_values(measures, default_delta, film_thickness),
+            **_fig5_values(measures, early_window, t_prime_fits, t_prime_departure, t_prime_exponent,
+                           viscosity_collapse, default_delta),
+            "tanner_gamma_similar": _tanner_gamma(tanner_sensitivity),
+            **_fig6_values(measures, power_laws, fig6_case, touching_case, contact_threshold),
+            **_contact_threshold_values(contact_threshold),
+            **_fig4_values(measures, fig4_cases)}
 
 
 def comparison_table(computed: dict) -> pd.DataFrame:
