@@ -82,7 +82,7 @@ def test_departure_by_bending_from_a_manufactured_run():
     assert m.ok and m.value == pytest.approx(T1 * math.sqrt(tol / a), rel=1e-4)
     d = m.details
     assert d["direction"] == "below" and d["cause"] == "bending"
-    assert d["t_prime"] == pytest.approx(m.value / (k * k * E), rel=1e-12)
+    assert d["collapse_time"] == pytest.approx(m.value / (k * k * E), rel=1e-12)
     assert d["E_zm"] == pytest.approx(E * d["zm"]) and d["B_zm"] == 0.0
     assert abs(d["gravity"]) < 1e-6 and d["bending"] == pytest.approx(-tol, rel=1e-3)
 
@@ -98,7 +98,7 @@ def test_departure_by_gravity_of_the_classical_rise():
     m = collapse.departure_from_collapse(run, E, B, 0.0, tol=tol)
     assert m.value == pytest.approx(rigid_rise_time_hat(z_dep) / (E * B**2), rel=1e-5)
     d = m.details
-    assert d["cause"] == "gravity" and d["direction"] == "below" and math.isinf(d["t_prime"])
+    assert d["cause"] == "gravity" and d["direction"] == "below" and math.isinf(d["collapse_time"])
     assert d["B_zm"] == pytest.approx(z_dep, rel=1e-4)      # early on Zhat/sqrt(2 That) = 1 - Zhat/3 + ...
     assert abs(d["bending"]) < 1e-4 and d["gravity"] == pytest.approx(-tol, rel=1e-2)
 

@@ -28,6 +28,11 @@ import json
 from elastocap.analysis.primitives import Measure, fail, first_crossing, interpolate_zm, trajectory_arrays
 from elastocap.params import resolve_fluid
 
+COLLAPSE_TIME_COLUMN = "t_prime"
+"""The column of early_collapse.csv and alpha_curve.csv holding the collapse time t' = T / (k^2 E) (a table
+contract); in code the collapse time is ``collapse_time``, distinct from the cross-over time T'
+(``crossover.t_prime``)."""
+
 
 def collapse_time(T, E, k):
     """t' = T / (k^2 E), the time of the gravity-free Tanner rise (paper Fig. 5 collapse); inf when k = 0."""
@@ -51,8 +56,8 @@ def departure_from_collapse(trajectory, E, B, k, tol=0.05):
 
     The ratio r = Zm / (alpha(t') sqrt(2 E T)) is formed at every row with T > 0 and Zm > 0 (rows with
     source = "analytic" included); the value is the first T where |r - 1| >= tol, linear in T between
-    rows. At that T, ``details`` gives t', Zm, the gravity measure B Zm and the bending measure E Zm, and
-    the exact split r = (1 + gravity) (1 + bending) with gravity = Zm_r / (alpha sqrt(2 E T)) - 1 (the
+    rows. At that T, ``details`` gives the collapse time t' (key collapse_time), Zm, the gravity measure B Zm
+    and the bending measure E Zm, and the exact split r = (1 + gravity) (1 + bending) with gravity = Zm_r / (alpha sqrt(2 E T)) - 1 (the
     rigid-sheet rise with gravity, ``rigid.rigid_rise`` from Zm = 0 at T = 0, against the collapse) and
     bending = Zm / Zm_r - 1 (the run against the rigid rise); ``cause`` is the part of larger magnitude.
     ``direction`` says whether the run leaves above or below the curve.
@@ -81,19 +86,20 @@ def departure_from_collapse(trajectory, E, B, k, tol=0.05):
     i = int(np.flatnonzero(dev >= tol)[0])
     note = "departed at the first sample" if value == T[0] else ""
     return Measure(value, note=note, details=dict(
-        t_prime=float(collapse_time(value, E, k)), zm=z, alpha=a, ratio=r, direction=(
+        collapse_time=float(collapse_time(value, E, k)), zm=z, alpha=a, ratio=r, direction=(
             "above" if ratio[i] > 1 else "below"), B_zm=B * z, E_zm=E * z, gravity=gravity,
         bending=bending, cause=cause))
 
 
-def alpha_curve(t_prime=None):
-    """The exact alpha(t') (``rigid.early_prefactor``) on ``t_prime`` (default 161 points over 1e-4 to 1e4),
+def alpha_curve(collapse_times=None):
+    """The exact alpha(t') (``rigid.early_prefactor``) at the collapse times t' ``collapse_times`` (default 161
+    points over 1e-4 to 1e4; column ``COLLAPSE_TIME_COLUMN``),
     with the t' of the paper's alpha = 0.65 (``rigid.early_prefactor_time``) inserted and marked in
     ``at_paper_alpha``, so that the figure reads both from the table."""
-    t = np.geomspace(1e-4, 1e4, 161) if t_prime is None else np.asarray(t_prime, dtype=float)
+    t = np.geomspace(1e-4, 1e4, 161) if collapse_times is None else np.asarray(collapse_times, dtype=float)
     t_paper = early_prefactor_time(paper.ALPHA)
     t = np.unique(np.append(t, t_paper))
-    return pd.DataFrame({"t_prime": t, "alpha": early_prefactor(t), "at_paper_alpha": t == t_paper})
+    return pd.DataFrame({COLLAPSE_TIME_COLUMN: t, "alpha": early_prefactor(t), "at_paper_alpha": t == t_paper})
 
 
 def oil_groups(cases: dict) -> dict:
@@ -206,5 +212,5 @@ def collapse_rows(groups: dict, own: dict, common: dict, reference_fluid: str) -
     return rows
 
 
-__all__ = ["COLLAPSE_COLUMNS", "collapse_rows", "collapse_time", "collapse_alpha", "departure_from_collapse", "alpha_curve", "oil_groups", "at_density",
+__all__ = ["COLLAPSE_COLUMNS", "COLLAPSE_TIME_COLUMN", "collapse_rows", "collapse_time", "collapse_alpha", "departure_from_collapse", "alpha_curve", "oil_groups", "at_density",
            "collapse_difference"]

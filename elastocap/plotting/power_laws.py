@@ -13,6 +13,7 @@ from matplotlib.cm import ScalarMappable
 from matplotlib.colors import LogNorm
 
 from elastocap import paper
+from elastocap.analysis.collapse import COLLAPSE_TIME_COLUMN
 from elastocap.analysis.power_laws import TOL, exponent_samples
 from elastocap.plotting import style
 from elastocap.plotting.style import math as sym
@@ -27,8 +28,8 @@ def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits,
     departure from it marked; (b) n(T) of every run; (c) T' against E at each departure threshold with the
     fitted c E^(-3/2) and the paper's 0.25 E^(-3/2).
 
-    ``trajectories``: case -> (trajectory, params with E, B, k); ``alpha_curve``: columns t_prime, alpha;
-    ``collapse``: case, T_leave, t_prime, cause; ``thresholds``: case, E, departure, T_prime;
+    ``trajectories``: case -> (trajectory, params with E, B, k); ``alpha_curve``: columns t_prime (the collapse
+    time t', ``collapse.COLLAPSE_TIME_COLUMN``), alpha; ``collapse``: case, T_leave, t_prime (t' there), cause; ``thresholds``: case, E, departure, T_prime;
     ``t_prime_fits``: departure, prefactor, ci_low, ci_high.
     """
     keys = [c for c in trajectories if float(trajectories[c][1].get("k", 0.0)) > 0]
@@ -47,11 +48,12 @@ def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits,
             ax_a.plot(tp, t["zm"] / np.sqrt(2 * E * t["T"]), color=cmap(norm(E)), lw=1.0)
             if case in getattr(leave, "index", []) and math.isfinite(float(leave.loc[case, "T_leave"])):
                 T_l = float(leave.loc[case, "T_leave"])
-                ax_a.plot(float(leave.loc[case, "t_prime"]), float(leave.loc[case, "zm"]) / math.sqrt(2 * E * T_l),
+                ax_a.plot(float(leave.loc[case, COLLAPSE_TIME_COLUMN]),
+                          float(leave.loc[case, "zm"]) / math.sqrt(2 * E * T_l),
                           "o", mfc="none", color=cmap(norm(E)), ms=4)
             Tn, n = exponent_samples(traj)
             ax_n.plot(Tn, n, color=cmap(norm(E)), lw=0.9)
-        ax_a.plot(alpha_curve["t_prime"], alpha_curve["alpha"], "-", color="k", lw=1.8,
+        ax_a.plot(alpha_curve[COLLAPSE_TIME_COLUMN], alpha_curve["alpha"], "-", color="k", lw=1.8,
                   label=r"exact $\alpha(t')$, gravity-free rigid rise")
         ax_a.axhline(paper.ALPHA, color="k", ls=":", lw=1.0, label=rf"paper $\alpha$ = {paper.ALPHA:g}")
         ax_a.set(xscale="log", yscale="log", xlabel=r"$t' = T/(k^2\mathcal{E})$",
@@ -84,7 +86,7 @@ def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits,
     for _, f in t_prime_fits.iterrows():
         parts.append(f"c = {f['prefactor']:.3g} [{f['ci_low']:.3g}, {f['ci_high']:.3g}] at {100 * f['departure']:g} %")
     marked = alpha_curve[alpha_curve["at_paper_alpha"]] if "at_paper_alpha" in alpha_curve else alpha_curve.iloc[:0]
-    at_paper = (f"alpha = {paper.ALPHA:g} at t' = {float(marked['t_prime'].iloc[0]):.4g}" if len(marked)
+    at_paper = (f"alpha = {paper.ALPHA:g} at t' = {float(marked[COLLAPSE_TIME_COLUMN].iloc[0]):.4g}" if len(marked)
                 else "alpha_curve.csv does not mark the paper's alpha")
     left = collapse[np.isfinite(collapse["T_leave"].astype(float))] if len(collapse) else collapse
     causes = left["cause"].fillna("").value_counts().to_dict() if len(left) else {}

@@ -3,7 +3,7 @@ import pandas as pd
 
 from _common import setup_log
 from elastocap import paper
-from elastocap.analysis.collapse import alpha_curve, departure_from_collapse
+from elastocap.analysis.collapse import COLLAPSE_TIME_COLUMN, alpha_curve, departure_from_collapse
 from elastocap.analysis.crossover import (DEPARTURES, representative_cases, t_prime_exponent, t_prime_prefactor,
                                          t_prime_thresholds)
 from elastocap.analysis.measures_row import ANALYSIS_DEFAULTS
@@ -24,7 +24,8 @@ for case, traj_path, result_path in zip(snakemake.params.cases, snakemake.input.
     runs.append({"case": case, "E": E, "B": B, "k": k, "delta": run["delta"] if run["contact"] == "film" else np.nan})
     d = departure_from_collapse(trajectory, E, B, k, tol=cfg["t_prime_departure"])
     collapse.append({"case": case, "E": E, "B": B, "k": k, "T_leave": d.value, "reason": d.reason,
-                     **{key: d.details.get(key) for key in ("t_prime", "zm", "B_zm", "E_zm", "gravity", "bending", "cause",
+                     COLLAPSE_TIME_COLUMN: d.details.get("collapse_time"),
+                     **{key: d.details.get(key) for key in ("zm", "B_zm", "E_zm", "gravity", "bending", "cause",
                                                        "direction")}})
 laws = pd.concat(laws, ignore_index=True)
 thresholds = pd.concat(thresholds, ignore_index=True)
