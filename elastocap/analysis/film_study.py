@@ -43,12 +43,12 @@ def film_study(measures: pd.DataFrame, trajectories: dict, events: dict) -> pd.D
     ``trajectories`` and ``events`` map case names to the run's tables (film runs and their sharp twins)."""
     if "contact" not in measures:
         return pd.DataFrame(columns=COLUMNS)
-    film = measures[measures["contact"] == "film"]
-    sharp = measures[measures["contact"] != "film"]
+    film_runs = measures[measures["contact"] == "film"]
+    sharp_runs = measures[measures["contact"] != "film"]
     rows = []
-    for _, r in film.iterrows():
-        same = [np.isclose(sharp[c], r[c], rtol=1e-12, atol=0) for c in ("E", "B", "k")]
-        twin = sharp[same[0] & same[1] & same[2]]
+    for _, r in film_runs.iterrows():
+        same = [np.isclose(sharp_runs[c], r[c], rtol=1e-12, atol=0) for c in ("E", "B", "k")]
+        twin = sharp_runs[same[0] & same[1] & same[2]]
         t = twin.iloc[0] if len(twin) else None
         ev = events.get(r["case"], pd.DataFrame(columns=["T", "kind"]))
         coalesce, zone_end = _coalescence_and_zone_end(ev)
@@ -61,9 +61,9 @@ def film_study(measures: pd.DataFrame, trajectories: dict, events: dict) -> pd.D
             row.update(sharp_case=t["case"], sharp_run_status=t["run_status"], sharp_t_contact=tc,
                        sharp_zm_end=t["zm_end"], sharp_final_regime=t["final_regime"])
             if math.isfinite(tc) and r["case"] in trajectories and t["case"] in trajectories:
-                f, s = trajectories[r["case"]], trajectories[t["case"]]
-                row["dzm_half_contact"] = _zm_at(f, 0.5 * tc) - _zm_at(s, 0.5 * tc)
-                row["dzm_twice_contact"] = _zm_at(f, 2.0 * tc) - _zm_at(s, 2.0 * tc)
+                film_run, sharp_run = trajectories[r["case"]], trajectories[t["case"]]
+                row["dzm_half_contact"] = _zm_at(film_run, 0.5 * tc) - _zm_at(sharp_run, 0.5 * tc)
+                row["dzm_twice_contact"] = _zm_at(film_run, 2.0 * tc) - _zm_at(sharp_run, 2.0 * tc)
         else:
             row.update(sharp_case="", sharp_run_status="no sharp run with these (E, B, k)")
         rows.append(row)
