@@ -204,6 +204,38 @@ def _row(case, stage, status, reason, plateau=None, T_from=math.nan, T_to=math.n
     return row
 
 
+def _no_plateau_in_window(case, stage, trajectory, E, T, n, window, criterion):
+    """The row of a windowed stage without a plateau: the range n(T) sweeps over the window and the exponent of
+    a free fit over it."""
+    T0, T1 = window
+    sel = (T >= T0) & (T <= T1)
+    if sel.sum() < 1:
+        return _row(case, stage, "no_plateau", f"no sample in the fixed window [{_fmt(T0)}, {_fmt(T1)}]",
+                    T_from=T0, T_to=T1)
+    fit = fit_power_law(trajectory["T"].to_numpy(float), trajectory["zm"].to_numpy(float), (T0, T1), E)
+    free = f"; a free fit over the window gives exponent {_fmt(fit.exponent)}" if fit.ok else ""
+    return _row(case, stage, "no_plateau", f"no plateau ({criterion}) in the fixed window: "
+                + _sweep(T[sel], n[sel]) + free, T_from=T0, T_to=T1)
+
+
+def _no_plateau_in_band(case, stage, refs, T, n, criterion):
+    """The row of a stage without a plateau: the range n(T) sweeps over on its first pass through the stage's
+    band (``_band``), and how often it comes back."""
+    lo, hi = _band(stage, refs)
+    band = f"[{_fmt(lo)}, {_fmt(hi)}] (n nearer {_fmt(stage.exponent)} than any other reference exponent)"
+    inband = np.flatnonzero((n >= lo) & (n <= hi))
+    if inband.size == 0:
+        return _row(case, stage, "no_plateau", f"no plateau ({criterion}); n(T) never within {band}; "
+                    f"over the run " + _sweep(T, n))
+    passes = np.split(inband, np.flatnonzero(np.diff(inband) > 1) + 1)
+    i, j = passes[0][0], passes[0][-1]
+    again = "" if len(passes) == 1 else (
+        f"; n(T) is back within the band {len(passes) - 1} more time(s), the last over "
+        f"[{_fmt(T[passes[-1][0]])}, {_fmt(T[passes[-1][-1]])}]")
+    return _row(case, stage, "no_plateau", f"no plateau ({criterion}); on its first pass within {band} "
+                + _sweep(T[i:j + 1], n[i:j + 1]) + again, T_from=float(T[i]), T_to=float(T[j]))
+
+
 def power_law_table(trajectory, E, *, case="", tol=TOL, min_decades=MIN_DECADES, windows=None,
                     stages=PAPER_STAGES, other_stages=OTHER_STAGES):
     """The power laws of one run (paper Fig. 6; module docstring for the criterion and the stage rule) as a
@@ -252,30 +284,9 @@ def power_law_table(trajectory, E, *, case="", tol=TOL, min_decades=MIN_DECADES,
             rows.append(_row(case, stage, status, reason, primary))
             continue
         if stage.name in windows:
-            sel = (T >= T0) & (T <= T1)
-            if sel.sum() < 1:
-                rows.append(_row(case, stage, "no_plateau", f"no sample in the fixed window "
-                                 f"[{_fmt(T0)}, {_fmt(T1)}]", T_from=T0, T_to=T1))
-                continue
-            fit = fit_power_law(trajectory["T"].to_numpy(float), trajectory["zm"].to_numpy(float), (T0, T1), E)
-            free = f"; a free fit over the window gives exponent {_fmt(fit.exponent)}" if fit.ok else ""
-            rows.append(_row(case, stage, "no_plateau", f"no plateau ({criterion}) in the fixed window: "
-                             + _sweep(T[sel], n[sel]) + free, T_from=T0, T_to=T1))
-            continue
-        lo, hi = _band(stage, refs)
-        band = f"[{_fmt(lo)}, {_fmt(hi)}] (n nearer {_fmt(stage.exponent)} than any other reference exponent)"
-        inband = np.flatnonzero((n >= lo) & (n <= hi))
-        if inband.size == 0:
-            rows.append(_row(case, stage, "no_plateau", f"no plateau ({criterion}); n(T) never within {band}; "
-                             f"over the run " + _sweep(T, n)))
-            continue
-        passes = np.split(inband, np.flatnonzero(np.diff(inband) > 1) + 1)
-        i, j = passes[0][0], passes[0][-1]
-        again = "" if len(passes) == 1 else (
-            f"; n(T) is back within the band {len(passes) - 1} more time(s), the last over "
-            f"[{_fmt(T[passes[-1][0]])}, {_fmt(T[passes[-1][-1]])}]")
-        rows.append(_row(case, stage, "no_plateau", f"no plateau ({criterion}); on its first pass within {band} "
-                         + _sweep(T[i:j + 1], n[i:j + 1]) + again, T_from=float(T[i]), T_to=float(T[j])))
+            rows.append(_no_plateau_in_window(case, stage, trajectory, E, T, n, (T0, T1), criterion))
+        else:
+            rows.append(_no_plateau_in_band(case, stage, refs, T, n, criterion))
     for name, plateaus in by_stage.items():
         if name not in {s.name for s in stages}:
             stage = next(s for s in refs if s.name == name)
