@@ -25,8 +25,13 @@ from elastocap import paper
 from elastocap.rigid import early_prefactor, early_prefactor_ode, early_prefactor_time, rigid_rise
 import json
 
-from elastocap.analysis.measures import Measure, _fail, _first_crossing, _trajectory_arrays, interpolate_zm
+from elastocap.analysis.primitives import Measure, fail, first_crossing, interpolate_zm, trajectory_arrays
 from elastocap.params import resolve_fluid
+
+COLLAPSE_TIME_COLUMN = "t_prime"
+"""The column of early_collapse.csv and alpha_curve.csv holding the collapse time t' = T / (k^2 E) (a table
+contract); in code the collapse time is ``collapse_time``, distinct from the cross-over time T'
+(``crossover.t_prime``)."""
 
 
 def collapse_time(T, E, k):
@@ -51,23 +56,23 @@ def departure_from_collapse(trajectory, E, B, k, tol=0.05):
 
     The ratio r = Zm / (alpha(t') sqrt(2 E T)) is formed at every row with T > 0 and Zm > 0 (rows with
     source = "analytic" included); the value is the first T where |r - 1| >= tol, linear in T between
-    rows. At that T, ``details`` gives t', Zm, the gravity measure B Zm and the bending measure E Zm, and
-    the exact split r = (1 + gravity) (1 + bending) with gravity = Zm_r / (alpha sqrt(2 E T)) - 1 (the
+    rows. At that T, ``details`` gives the collapse time t' (key collapse_time), Zm, the gravity measure B Zm
+    and the bending measure E Zm, and the exact split r = (1 + gravity) (1 + bending) with gravity = Zm_r / (alpha sqrt(2 E T)) - 1 (the
     rigid-sheet rise with gravity, ``rigid.rigid_rise`` from Zm = 0 at T = 0, against the collapse) and
     bending = Zm / Zm_r - 1 (the run against the rigid rise); ``cause`` is the part of larger magnitude.
     ``direction`` says whether the run leaves above or below the curve.
     """
-    _, T, zm, _ = _trajectory_arrays(trajectory)
+    _, T, zm, _ = trajectory_arrays(trajectory)
     use = (T > 0) & (zm > 0)
     T, zm = T[use], zm[use]
     if T.size < 2:
-        return _fail("fewer than two samples with T > 0 and Zm > 0")
+        return fail("fewer than two samples with T > 0 and Zm > 0")
     alpha = collapse_alpha(T, E, k)
     ratio = zm / (alpha * np.sqrt(2.0 * E * T))
     dev = np.abs(ratio - 1.0)
-    value = _first_crossing(T, dev, tol)
+    value = first_crossing(T, dev, tol)
     if value is None:
-        return _fail(f"never leaves the collapse by {100 * tol:g} % (max {100 * dev.max():.3g} % up to "
+        return fail(f"never leaves the collapse by {100 * tol:g} % (max {100 * dev.max():.3g} % up to "
                      f"T = {T[-1]:.6g})", max_deviation=float(dev.max()))
     z = float(np.interp(value, T, zm))
     a = float(collapse_alpha(value, E, k))
@@ -81,19 +86,20 @@ def departure_from_collapse(trajectory, E, B, k, tol=0.05):
     i = int(np.flatnonzero(dev >= tol)[0])
     note = "departed at the first sample" if value == T[0] else ""
     return Measure(value, note=note, details=dict(
-        t_prime=float(collapse_time(value, E, k)), zm=z, alpha=a, ratio=r, direction=(
+        collapse_time=float(collapse_time(value, E, k)), zm=z, alpha=a, ratio=r, direction=(
             "above" if ratio[i] > 1 else "below"), B_zm=B * z, E_zm=E * z, gravity=gravity,
         bending=bending, cause=cause))
 
 
-def alpha_curve(t_prime=None):
-    """The exact alpha(t') (``rigid.early_prefactor``) on ``t_prime`` (default 161 points over 1e-4 to 1e4),
+def alpha_curve(collapse_times=None):
+    """The exact alpha(t') (``rigid.early_prefactor``) at the collapse times t' ``collapse_times`` (default 161
+    points over 1e-4 to 1e4; column ``COLLAPSE_TIME_COLUMN``),
     with the t' of the paper's alpha = 0.65 (``rigid.early_prefactor_time``) inserted and marked in
     ``at_paper_alpha``, so that the figure reads both from the table."""
-    t = np.geomspace(1e-4, 1e4, 161) if t_prime is None else np.asarray(t_prime, dtype=float)
+    t = np.geomspace(1e-4, 1e4, 161) if collapse_times is None else np.asarray(collapse_times, dtype=float)
     t_paper = early_prefactor_time(paper.ALPHA)
     t = np.unique(np.append(t, t_paper))
-    return pd.DataFrame({"t_prime": t, "alpha": early_prefactor(t), "at_paper_alpha": t == t_paper})
+    return pd.DataFrame({COLLAPSE_TIME_COLUMN: t, "alpha": early_prefactor(t), "at_paper_alpha": t == t_paper})
 
 
 def oil_groups(cases: dict) -> dict:
@@ -133,22 +139,22 @@ def at_density(case: dict, fluid: str) -> dict:
 def collapse_difference(runs: dict) -> Measure:
     """The largest difference of Zm / sqrt(2E) between the runs of ``runs`` (name -> (trajectory, E)) at equal
     T: max over T of (max - min over the runs), at every sample time of any run inside the common range of
-    T > 0, each run evaluated there by ``measures.interpolate_zm``. details: the T of the maximum, the pair of
+    T > 0, each run evaluated there by ``primitives.interpolate_zm``. details: the T of the maximum, the pair of
     runs, the same difference relative to the mean of Zm / sqrt(2E) at that T ("relative") and the largest
     relative difference over T ("max_relative")."""
     if len(runs) < 2:
-        return _fail(f"{len(runs)} run(s): nothing to compare")
+        return fail(f"{len(runs)} run(s): nothing to compare")
     times = {}
     for name, (trajectory, _) in runs.items():
-        _, T, _, _ = _trajectory_arrays(trajectory)
+        _, T, _, _ = trajectory_arrays(trajectory)
         times[name] = T[T > 0]
         if times[name].size < 2:
-            return _fail(f"run {name} has fewer than two samples with T > 0")
+            return fail(f"run {name} has fewer than two samples with T > 0")
     lo, hi = max(t[0] for t in times.values()), min(t[-1] for t in times.values())
     T = np.unique(np.concatenate(list(times.values())))
     T = T[(T >= lo) & (T <= hi)]
     if T.size == 0:
-        return _fail("the runs share no time range")
+        return fail("the runs share no time range")
     names = list(runs)
     y = np.array([interpolate_zm(runs[n][0], T) / math.sqrt(2.0 * float(runs[n][1])) for n in names])
     spread = y.max(axis=0) - y.min(axis=0)
@@ -206,5 +212,5 @@ def collapse_rows(groups: dict, own: dict, common: dict, reference_fluid: str) -
     return rows
 
 
-__all__ = ["COLLAPSE_COLUMNS", "collapse_rows", "collapse_time", "collapse_alpha", "departure_from_collapse", "alpha_curve", "oil_groups", "at_density",
+__all__ = ["COLLAPSE_COLUMNS", "COLLAPSE_TIME_COLUMN", "collapse_rows", "collapse_time", "collapse_alpha", "departure_from_collapse", "alpha_curve", "oil_groups", "at_density",
            "collapse_difference"]
