@@ -1,5 +1,6 @@
 ANALYSIS_CODE = code_hash(PACKAGE / "analysis", PACKAGE / "studies" / "case.py", PACKAGE / "model.py",
-                          PACKAGE / "rigid.py", PACKAGE / "paper.py", PACKAGE / "statics", PACKAGE / "dynamics")
+                          PACKAGE / "rigid.py", PACKAGE / "roots.py", PACKAGE / "paper.py", PACKAGE / "statics",
+                          PACKAGE / "dynamics")
 
 from elastocap.analysis.collapse import at_density, oil_groups
 from elastocap.analysis.tanner_sensitivity import case_tanner_gamma, with_tanner_gamma

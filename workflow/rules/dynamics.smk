@@ -1,14 +1,12 @@
-DYNAMICS_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py")
-THRESHOLD_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py",
-                           PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "contact_threshold.py")
-SCALING_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py",
-                         PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "contact_threshold.py",
+DYNAMICS_SOURCES = (PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "roots.py")
+MEASURES_SOURCES = (PACKAGE / "analysis" / "measures.py", PACKAGE / "analysis" / "primitives.py")
+DYNAMICS_CODE = code_hash(*DYNAMICS_SOURCES)
+THRESHOLD_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "studies" / "contact_threshold.py")
+SCALING_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "studies" / "contact_threshold.py",
                          PACKAGE / "studies" / "threshold_scaling.py")
-MAP_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
-                     PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "dynamic_map.py")
-BOUNDARIES_CODE = code_hash(PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "statics",
-                            PACKAGE / "analysis" / "measures.py", PACKAGE / "studies" / "dynamic_map.py",
-                            PACKAGE / "studies" / "boundaries.py")
+MAP_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "statics", PACKAGE / "studies" / "dynamic_map.py")
+BOUNDARIES_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "statics",
+                            PACKAGE / "studies" / "dynamic_map.py", PACKAGE / "studies" / "boundaries.py")
 
 
 rule dynamics_simulate:
