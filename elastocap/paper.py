@@ -52,6 +52,10 @@ REPORTED = {
     "fig2_III_lower_B2": ("Fig. 2", "lowest E of regime III at B = 2 (paper: III for E >~ 100)", BOUNDARIES[2]),
     "fig2_coexist_lo_B2": ("Fig. 2", "I/II coexistence, lower E at B = 2", BOUNDARIES[0]),
     "fig2_coexist_hi_B2": ("Fig. 2", "I/II coexistence, upper E at B = 2", BOUNDARIES[1]),
+    "fig2_coexist_lowest_B": ("Fig. 2", "lowest B of I/II coexistence (paper: I/II coexistence at B ~= 2, so at "
+                              "most 2)", 2.0),
+    "fig2_I_fold_cusp_B": ("Fig. 2", "B of the cusp where the regime-I fold curve begins (two I branches merge)",
+                           None),
     "fig2_conventions": ("Fig. 2", "admissibility conventions reproducing the three statements", "some"),
     "fig2_edge_small_B": ("Fig. 2", "exponent of the regime-I upper edge E(B), small B", -1.0),
     "fig2_edge_large_B": ("Fig. 2", "exponent of the regime-I upper edge E(B), B >> 1", 1.0),

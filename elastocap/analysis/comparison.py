@@ -255,7 +255,7 @@ def _tanner_gamma(table):
     return Computed(value, note, text)
 
 
-def _fig2_values(regime_map, example_profiles, edge_exponents, examples, conventions, edge):
+def _fig2_values(regime_map, example_profiles, edge_exponents, examples, conventions, edge, fold_points=None):
     """Fig. 2 (statics): the grid, the example points' regimes, the regime bounds at B = 2, the conventions and
     the regime-I edge exponents."""
     out = {}
@@ -268,9 +268,26 @@ def _fig2_values(regime_map, example_profiles, edge_exponents, examples, convent
         out[key] = Computed(_example_regimes(example_profiles, E, B), "every admissible branch at the exact point",
                             reason)
     out.update(_fig2_bounds_B2(regime_map, conventions))
+    out.update(_fig2_folds(fold_points, conventions))
     out["fig2_conventions"] = _fig2_conventions(conventions)
     out.update(_fig2_edge(edge_exponents, edge))
     return out
+
+
+def _fig2_folds(fold_points, conventions):
+    """Fig. 2's coexistence from the exact fold curves (statics.folds.special_points: fold_points.csv)."""
+    if fold_points is None or not len(fold_points):
+        return {"fig2_coexist_lowest_B": Computed(math.nan, "no fold_points table"),
+                "fig2_I_fold_cusp_B": Computed(math.nan, "no fold_points table")}
+    points = fold_points.set_index(["kind", "regime"])
+    low, cusp = points.loc[("coexistence_lowest_B", "I+I+II")], points.loc[("cusp", "I")]
+    return {"fig2_coexist_lowest_B": Computed(
+                float(low["B"]), f"I + I + II from B = {float(low['B']):.10g} (E = {float(low['E']):.6g}), where the "
+                f"admissible regime-I fold meets the H(0) = 0 edge (fold_points.csv); none at B = 2",
+                "the fold curves are exact (p = dp/ds = 0); " + _conventions_reason(conventions, "coexist")),
+            "fig2_I_fold_cusp_B": Computed(
+                float(cusp["B"]), f"cusp at (E, B) = ({float(cusp['E']):.10g}, {float(cusp['B']):.10g}), zm = "
+                f"{float(cusp['zm']):.6g} (fold_points.csv): no regime-I fold, so no two I branches, below it")}
 
 
 def _fig2_bounds_B2(regime_map, conventions):
@@ -480,10 +497,10 @@ def computed_values(*, regime_map, example_profiles, edge_exponents, measures, f
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
                     film_thickness=None, edge=None, early_window=None,
                     default_delta=None, touching_case=None, t_prime_departure=0.05, t_prime_exponent=None,
-                    tanner_sensitivity=None, viscosity_collapse=None):
+                    tanner_sensitivity=None, viscosity_collapse=None, fold_points=None):
     """id -> Computed(value, note, reason) for every row of PAPER (module docstring): the values of each figure
     and claim group, one function each."""
-    return {**_fig2_values(regime_map, example_profiles, edge_exponents, examples, conventions, edge),
+    return {**_fig2_values(regime_map, example_profiles, edge_exponents, examples, conventions, edge, fold_points),
             **_fig3_values(measures, default_delta, film_thickness),
             **_fig5_values(measures, early_window, t_prime_fits, t_prime_departure, t_prime_exponent,
                            viscosity_collapse, default_delta),

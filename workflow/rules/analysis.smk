@@ -277,6 +277,7 @@ rule paper_comparison:
         t_prime_exponent="results/tables/t_prime_exponent.csv",
         tanner_sensitivity="results/tables/tanner_sensitivity.csv",
         viscosity_collapse="results/tables/viscosity_collapse.csv",
+        fold_points="results/tables/fold_points.csv",
     output:
         csv=report("results/tables/paper_comparison.csv", caption="../report/paper_comparison.rst",
                    category="Comparison"),

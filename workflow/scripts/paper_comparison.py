@@ -17,7 +17,8 @@ values = computed_values(regime_map=read_table(inp.regime_map), example_profiles
                          t_prime_departure=snakemake.params.t_prime_departure,
                          t_prime_exponent=read_table(inp.t_prime_exponent),
                          tanner_sensitivity=read_table(inp.tanner_sensitivity),
-                         viscosity_collapse=read_table(inp.viscosity_collapse))
+                         viscosity_collapse=read_table(inp.viscosity_collapse),
+                         fold_points=read_table(inp.fold_points))
 table = comparison_table(values)
 write_table(table.astype({"paper": str, "computed": str}), snakemake.output.csv)
 write_text(to_markdown(table), snakemake.output.md)
