@@ -47,6 +47,7 @@ cfg = yaml.safe_load(open(sys.argv[1]))
 out = {}
 for name in sys.argv[2].split(","):
     r = resolve_case(cfg["dynamics"]["cases"][name], cfg["dynamics"]["solver"])
+    r = r if isinstance(r, dict) else {**r[0], "n_nodes": r[1].n_nodes}
     out[name] = dict(E=r["E"], B=r["B"], k=r["k"], delta=r["delta"], n_nodes=r["n_nodes"])
 print(json.dumps(out))
 '''

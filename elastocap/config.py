@@ -13,7 +13,7 @@ import numpy as np
 import yaml
 
 from . import params
-from .dynamics.options import DEFAULTS
+from .dynamics.options import SolverOptions
 from .grids import chunk_bounds, grid_axis, grid_points  # noqa: F401 (chunk_bounds, grid_points: former home)
 from .statics.exact import MAX_STATICS_E
 
@@ -177,23 +177,24 @@ def check_config(config, schema) -> list[str]:
     return errors
 
 
-def resolve_case(case: dict, solver: dict) -> dict:
-    """One dynamic case as the numbers a run needs: E, B, k, contact settings, and the scales if known.
+def resolve_case(case: dict, solver: dict) -> tuple[dict, SolverOptions]:
+    """One dynamic case as the numbers a run needs: (the physical case, its complete ``SolverOptions``).
 
-    Settings a case does not give come from ``solver`` (the ``dynamics.solver`` section), then from
-    ``elastocap.dynamics.options.DEFAULTS``; ``delta`` and ``film_amplitude`` are None for sharp runs.
+    The physical case is E, B, G, k, the contact model (``contact``, ``delta``, ``film_amplitude``; ``delta``
+    and ``film_amplitude`` are None for sharp runs) and the scales if known. The options are ``solver`` (the
+    ``dynamics.solver`` section) with the case's own ``t_end`` and ``n_nodes``, built here once; a setting
+    neither gives takes its default (``elastocap.dynamics.options.DEFAULTS``).
 
     Dimensional cases go through `elastocap.params.parameters`; a dimensionless case has k given, or
     k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.
     """
-    contact = case.get("contact", solver.get("contact", DEFAULTS.contact))
+    options = SolverOptions(**{**solver, **{key: case[key] for key in ("t_end", "n_nodes") if key in case}})
+    contact = case.get("contact", options.contact)
     film = contact == "film"
     run = {
         "contact": contact,
-        "delta": case.get("delta", solver.get("delta", DEFAULTS.delta)) if film else None,
+        "delta": case.get("delta", options.delta) if film else None,
         "film_amplitude": case.get("film_amplitude") if film else None,
-        "t_end": case.get("t_end", solver.get("t_end", DEFAULTS.t_end)),
-        "n_nodes": case.get("n_nodes", solver.get("n_nodes", DEFAULTS.n_nodes)),
     }
     if "dimensional" in case:
         d = dict(case["dimensional"])
@@ -206,4 +207,4 @@ def resolve_case(case: dict, solver: dict) -> dict:
         d = case["dimensionless"]
         k = d["k"] if "k" in d else params.tanner_constant(d["E"], d["aspect"], d["tanner_gamma"])
         run.update(E=float(d["E"]), B=float(d["B"]), G=float(d["E"] * d["B"]), k=float(k))
-    return run
+    return run, options

@@ -27,7 +27,7 @@ def test_a_case_at_another_gamma_scales_k_and_nothing_else():
     dimensionless = {"dimensionless": {"E": 12.0, "B": 2.0, "tanner_gamma": 60.0, "aspect": 0.0072}}
     for case in (dimensional, dimensionless):
         assert ts.case_tanner_gamma(case) == 60.0
-        base, other = resolve_case(case, SOLVER), resolve_case(ts.with_tanner_gamma(case, 50.0), SOLVER)
+        base, other = resolve_case(case, SOLVER)[0], resolve_case(ts.with_tanner_gamma(case, 50.0), SOLVER)[0]
         assert other["k"] == pytest.approx(50.0 * 0.0072 / (3.0 * base["E"]) if "dimensionless" in case
                                            else 50.0 * 0.00018 / (3.0 * base["E"] * 0.025), rel=1e-14)
         assert {k: v for k, v in other.items() if k != "k"} == {k: v for k, v in base.items() if k != "k"}
@@ -108,9 +108,9 @@ def test_oil_groups_are_the_cases_that_differ_only_in_the_oil():
 
 def test_a_common_density_gives_the_reference_B_and_keeps_E_and_k():
     """B = l / l_cg with l_cg = gamma / (rho g h0) (paper section 2): B scales with the density."""
-    own = resolve_case(CASES["V10_l25"], SOLVER)
-    common = resolve_case(collapse.at_density(CASES["V10_l25"], "V100"), SOLVER)
-    reference = resolve_case(CASES["fig4b"], SOLVER)
+    own = resolve_case(CASES["V10_l25"], SOLVER)[0]
+    common = resolve_case(collapse.at_density(CASES["V10_l25"], "V100"), SOLVER)[0]
+    reference = resolve_case(CASES["fig4b"], SOLVER)[0]
     assert own["B"] / reference["B"] == pytest.approx(930.0 / 963.0, rel=1e-12)
     assert common["B"] == reference["B"] and common["E"] == reference["E"] and common["k"] == reference["k"]
     assert common["viscosity"] == own["viscosity"] == 0.0093

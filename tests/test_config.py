@@ -8,6 +8,7 @@ import yaml
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
 from helpers import DELETE, assert_refused_by_snakemake, with_setting
 from elastocap.config import check_config, load_schema, resolve_case
+from elastocap.dynamics.options import SolverOptions
 from elastocap.grids import chunk_bounds, grid_axis
 
 SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
@@ -100,8 +101,22 @@ def test_chunks_cover_the_grid_exactly_once():
 
 
 def test_dimensionless_case_with_gamma_and_aspect():
-    run = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "tanner_gamma": 60, "aspect": 0.18 / 25}}, {})
+    run, options = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "tanner_gamma": 60, "aspect": 0.18 / 25}}, {})
     assert run["k"] == pytest.approx(60 * 0.18 / 25 / (3 * 11.4))
+    assert options == SolverOptions()
+
+
+def test_a_case_resolves_to_its_physics_and_one_complete_solver_options():
+    """The case's own t_end and n_nodes win over dynamics.solver, which wins over the defaults; the physical
+    case carries no solver setting, the options no case physics."""
+    solver = {"n_nodes": 41, "rtol": 1e-5, "contact": "sharp", "delta": 0.02}
+    case = {"dimensionless": {"E": 11.4, "B": 2.0, "k": 0.01}, "n_nodes": 21, "t_end": 5.0, "contact": "film"}
+    run, options = resolve_case(case, solver)
+    assert options == SolverOptions(n_nodes=21, rtol=1e-5, t_end=5.0, contact="sharp", delta=0.02)
+    assert run["contact"] == "film" and run["delta"] == 0.02 and run["film_amplitude"] is None
+    assert not set(run) & {"n_nodes", "t_end", "rtol"}
+    sharp, _ = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "k": 0.01}}, solver)
+    assert sharp["contact"] == "sharp" and sharp["delta"] is None
 
 
 # Through Snakemake itself: a subset, since each start costs about a second.

@@ -28,7 +28,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, regime_events, switch_state
-from elastocap.dynamics.options import DEFAULTS, SolverOptions
+from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import BDF2, EventSet, interpolate_event
@@ -325,15 +325,19 @@ def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, opti
     """Dynamic rise at (E, B, k) from Zm = zm0 to rest, a terminal event or ``t_end``; never raises on a failure
     of the run (the result says why it stopped).
 
-    ``settings`` override ``options`` (default ``options.DEFAULTS``) by name: ``n_nodes``, ``rtol``, ``t_end``,
-    ``zm0``, ``steady_tol``, ``max_steps``, ``max_switches``, ``h_max_rel``, ``profiles_per_decade``,
-    ``film_contact_factor``. ``contact``
+    ``options`` (a complete ``SolverOptions``) is used whole; without it the options are built from
+    ``settings`` by name (``n_nodes``, ``rtol``, ``t_end``, ``zm0``, ``steady_tol``, ``max_steps``,
+    ``max_switches``, ``h_max_rel``, ``profiles_per_decade``, ``film_contact_factor``; None or not given:
+    ``options.DEFAULTS``'). Giving both raises ``TypeError`` (``options.updated(...)`` combines them). ``contact``
     is ``"sharp"`` or ``"film"`` (default the options'); ``delta`` the film thickness (default the options').
     """
     unknown = set(settings) - set(SolverOptions.names())
     if unknown:
         raise TypeError(f"unknown settings: {', '.join(sorted(unknown))}")
-    opts = (options or DEFAULTS).updated(**settings)
+    given = {key: value for key, value in settings.items() if value is not None}
+    if options is not None and given:
+        raise TypeError(f"give options or settings ({', '.join(sorted(given))}), not both")
+    opts = options if options is not None else SolverOptions(**given)
     contact = contact or opts.contact
     if contact == "film" and delta is None:
         delta = opts.delta

@@ -64,9 +64,8 @@ rule tanner_simulate:
         case="[^/]+",
         gamma="[0-9.e+]+",
     params:
-        run=lambda wc: canonical(resolve_case(with_tanner_gamma(config["dynamics"]["cases"][wc.case], float(wc.gamma)),
-                                              config["dynamics"]["solver"])),
-        solver=canonical(config["dynamics"]["solver"]),
+        run=lambda wc: run_params(with_tanner_gamma(config["dynamics"]["cases"][wc.case], float(wc.gamma)),
+                                  config["dynamics"]["solver"]),
         code=DYNAMICS_CODE,
     log:
         "logs/studies/tanner_gamma/{case}/gamma_{gamma}.log",
@@ -87,9 +86,9 @@ rule tanner_simulate_check:
         case="[^/]+",
         gamma="[0-9.e+]+",
     params:
-        run=lambda wc: canonical({**resolve_case(with_tanner_gamma(config["dynamics"]["cases"][wc.case], float(wc.gamma)),
-                                                 config["dynamics"]["solver"]), "n_nodes": TANNER["check"]["n_nodes"]}),
-        solver=canonical({**config["dynamics"]["solver"], "rtol": TANNER["check"]["rtol"]}) if TANNER["check"] else {},
+        run=lambda wc: run_params({**with_tanner_gamma(config["dynamics"]["cases"][wc.case], float(wc.gamma)),
+                                   "n_nodes": TANNER["check"]["n_nodes"]},
+                                  {**config["dynamics"]["solver"], "rtol": TANNER["check"]["rtol"]}),
         code=DYNAMICS_CODE,
     log:
         "logs/studies/tanner_gamma_check/{case}/gamma_{gamma}.log",
@@ -159,9 +158,8 @@ rule common_B_simulate:
     wildcard_constraints:
         case="[^/]+",
     params:
-        run=lambda wc: canonical(resolve_case(at_density(config["dynamics"]["cases"][wc.case], COLLAPSE["reference_fluid"]),
-                                              config["dynamics"]["solver"])),
-        solver=canonical(config["dynamics"]["solver"]),
+        run=lambda wc: run_params(at_density(config["dynamics"]["cases"][wc.case], COLLAPSE["reference_fluid"]),
+                                  config["dynamics"]["solver"]),
         code=DYNAMICS_CODE,
     log:
         "logs/studies/common_B/{case}.log",

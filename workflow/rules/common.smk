@@ -20,8 +20,14 @@ CASES = sorted(config["dynamics"]["cases"])
 FORMATS = config["figures"]["formats"]
 
 
+def run_params(case, solver):
+    """A dynamic run's one params entry: its physical case and its complete solver options (``resolve_case``)."""
+    physical, options = resolve_case(case, solver)
+    return canonical({"case": physical, "solver": options.as_dict()})
+
+
 def case_run(wildcards):
-    return canonical(resolve_case(config["dynamics"]["cases"][wildcards.case], config["dynamics"]["solver"]))
+    return run_params(config["dynamics"]["cases"][wildcards.case], config["dynamics"]["solver"])
 
 
 def statics_solver():

@@ -18,7 +18,6 @@ rule dynamics_simulate:
         result="results/dynamics/{case}/result.json",
     params:
         run=case_run,
-        solver=canonical(config["dynamics"]["solver"]),
         code=DYNAMICS_CODE,
     log:
         "logs/dynamics/{case}/simulate.log",

@@ -4,10 +4,11 @@ from elastocap.dynamics.options import SolverOptions
 from elastocap.io import write_json, write_table
 
 log = setup_log(snakemake)
-run = snakemake.params.run
-options = SolverOptions(**snakemake.params.solver).updated(t_end=run["t_end"], n_nodes=run["n_nodes"])
-result = simulate(run["E"], run["B"], k=run["k"], contact=run["contact"], delta=run["delta"],
-                  film_amplitude=run["film_amplitude"], options=options)
+case = snakemake.params.run["case"]
+options = SolverOptions(**snakemake.params.run["solver"])
+result = simulate(case["E"], case["B"], k=case["k"], contact=case["contact"], delta=case["delta"],
+                  film_amplitude=case["film_amplitude"], options=options)
+run = {**case, "t_end": options.t_end, "n_nodes": options.n_nodes}
 write_json({"case": snakemake.wildcards.case, **run}, snakemake.output.parameters)
 meta = {"case": snakemake.wildcards.case, "status": str(result.status), "message": result.message}
 write_table(result.trajectory, snakemake.output.trajectory, metadata=meta)
