@@ -73,6 +73,7 @@ class StateLayout:
         self.regime = regime
         self.S = tip_graded_nodes(self.n_nodes)
         self.dS = np.diff(self.S)
+        self.S.flags.writeable = self.dS.flags.writeable = False
         n_node_unknowns = N_FIELDS * self.n_nodes
         self.izm = n_node_unknowns
         self.itheta = n_node_unknowns + 1

@@ -179,10 +179,11 @@ class _Buffered:
 
 
 class _Compiled:
-    """The CasADi functions of one (regime, node count, contact model)."""
+    """The CasADi functions of one (regime, node count, contact model) and their state layout (shared by
+    every problem of that key)."""
 
     def __init__(self, regime, n_nodes, film):
-        lay = StateLayout(n_nodes, regime)
+        self.layout = lay = StateLayout(n_nodes, regime)
         y = ca.SX.sym("y", lay.size)
         m = lay.N + (2 if regime == "III" else 1)
         gdot = ca.SX.sym("gdot", m)
@@ -228,7 +229,8 @@ class ElastocapillaryProblem:
             raise ValueError("the film model uses the regime-I end conditions only")
         self.E, self.B, self.k = float(E), float(B), float(k)
         self.G = self.E * self.B
-        self.layout = lay = StateLayout(n_nodes, regime)
+        self._fn = compiled(regime, int(n_nodes), film is not None)
+        self.layout = lay = self._fn.layout
         self.regime = regime
         self.film = film
         self.sealed = regime in ("II", "III")
@@ -237,7 +239,6 @@ class ElastocapillaryProblem:
         self.weights = np.zeros(lay.n_nodes)
         self.weights[:-1] += 0.5 * self.dS
         self.weights[1:] += 0.5 * self.dS
-        self._fn = compiled(regime, lay.n_nodes, film is not None)
         self.rows = self._fn.rows
         self.m = self._fn.m
         self.ig_zm = self.N
