@@ -75,7 +75,8 @@ cfg = yaml.safe_load(open(sys.argv[1]))
 m = cfg["dynamics"]["map"]
 points = map_points(m)
 every = max(1, len(points) // int(sys.argv[2]))
-options = DEFAULTS.updated(**cfg["dynamics"]["solver"]).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
+solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULTS.names()}
+options = DEFAULTS.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
 rows = [run_point(p, options) for p in points.iloc[::every].to_dict("records")]
 print(json.dumps([dict(point=int(r["point"]), cpu_s=r["cpu_s"], status=r["run_status"],
                        regime=r.get("final_regime"), zm=r.get("zm_end")) for r in rows]))

@@ -9,6 +9,7 @@ import sys
 
 from . import params
 from .dynamics.api import simulate
+from .dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DEFAULT_DELTA
 from .dynamics.options import DEFAULTS
 from .params import parameters
 from .statics.api import COLLOCATION_NODES, equilibria
@@ -192,9 +193,9 @@ def build_parser() -> argparse.ArgumentParser:
     tanner.add_argument("--gamma", type=nonnegative, help="Tanner's Gamma (with --aspect)")
     tanner.add_argument("--no-tanner", action="store_true", help="theta_d = 0")
     r.add_argument("--aspect", type=positive, help="h0 / l (with --gamma)")
-    r.add_argument("--contact", choices=["sharp", "film"], default=DEFAULTS.contact,
-                   help=f"contact model (default {DEFAULTS.contact}: a residual film between touching sheets)")
-    r.add_argument("--delta", type=positive, help=f"film thickness in units of h0 (default {DEFAULTS.delta:g})")
+    r.add_argument("--contact", choices=list(CONTACT_MODELS), default=DEFAULT_CONTACT,
+                   help=f"contact model (default {DEFAULT_CONTACT}: a residual film between touching sheets)")
+    r.add_argument("--delta", type=positive, help=f"film thickness in units of h0 (default {DEFAULT_DELTA:g})")
     r.add_argument("--t-end", type=positive, default=DEFAULTS.t_end,
                    help=f"safety bound on the time, units of tau_ve (default {DEFAULTS.t_end:g}; runs stop at rest)")
     r.add_argument("--n-nodes", type=dynamic_node_count, default=DEFAULTS.n_nodes,

@@ -13,6 +13,7 @@ import numpy as np
 import yaml
 
 from . import params
+from .dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from .dynamics.options import SolverOptions
 from .grids import chunk_bounds, grid_axis, grid_points  # noqa: F401 (chunk_bounds, grid_points: former home)
 from .statics.exact import MAX_STATICS_E
@@ -180,20 +181,21 @@ def check_config(config, schema) -> list[str]:
 def resolve_case(case: dict, solver: dict) -> tuple[dict, SolverOptions]:
     """One dynamic case as the numbers a run needs: (the physical case, its complete ``SolverOptions``).
 
-    The physical case is E, B, G, k, the contact model (``contact``, ``delta``, ``film_amplitude``; ``delta``
-    and ``film_amplitude`` are None for sharp runs) and the scales if known. The options are ``solver`` (the
+    The physical case is E, B, G, k, the contact model (``contact``, ``delta``, ``film_amplitude``: the case's,
+    else ``solver``'s, else ``dynamics.contact_model``'s; ``delta`` and ``film_amplitude`` are None for sharp
+    runs) and the scales if known. The options are ``solver`` (the
     ``dynamics.solver`` section) with the case's own ``t_end`` and ``n_nodes``, built here once; a setting
     neither gives takes its default (``elastocap.dynamics.options.DEFAULTS``).
 
     Dimensional cases go through `elastocap.params.parameters`; a dimensionless case has k given, or
     k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.
     """
-    options = SolverOptions(**{**solver, **{key: case[key] for key in ("t_end", "n_nodes") if key in case}})
-    contact = case.get("contact", options.contact)
+    options = SolverOptions.from_section({**solver, **{key: case[key] for key in ("t_end", "n_nodes") if key in case}})
+    contact = case.get("contact", solver.get("contact", DEFAULT_CONTACT))
     film = contact == "film"
     run = {
         "contact": contact,
-        "delta": case.get("delta", options.delta) if film else None,
+        "delta": case.get("delta", solver.get("delta", DEFAULT_DELTA)) if film else None,
         "film_amplitude": case.get("film_amplitude") if film else None,
     }
     if "dimensional" in case:

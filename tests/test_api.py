@@ -12,6 +12,7 @@ import pytest
 import elastocap
 from conftest import subprocess_env
 from elastocap import cli, params
+from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from elastocap.dynamics.options import DEFAULTS
 from elastocap.statics.branch import JSON_FIELDS
 from test_cli import cli as run_cli
@@ -111,7 +112,7 @@ def test_simulate_returns_the_solver_result_with_the_default_settings():
     given = {"n_nodes": 21, "t_end": 0.01}
     for name, value in DEFAULTS.as_dict().items():
         assert result.parameters[name] == given.get(name, value), name
-    assert result.parameters["contact"] == DEFAULTS.contact and result.parameters["delta"] == DEFAULTS.delta
+    assert result.parameters["contact"] == DEFAULT_CONTACT and result.parameters["delta"] == DEFAULT_DELTA
 
 
 def test_simulate_refuses_an_unknown_setting():

@@ -112,7 +112,7 @@ def test_a_case_resolves_to_its_physics_and_one_complete_solver_options():
     solver = {"n_nodes": 41, "rtol": 1e-5, "contact": "sharp", "delta": 0.02}
     case = {"dimensionless": {"E": 11.4, "B": 2.0, "k": 0.01}, "n_nodes": 21, "t_end": 5.0, "contact": "film"}
     run, options = resolve_case(case, solver)
-    assert options == SolverOptions(n_nodes=21, rtol=1e-5, t_end=5.0, contact="sharp", delta=0.02)
+    assert options == SolverOptions(n_nodes=21, rtol=1e-5, t_end=5.0)
     assert run["contact"] == "film" and run["delta"] == 0.02 and run["film_amplitude"] is None
     assert not set(run) & {"n_nodes", "t_end", "rtol"}
     sharp, _ = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "k": 0.01}}, solver)
@@ -141,10 +141,15 @@ def test_snakemake_refuses_bad_config(workdir, name):
 
 
 def test_solver_defaults_have_one_source():
-    """dynamics.solver in the schema describes exactly SolverOptions, with the same defaults."""
+    """dynamics.solver in the schema describes exactly SolverOptions and the physics defaults (contact model,
+    film thickness), with the same defaults."""
+    from elastocap.dynamics import contact_model
     from elastocap.dynamics.options import DEFAULTS, SolverOptions
 
     solver = SCHEMA["properties"]["dynamics"]["properties"]["solver"]["properties"]
-    assert set(solver) == set(SolverOptions.names())
+    assert set(solver) == set(SolverOptions.names()) | set(contact_model.PHYSICS_KEYS)
+    assert not set(SolverOptions.names()) & set(contact_model.PHYSICS_KEYS)
+    physics = {"contact": contact_model.DEFAULT_CONTACT, "delta": contact_model.DEFAULT_DELTA}
     for name, spec in solver.items():
-        assert spec["default"] == getattr(DEFAULTS, name), name
+        assert spec["default"] == (physics[name] if name in physics else getattr(DEFAULTS, name)), name
+    assert solver["contact"]["enum"] == list(contact_model.CONTACT_MODELS)

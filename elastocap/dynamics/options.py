@@ -1,9 +1,12 @@
 """The dynamic solver's settings and their defaults: the one source read by ``simulate``, the CLI and the
-workflow (``dynamics.solver`` in the configuration schema is checked against it by a test)."""
+workflow (``dynamics.solver`` in the configuration schema, less its physics keys, is checked against it by a
+test). The contact model and the film thickness are physics (``contact_model``), not options."""
 
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, fields, replace
+
+from elastocap.dynamics.contact_model import PHYSICS_KEYS
 
 
 @dataclass(frozen=True)
@@ -22,7 +25,6 @@ class SolverOptions:
     * ``max_switches``: regime switches after which the run stops as ``chattering``;
     * ``h_max_rel``: largest step as a fraction of T (dense log-spaced output);
     * ``profiles_per_decade``: sheet profiles recorded per decade of T (and at every event and the end);
-    * ``contact``, ``delta``: the default contact model and film thickness (units of h0);
     * ``film_contact_factor``: film states count as touching where H <= this times delta (their regime labels,
       ``contact.film_regime``).
     """
@@ -36,8 +38,6 @@ class SolverOptions:
     max_switches: int = 40
     h_max_rel: float = 0.05
     profiles_per_decade: int = 4
-    contact: str = "film"
-    delta: float = 1e-2
     film_contact_factor: float = 1.5
 
     def updated(self, **changes) -> "SolverOptions":
@@ -50,6 +50,12 @@ class SolverOptions:
     @classmethod
     def names(cls):
         return [f.name for f in fields(cls)]
+
+    @classmethod
+    def from_section(cls, section: dict, **overrides) -> "SolverOptions":
+        """The options of a ``dynamics.solver`` section (its physics keys, ``contact_model.PHYSICS_KEYS``,
+        left out) with ``overrides`` in place of its values, built in one step."""
+        return cls(**{**{k: v for k, v in section.items() if k not in PHYSICS_KEYS}, **overrides})
 
 
 DEFAULTS = SolverOptions()

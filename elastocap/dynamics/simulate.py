@@ -28,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, regime_events, switch_state
+from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.status import RunStatus
@@ -329,7 +330,8 @@ def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, opti
     ``settings`` by name (``n_nodes``, ``rtol``, ``t_end``, ``zm0``, ``steady_tol``, ``max_steps``,
     ``max_switches``, ``h_max_rel``, ``profiles_per_decade``, ``film_contact_factor``; None or not given:
     ``options.DEFAULTS``'). Giving both raises ``TypeError`` (``options.updated(...)`` combines them). ``contact``
-    is ``"sharp"`` or ``"film"`` (default the options'); ``delta`` the film thickness (default the options').
+    is ``"sharp"`` or ``"film"`` and ``delta`` the film thickness, physics not options (defaults
+    ``contact_model.DEFAULT_CONTACT``, ``DEFAULT_DELTA``).
     """
     unknown = set(settings) - set(SolverOptions.names())
     if unknown:
@@ -338,8 +340,8 @@ def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, opti
     if options is not None and given:
         raise TypeError(f"give options or settings ({', '.join(sorted(given))}), not both")
     opts = options if options is not None else SolverOptions(**given)
-    contact = contact or opts.contact
+    contact = contact or DEFAULT_CONTACT
     if contact == "film" and delta is None:
-        delta = opts.delta
+        delta = DEFAULT_DELTA
     run = Run(E, B, k, contact, delta, film_amplitude, opts, profile_times=profile_times)
     return run.execute()

@@ -69,7 +69,7 @@ def points_at(E, B, cfg: dict) -> pd.DataFrame:
 
 def map_options(cfg: dict, solver: dict) -> SolverOptions:
     """The solver options of every map and boundary run: ``dynamics.solver`` with the map's n_nodes and rtol."""
-    return SolverOptions(**{**solver, "n_nodes": cfg["n_nodes"], "rtol": cfg["rtol"]})
+    return SolverOptions.from_section(solver, n_nodes=cfg["n_nodes"], rtol=cfg["rtol"])
 
 
 def statics_at(E, B, allow_tensile=False) -> list[pd.DataFrame]:

@@ -155,7 +155,7 @@ properties:
         type: object
         additionalProperties: false
         default: {}
-        description: numerical settings of every dynamic run (elastocap.dynamics.options.SolverOptions)
+        description: numerical settings of every dynamic run (elastocap.dynamics.options.SolverOptions) and the cases' default contact physics
         properties:
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 81}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
@@ -167,8 +167,10 @@ properties:
           max_switches: {type: integer, minimum: 1, maximum: 100000, default: 40}
           h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.05}
           profiles_per_decade: {type: integer, minimum: 1, maximum: 100, default: 4}
-          contact: {type: string, enum: [sharp, film], default: film}
-          delta: {$ref: "#/$defs/positive", default: 1.0e-2, description: film thickness in units of h0}
+          contact: {type: string, enum: [sharp, film], default: film,
+                    description: "the cases' default contact model (physics, elastocap.dynamics.contact_model)"}
+          delta: {$ref: "#/$defs/positive", default: 1.0e-2,
+                  description: "the cases' default film thickness in units of h0 (physics, elastocap.dynamics.contact_model)"}
           film_contact_factor: {type: number, exclusiveMinimum: 1, maximum: 100, default: 1.5,
                                 description: film states count as touching where H <= this times delta}
       contact_threshold:
@@ -280,8 +282,10 @@ properties:
           tanner_gamma: {type: number, minimum: 0, maximum: 1.0e+6, default: 60}
           k: {type: [number, "null"], minimum: 0, maximum: 1.0e+6, default: null,
               description: a fixed Tanner constant instead of tanner_gamma and aspect}
-          contact: {type: string, enum: [sharp, film], default: film}
-          delta: {$ref: "#/$defs/positive", default: 1.0e-2, description: film thickness in units of h0}
+          contact: {type: string, enum: [sharp, film], default: film,
+                    description: "the cases' default contact model (physics, elastocap.dynamics.contact_model)"}
+          delta: {$ref: "#/$defs/positive", default: 1.0e-2,
+                  description: "the cases' default film thickness in units of h0 (physics, elastocap.dynamics.contact_model)"}
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-5,
                  description: "local error tolerance of the map's runs (final regimes and relations agree with 1e-6)"}

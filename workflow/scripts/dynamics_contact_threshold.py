@@ -15,7 +15,7 @@ else:
     map_B = [float(b) for b in grid_axis(snakemake.params.map_B)]
     extra = [float(b) for b in cfg["extra_B"] if all(abs(b / m - 1) > 1e-12 for m in map_B)]
 if cfg["enabled"]:
-    options = SolverOptions(**{**snakemake.params.solver, "n_nodes": cfg["n_nodes"], "rtol": cfg["rtol"]})
+    options = SolverOptions.from_section(snakemake.params.solver, n_nodes=cfg["n_nodes"], rtol=cfg["rtol"])
     thresholds, runs = contact_threshold_curve(
         map_B + extra, sources=["map"] * len(map_B) + ["extra"] * len(extra), aspect=cfg["aspect"],
         tanner_gamma=cfg["tanner_gamma"], E_range=cfg["E_range"], rel_tol=cfg["rel_tol"],

@@ -5,7 +5,7 @@ from elastocap.studies.threshold_scaling import threshold_scaling
 
 log = setup_log(snakemake)
 cfg = snakemake.params.scaling
-options = SolverOptions(**snakemake.params.solver).updated(rtol=cfg["rtol"])
+options = SolverOptions.from_section(snakemake.params.solver, rtol=cfg["rtol"])
 if cfg["enabled"]:
     rows, _ = threshold_scaling([cfg["model"]], cfg["B"], aspect=cfg["aspect"], tanner_gamma=cfg["tanner_gamma"],
                                 options=options, n_nodes=[cfg["n_nodes"]], eps_min=cfg["eps"]["min"],
