@@ -8,6 +8,7 @@ import yaml
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
 from helpers import DELETE, assert_refused_by_snakemake, with_setting
 from elastocap.config import check_config, load_schema, resolve_case
+from elastocap.dynamics.options import SolverOptions
 from elastocap.grids import chunk_bounds, grid_axis
 
 SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
@@ -100,8 +101,22 @@ def test_chunks_cover_the_grid_exactly_once():
 
 
 def test_dimensionless_case_with_gamma_and_aspect():
-    run = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "tanner_gamma": 60, "aspect": 0.18 / 25}}, {})
+    run, options = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "tanner_gamma": 60, "aspect": 0.18 / 25}}, {})
     assert run["k"] == pytest.approx(60 * 0.18 / 25 / (3 * 11.4))
+    assert options == SolverOptions()
+
+
+def test_a_case_resolves_to_its_physics_and_one_complete_solver_options():
+    """The case's own t_end and n_nodes win over dynamics.solver, which wins over the defaults; the physical
+    case carries no solver setting, the options no case physics."""
+    solver = {"n_nodes": 41, "rtol": 1e-5, "contact": "sharp", "delta": 0.02}
+    case = {"dimensionless": {"E": 11.4, "B": 2.0, "k": 0.01}, "n_nodes": 21, "t_end": 5.0, "contact": "film"}
+    run, options = resolve_case(case, solver)
+    assert options == SolverOptions(n_nodes=21, rtol=1e-5, t_end=5.0)
+    assert run["contact"] == "film" and run["delta"] == 0.02 and run["film_amplitude"] is None
+    assert not set(run) & {"n_nodes", "t_end", "rtol"}
+    sharp, _ = resolve_case({"dimensionless": {"E": 11.4, "B": 2.0, "k": 0.01}}, solver)
+    assert sharp["contact"] == "sharp" and sharp["delta"] is None
 
 
 # Through Snakemake itself: a subset, since each start costs about a second.
@@ -126,10 +141,15 @@ def test_snakemake_refuses_bad_config(workdir, name):
 
 
 def test_solver_defaults_have_one_source():
-    """dynamics.solver in the schema describes exactly SolverOptions, with the same defaults."""
+    """dynamics.solver in the schema describes exactly SolverOptions and the physics defaults (contact model,
+    film thickness), with the same defaults."""
+    from elastocap.dynamics import contact_model
     from elastocap.dynamics.options import DEFAULTS, SolverOptions
 
     solver = SCHEMA["properties"]["dynamics"]["properties"]["solver"]["properties"]
-    assert set(solver) == set(SolverOptions.names())
+    assert set(solver) == set(SolverOptions.names()) | set(contact_model.PHYSICS_KEYS)
+    assert not set(SolverOptions.names()) & set(contact_model.PHYSICS_KEYS)
+    physics = {"contact": contact_model.DEFAULT_CONTACT, "delta": contact_model.DEFAULT_DELTA}
     for name, spec in solver.items():
-        assert spec["default"] == getattr(DEFAULTS, name), name
+        assert spec["default"] == (physics[name] if name in physics else getattr(DEFAULTS, name)), name
+    assert solver["contact"]["enum"] == list(contact_model.CONTACT_MODELS)
