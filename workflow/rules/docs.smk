@@ -2,7 +2,8 @@
 # docs/results.md between its markers (workflow/scripts/splice_readme.py). Not part of `all`: `make docs` runs
 # it after a full reproduction.
 DOC_FIGURES = ["fig2_regime_map", "fig2_profiles", "fig3_equilibrium_time", "fig4_regimes", "fig5_collapse",
-               "fig6_power_laws", "regime_map_dynamics", "dynamic_regime_map", "film_thickness"]
+               "fig6_power_laws", "regime_map_dynamics", "dynamic_regime_map", "film_thickness", "branch_diagrams",
+               "threshold_scaling"]
 
 
 rule docs:
