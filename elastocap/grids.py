@@ -24,3 +24,15 @@ def chunk_bounds(n_points: int, chunks: int, index: int) -> tuple[int, int]:
     """[start, stop) of chunk `index` of `chunks` near-equal contiguous pieces of the flattened grid."""
     edges = np.linspace(0, n_points, chunks + 1).round().astype(int)
     return int(edges[index]), int(edges[index + 1])
+
+
+def nearest_in_log(values, target) -> int:
+    """The index of the value of ``values`` nearest ``target`` in log (ratio, not difference)."""
+    return int(np.argmin(np.abs(np.log(np.asarray(values, dtype=float) / target))))
+
+
+def rows_at_nearest_B(table, B):
+    """The rows of a table with a B column at its B nearest ``B`` in log B, and that B."""
+    Bs = np.unique(table["B"].to_numpy(float))
+    b = float(Bs[nearest_in_log(Bs, B)])
+    return table[table["B"] == b], b

@@ -21,6 +21,7 @@ from elastocap.analysis.power_laws import TOL as PLATEAU_TOL
 from elastocap.analysis.film_thickness import spread
 from elastocap.analysis.measures import t_star
 from elastocap.analysis.tanner_sensitivity import SIMILAR_TOL, verdict as tanner_verdict
+from elastocap.grids import nearest_in_log, rows_at_nearest_B
 from elastocap.rigid import early_prefactor, early_prefactor_time, rigid_rise
 
 PAPER = paper.REPORTED
@@ -36,9 +37,8 @@ class Computed:
 
 
 def _row_at_B(regime_map, B):
-    Bs = np.unique(regime_map["B"].to_numpy(float))
-    b = Bs[np.argmin(np.abs(np.log(Bs / B)))]
-    return regime_map[regime_map["B"] == b].sort_values("E"), b
+    rows, b = rows_at_nearest_B(regime_map, B)
+    return rows.sort_values("E"), b
 
 
 def _example_regimes(profiles, E, B):
@@ -189,7 +189,7 @@ def threshold_row_at_B(table, B):
         return None
     if "B" not in table.columns:
         return table.iloc[0]
-    return table.iloc[int(np.argmin(np.abs(np.log(table["B"].to_numpy(dtype=float) / B))))]
+    return table.iloc[nearest_in_log(table["B"], B)]
 
 
 def _t_prime_exponent(table, departure):

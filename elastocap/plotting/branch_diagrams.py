@@ -8,6 +8,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.lines import Line2D
 
+from elastocap.grids import rows_at_nearest_B
 from elastocap.plotting import style
 from elastocap.plotting.style import math as sym
 
@@ -34,9 +35,7 @@ def _draw(ax, branch, y):
 
 def nearest_map_row(dynamic_map, B):
     """The rows of the dynamic map at its B nearest (in log B) to B, and that B."""
-    Bs = np.unique(dynamic_map["B"].to_numpy(float))
-    nearest = Bs[np.argmin(np.abs(np.log(Bs / B)))]
-    return dynamic_map[dynamic_map["B"] == nearest], float(nearest)
+    return rows_at_nearest_B(dynamic_map, B)
 
 
 def branch_diagrams(diagrams, fold_table, out_stem, *, dynamic_map=None, formats=("png", "pdf"), dpi=150):

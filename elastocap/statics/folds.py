@@ -38,6 +38,8 @@ import pandas as pd
 from numpy.polynomial import polynomial as npoly
 from scipy.optimize import brentq
 
+from elastocap.grids import nearest_in_log
+
 from . import exact
 
 # F2(c, s) of the regime III fold (integer coefficients, indexed [power of c, power of s]).
@@ -353,7 +355,7 @@ def _edge_E(kind, B, near):
         E = folds_at(kind[5:], B)["E"].to_numpy()
     else:
         E = edges_at(kind[5:], B)[1]
-    return E[np.argmin(np.abs(np.log(E / near)))]
+    return E[nearest_in_log(E, near)]
 
 
 def lowest_coexistence_B(B_bracket, E_range=(0.1, 1000.0), *, allow_tensile=False, xtol=1e-12):
