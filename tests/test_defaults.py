@@ -2,6 +2,7 @@
 ``dynamics.solver`` section has its own test in test_config.py)."""
 
 import argparse
+import dataclasses
 
 import pytest
 
@@ -12,12 +13,34 @@ SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")["properties"]
 
 
 def test_analysis_defaults_are_the_schema_defaults():
-    from elastocap.analysis.measures_row import ANALYSIS_DEFAULTS
+    """The schema's analysis section describes exactly AnalysisOptions, with the same defaults."""
+    from elastocap.analysis.options import DEFAULTS, FINAL_VALUES, POWER_LAW_STAGES, AnalysisOptions
 
     analysis = SCHEMA["analysis"]["properties"]
-    assert set(analysis) == set(ANALYSIS_DEFAULTS)
+    assert set(analysis) == set(AnalysisOptions.names())
+    defaults = DEFAULTS.as_dict()
     for name, spec in analysis.items():
-        assert spec["default"] == ANALYSIS_DEFAULTS[name], name
+        assert spec["default"] == defaults[name], name
+    assert analysis["final_value"]["enum"] == list(FINAL_VALUES)
+    assert analysis["power_law_windows"]["propertyNames"]["enum"] == list(POWER_LAW_STAGES)
+    assert AnalysisOptions.from_section({name: spec["default"] for name, spec in analysis.items()}) == DEFAULTS
+
+
+def test_analysis_options_are_built_once_from_the_section():
+    from elastocap.analysis.options import DEFAULTS, AnalysisOptions
+
+    options = AnalysisOptions.from_section({"t_prime_departure": 0.1, "fits": {"late": [0.3, 3.0]},
+                                            "contact_gap": None, "plateau_exponent": None})
+    assert options.t_prime_departure == 0.1 and dict(options.fits) == {"late": (0.3, 3.0)}
+    assert options.plateau_exponent == DEFAULTS.plateau_exponent and options.contact_gap is None
+    assert AnalysisOptions.from_section(options) is options and AnalysisOptions.from_section(None) == DEFAULTS
+    with pytest.raises(ValueError, match=r"analysis\.t_star_fractoin"):
+        AnalysisOptions.from_section({"t_star_fractoin": 0.9})
+    with pytest.raises(ValueError, match="final_value"):
+        AnalysisOptions.from_section({"final_value": "first_row"})
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        options.t_star_fraction = 0.5
+    hash(options)
 
 
 def test_collocation_node_range_is_the_schema_range():

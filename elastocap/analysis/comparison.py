@@ -20,6 +20,7 @@ from elastocap import paper
 from elastocap.analysis.power_laws import TOL as PLATEAU_TOL
 from elastocap.analysis.film_thickness import spread
 from elastocap.analysis.measures import t_star
+from elastocap.analysis.options import DEFAULTS, AnalysisOptions
 from elastocap.analysis.tanner_sensitivity import SIMILAR_TOL, verdict as tanner_verdict
 from elastocap.grids import nearest_in_log, rows_at_nearest_B
 from elastocap.rigid import early_prefactor, early_prefactor_time, rigid_rise
@@ -495,15 +496,16 @@ def _fig4_values(measures, fig4_cases):
 
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
-                    film_thickness=None, edge=None, early_window=None,
-                    default_delta=None, touching_case=None, t_prime_departure=0.05, t_prime_exponent=None,
+                    film_thickness=None, edge=None, analysis: AnalysisOptions = DEFAULTS,
+                    default_delta=None, touching_case=None, t_prime_exponent=None,
                     tanner_sensitivity=None, viscosity_collapse=None, fold_points=None):
     """id -> Computed(value, note, reason) for every row of PAPER (module docstring): the values of each figure
-    and claim group, one function each."""
+    and claim group, one function each. ``analysis``: the options the measures were read with (the early fit
+    window and the T' departure)."""
     return {**_fig2_values(regime_map, example_profiles, edge_exponents, examples, conventions, edge, fold_points),
             **_fig3_values(measures, default_delta, film_thickness),
-            **_fig5_values(measures, early_window, t_prime_fits, t_prime_departure, t_prime_exponent,
-                           viscosity_collapse, default_delta),
+            **_fig5_values(measures, dict(analysis.fits).get("early"), t_prime_fits, analysis.t_prime_departure,
+                           t_prime_exponent, viscosity_collapse, default_delta),
             "tanner_gamma_similar": _tanner_gamma(tanner_sensitivity),
             **_fig6_values(measures, power_laws, fig6_case, touching_case, contact_threshold),
             **_contact_threshold_values(contact_threshold),

@@ -4,7 +4,7 @@ The row is built from the single measures (``measures``: t*, t_contact, closest 
 ``crossover.t_prime`` and the fixed-window fits from ``power_laws.window_fits``; nothing is computed here.
 The columns are ``MEASURE_COLUMNS`` followed by ``power_laws.window_fit_columns`` of the configured windows, in
 that order whatever the trajectory holds. Keyword arguments with defaults are the ``analysis:`` configuration
-keys (``ANALYSIS_DEFAULTS``).
+keys (``analysis.options.AnalysisOptions``).
 """
 
 from __future__ import annotations
@@ -14,22 +14,10 @@ import math
 import numpy as np
 
 from elastocap.analysis.crossover import t_prime
+from elastocap.analysis.options import AnalysisOptions
 from elastocap.analysis.measures import closest_approach, t_contact, t_star, tau_wait
 from elastocap.analysis.power_laws import window_fit_columns, window_fits
 from elastocap.analysis.primitives import fail, final_exponent, samples, trajectory_arrays
-
-ANALYSIS_DEFAULTS = {
-    "t_star_fraction": 0.99,
-    "t_prime_departure": 0.05,
-    "plateau_exponent": 0.05,
-    "fits": {"early": [1.0e-5, 1.0e-3], "wedge": [1.0e-2, 1.0e-1], "late": [0.3, 3.0]},
-    "power_law_windows": {},
-    "settled_exponent": 1e-3,
-    "exponent_smoothing": 0.0,
-    "final_value": "last_row",
-    "contact_gap": None,
-    "t_prime_t_min": 0.0,
-}
 
 ROW_CONFIG_KEYS = ("t_star_fraction", "t_prime_departure", "plateau_exponent", "settled_exponent",
                    "exponent_smoothing", "final_value")
@@ -52,22 +40,10 @@ MEASURE_COLUMNS = ["case", "E", "B", "k", "B2E", "length", "h0", "fluid", "tau_r
 """The columns of a measures row before the fixed-window fits (``power_laws.window_fit_columns``)."""
 
 
-def check_config(config):
-    """The ``analysis:`` configuration merged over ``ANALYSIS_DEFAULTS``; unknown keys and a bad final_value raise."""
-    config = dict(config or {})
-    unknown = sorted(set(config) - set(ANALYSIS_DEFAULTS))
-    if unknown:
-        raise ValueError(f"unknown analysis keys {unknown}; known: {sorted(ANALYSIS_DEFAULTS)}")
-    merged = dict(ANALYSIS_DEFAULTS)
-    merged.update({k: v for k, v in config.items() if v is not None or k == "contact_gap"})
-    if merged["final_value"] not in ("last_row", "equilibrium"):
-        raise ValueError("final_value must be 'last_row' or 'equilibrium'")
-    return merged
-
-
-def row_columns(config=None):
-    """The columns of a measures row under the ``analysis:`` configuration ``config``, in order."""
-    return MEASURE_COLUMNS + window_fit_columns(check_config(config)["fits"])
+def row_columns(options=None):
+    """The columns of a measures row under ``options`` (``AnalysisOptions``, or an ``analysis:`` section), in
+    order."""
+    return MEASURE_COLUMNS + window_fit_columns(dict(AnalysisOptions.from_section(options).fits))
 
 
 def _put(row, name, measure):
@@ -98,54 +74,54 @@ def _run_state(trajectory, params):
                 run_status=str(params.get("run_status", params.get("status", ""))))
 
 
-def _t_star(trajectory, params, cfg, run_status):
-    zm_final = params.get("zm_equilibrium") if cfg["final_value"] == "equilibrium" else None
+def _t_star(trajectory, params, options: AnalysisOptions, run_status):
+    zm_final = params.get("zm_equilibrium") if options.final_value == "equilibrium" else None
     if run_status not in ("", "equilibrium"):
         return fail(f"the run ended with status {run_status!r}, not at an equilibrium")
-    if cfg["final_value"] == "equilibrium" and zm_final is None:
+    if options.final_value == "equilibrium" and zm_final is None:
         return fail("final_value is 'equilibrium' but params has no zm_equilibrium")
-    return t_star(trajectory, fraction=cfg["t_star_fraction"], zm_final=zm_final,
-                  settled_exponent=cfg["settled_exponent"], smoothing=cfg["exponent_smoothing"])
+    return t_star(trajectory, fraction=options.t_star_fraction, zm_final=zm_final,
+                  settled_exponent=options.settled_exponent, smoothing=options.exponent_smoothing)
 
 
-def measures_row(trajectory, params, config=None):
-    """All measures of one case as a flat dict with the columns ``row_columns(config)``.
+def measures_row(trajectory, params, options=None):
+    """All measures of one case as a flat dict with the columns ``row_columns(options)``.
 
     ``params`` holds E, B, k and, when dimensional, length (m), h0 (m), tau_r (s), tau_ve (s), fluid;
     optionally case, run_status (the solver's verdict on the run, copied through so that a run stopped by
     a failure is not read as settled) and zm_equilibrium (the static equilibrium Zm used when config
-    final_value is 'equilibrium'; see ``measures.matching_equilibrium``). ``config`` holds the ``analysis:`` keys
-    (``ANALYSIS_DEFAULTS``). Times are in units of tau_ve; *_s columns are in seconds (NaN without tau_ve) and
-    *_over_tau_r in units of tau_r (tau_ve = B^2 E tau_r).
+    final_value is 'equilibrium'; see ``measures.matching_equilibrium``). ``options``: an ``AnalysisOptions``
+    (or an ``analysis:`` section, built into one; None: the defaults). Times are in units of tau_ve; *_s
+    columns are in seconds (NaN without tau_ve) and *_over_tau_r in units of tau_r (tau_ve = B^2 E tau_r).
     """
-    cfg = check_config(config)
+    options = AnalysisOptions.from_section(options)
     E, B, k = float(params["E"]), float(params["B"]), float(params.get("k", 0.0))
     row = {"case": params.get("case", ""), "E": E, "B": B, "k": k, "B2E": B * B * E}
     for key in ("length", "h0", "fluid", "tau_r", "tau_ve"):
         row[key] = params.get(key, math.nan if key != "fluid" else "")
-    row.update({key: cfg[key] for key in ROW_CONFIG_KEYS})
+    row.update({key: getattr(options, key) for key in ROW_CONFIG_KEYS})
     row.update(_run_state(trajectory, params))
     row["exponent_source"] = "speed" if _speed_is_finite(trajectory) else "finite_difference"
-    row["final_exponent"] = final_exponent(trajectory, smoothing=cfg["exponent_smoothing"])
+    row["final_exponent"] = final_exponent(trajectory, smoothing=options.exponent_smoothing)
 
-    ts = _t_star(trajectory, params, cfg, row["run_status"])
+    ts = _t_star(trajectory, params, options, row["run_status"])
     _put(row, "t_star", ts)
     row["zm_final"] = ts.details.get("zm_final", math.nan)
     row["zm_final_source"] = ts.details.get("zm_final_source", "")
     row["t_star_over_tau_r"] = ts.value * B * B * E
 
-    tp = t_prime(trajectory, params, departure=cfg["t_prime_departure"], t_min=cfg["t_prime_t_min"])
+    tp = t_prime(trajectory, params, departure=options.t_prime_departure, t_min=options.t_prime_t_min)
     _put(row, "t_prime", tp)
     row["t_prime_direction"] = tp.details.get("direction", "")
     row["zm_prime"] = tp.details.get("zm", math.nan)
     row["zm_prime_over_lec"] = row["zm_prime"] * E**0.25
 
-    _put(row, "t_contact", t_contact(trajectory, contact_gap=cfg["contact_gap"]))
+    _put(row, "t_contact", t_contact(trajectory, contact_gap=options.contact_gap))
     approach = closest_approach(trajectory)
     row["h_tip_min"], row["T_h_tip_min"] = approach.value, approach.details.get("T", math.nan)
-    tw = tau_wait(trajectory, run_status=row["run_status"], plateau_exponent=cfg["plateau_exponent"],
-                  settled_exponent=cfg["settled_exponent"], contact_gap=cfg["contact_gap"],
-                  smoothing=cfg["exponent_smoothing"])
+    tw = tau_wait(trajectory, run_status=row["run_status"], plateau_exponent=options.plateau_exponent,
+                  settled_exponent=options.settled_exponent, contact_gap=options.contact_gap,
+                  smoothing=options.exponent_smoothing)
     _put(row, "tau_wait", tw)
     row["n_plateaux"] = tw.details.get("n_plateaux", 0)
 
@@ -153,8 +129,8 @@ def measures_row(trajectory, params, config=None):
     tau_ve = float(tau_ve) if tau_ve is not None else math.nan
     for name in TIMES:
         row[f"{name}_s"] = row[name] * tau_ve if math.isfinite(tau_ve) else math.nan
-    row.update(window_fits(trajectory, E, cfg["fits"]))
+    row.update(window_fits(trajectory, E, dict(options.fits)))
     return row
 
 
-__all__ = ["ANALYSIS_DEFAULTS", "MEASURE_COLUMNS", "TIMES", "check_config", "row_columns", "measures_row"]
+__all__ = ["MEASURE_COLUMNS", "TIMES", "row_columns", "measures_row"]

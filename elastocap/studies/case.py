@@ -14,6 +14,7 @@ import pandas as pd
 
 from elastocap.analysis.measures import matching_equilibrium, rigid_curve
 from elastocap.analysis.measures_row import measures_row
+from elastocap.analysis.options import AnalysisOptions
 from elastocap.dynamics.contact import INTERIOR_CONTACT_GAP
 from elastocap.statics.api import equilibria
 from elastocap.statics.collocation import solve_film_continued
@@ -45,7 +46,7 @@ def _film_static(run: dict, status: str, is_film: bool) -> dict:
     return out
 
 
-def case_measures(trajectory: pd.DataFrame, result: dict, events: pd.DataFrame, analysis: dict,
+def case_measures(trajectory: pd.DataFrame, result: dict, events: pd.DataFrame, analysis: AnalysisOptions,
                   *, case: str, allow_tensile: bool = False) -> dict:
     """The measures row of one case (``result`` is the run's result.json: status, message, run), with the columns
     ``measures_row.row_columns(analysis)`` then ``CASE_COLUMNS``."""
@@ -58,7 +59,7 @@ def case_measures(trajectory: pd.DataFrame, result: dict, events: pd.DataFrame, 
     match = matching_equilibrium(statics, run["E"], run["B"], zm_end) if len(statics) and not is_film else None
     if match is not None and not match.reason:
         params["zm_equilibrium"] = match.value
-    row = measures_row(trajectory, params, dict(analysis))
+    row = measures_row(trajectory, params, analysis)
     if result["status"] == "interior_contact" and len(trajectory) and not np.isfinite(row["t_contact"]):
         row.update(t_contact=float(trajectory["T"].iloc[-1]), t_contact_reason="",
                    t_contact_note=f"interior contact (gap {INTERIOR_CONTACT_GAP:g} above open tips)")

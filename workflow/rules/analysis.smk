@@ -283,9 +283,8 @@ rule paper_comparison:
     params:
         figures=canonical({k: config["figures"][k] for k in ("fig4_cases", "fig6_case", "fig6_touching_case")}),
         default_delta=config["dynamics"]["solver"]["delta"],
-        t_prime_departure=config["analysis"]["t_prime_departure"],
         examples=config["statics"]["examples"],
-        early_window=config["analysis"]["fits"].get("early"),
+        analysis=canonical(config["analysis"]),
         code=ANALYSIS_CODE,
     log:
         "logs/analysis/paper_comparison.log",

@@ -1,5 +1,6 @@
 from _common import setup_log
 from elastocap.analysis.comparison import comparison_table, computed_values, to_markdown
+from elastocap.analysis.options import AnalysisOptions
 from elastocap.io import read_table, write_table, write_text
 
 log = setup_log(snakemake)
@@ -12,9 +13,8 @@ values = computed_values(regime_map=read_table(inp.regime_map), example_profiles
                          contact_threshold=read_table(inp.contact_threshold),
                          conventions=read_table(inp.conventions), power_laws=read_table(inp.power_laws),
                          t_prime_fits=read_table(inp.t_prime_fits), film_thickness=read_table(inp.film_thickness),
-                         early_window=snakemake.params.early_window,
+                         analysis=AnalysisOptions.from_section(snakemake.params.analysis),
                          default_delta=snakemake.params.default_delta, touching_case=figures["fig6_touching_case"],
-                         t_prime_departure=snakemake.params.t_prime_departure,
                          t_prime_exponent=read_table(inp.t_prime_exponent),
                          tanner_sensitivity=read_table(inp.tanner_sensitivity),
                          viscosity_collapse=read_table(inp.viscosity_collapse),

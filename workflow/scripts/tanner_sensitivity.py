@@ -3,6 +3,7 @@ import math
 import pandas as pd
 
 from _common import setup_log
+from elastocap.analysis.options import AnalysisOptions
 from elastocap.studies.case import case_measures
 from elastocap.analysis.comparison import threshold_row_at_B
 from elastocap.analysis.tanner_sensitivity import CHECK_COLUMNS, COLUMNS, compare_runs, compare_thresholds, verdict, \
@@ -11,6 +12,7 @@ from elastocap.io import read_json, read_table, write_table
 
 log = setup_log(snakemake)
 inp, par = snakemake.input, snakemake.params
+analysis = AnalysisOptions.from_section(par.analysis)
 reference = read_table(inp.measures).set_index("case")
 
 
@@ -20,7 +22,7 @@ def load(trajectories, results, events, defaults=None):
         trajectory, result, ev = read_table(traj), read_json(result), read_table(ev)
         own = float(gamma) == float(par.own_gamma[case])
         m = (defaults.loc[case].to_dict() if own and defaults is not None else
-             case_measures(trajectory, result, ev, par.analysis, case=case, allow_tensile=par.allow_tensile))
+             case_measures(trajectory, result, ev, analysis, case=case, allow_tensile=par.allow_tensile))
         runs[(case, float(gamma))] = (trajectory, m)
     return runs
 
