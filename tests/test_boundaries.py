@@ -18,7 +18,8 @@ from elastocap.grids import grid_axis
 from elastocap.dynamics.status import RunStatus
 from elastocap.statics import exact
 from elastocap.studies import boundaries as bd
-from elastocap.studies.dynamic_map import map_options, map_points, run_chunk
+from elastocap.studies.dynamic_map import map_points, run_chunk
+from elastocap.studies.options import BoundaryOptions, MapOptions
 from elastocap.io import read_table, write_table
 
 MAP = yaml.safe_load((ROOT / "config/config.yaml").read_text())["dynamics"]["map"]
@@ -42,7 +43,7 @@ class Synthetic(bd.RowTracer):
 
 
 def synthetic_row(E_axis, rel_tol=0.005, fails=(0.0, 0.0)):
-    tracer = Synthetic(2.0, {}, None, rel_tol=rel_tol)
+    tracer = Synthetic(2.0, MapOptions(boundaries=BoundaryOptions(rel_tol=rel_tol)), None)
     tracer.fails = fails
     for E in E_axis:
         tracer.run(E)
@@ -130,8 +131,8 @@ def test_the_contact_crossing_is_the_same_at_41_and_81_nodes(lo):
                            "B": {"min": 2.0, "max": 2.0, "n": 1}}}
     located = {}
     for n in (41, 81):
-        c = {**cfg, "n_nodes": n}
-        crossings, runs = bd.trace_rows([2.0], c, map_options(c, {}), rel_tol=MAP["boundaries"]["rel_tol"])
+        options = MapOptions.from_section({**cfg, "n_nodes": n})
+        crossings, runs = bd.trace_rows([2.0], options, options.solver_options({}))
         assert list(crossings["kind"]) == ["contact"] and (crossings["status"] == "ok").all(), crossings
         assert runs["run_status"].isin(["equilibrium", "filled"]).all()
         located[n] = crossings.iloc[0]
@@ -178,7 +179,9 @@ def test_a_map_chunk_killed_mid_run_reruns_to_the_same_table(tmp_path):
         assert again.returncode == 0, out[-3000:]
     rerun = read_table(workdir / CHUNK)
     cfg = {**yaml.safe_load((ROOT / "config/config.yaml").read_text())["dynamics"]["map"], **KILL_MAP}
-    write_table(run_chunk(map_points(cfg), map_options(cfg, config["dynamics"]["solver"])), tmp_path / "results" / "clean.parquet")
+    options = MapOptions.from_section(cfg)
+    write_table(run_chunk(map_points(options), options.solver_options(config["dynamics"]["solver"])),
+                tmp_path / "results" / "clean.parquet")
     clean = read_table(tmp_path / "results" / "clean.parquet")
     assert len(rerun) == 4 and rerun["run_status"].isin(["equilibrium", "filled"]).all()
     pd.testing.assert_frame_equal(rerun.drop(columns="cpu_s"), clean.drop(columns="cpu_s"))

@@ -67,3 +67,47 @@ def test_cli_node_ranges_are_the_schema_ranges(parse, section):
     spec = SCHEMA[section[0]]["properties"][section[1]]["properties"]["n_nodes"]
     lo, hi = spec["minimum"], spec["maximum"]
     assert [_accepts(parse, v) for v in (lo - 1, lo, hi, hi + 1)] == [False, True, True, False]
+
+
+def test_map_and_boundary_defaults_are_the_schema_defaults():
+    """dynamics.map and its boundaries in the schema describe exactly MapOptions and BoundaryOptions, with the
+    same defaults; the map's contact physics defaults are dynamics.contact_model's."""
+    from elastocap.dynamics import contact_model
+    from elastocap.studies.options import DEFAULTS, BoundaryOptions, MapOptions
+
+    section = SCHEMA["dynamics"]["properties"]["map"]
+    spec = section["properties"]
+    assert set(spec) == set(f.name for f in dataclasses.fields(MapOptions))
+    defaults = DEFAULTS.as_dict()
+    for name, value in spec.items():
+        if name != "boundaries":
+            assert value["default"] == defaults[name], name
+    assert (DEFAULTS.contact, DEFAULTS.delta) == (contact_model.DEFAULT_CONTACT, contact_model.DEFAULT_DELTA)
+    assert spec["contact"]["enum"] == list(contact_model.CONTACT_MODELS)
+    boundaries = spec["boundaries"]["properties"]
+    assert set(boundaries) == set(f.name for f in dataclasses.fields(BoundaryOptions))
+    for name, value in boundaries.items():
+        assert value["default"] == defaults["boundaries"][name], name
+    assert MapOptions.from_section(section["default"]) == DEFAULTS
+    assert MapOptions.from_section({"boundaries": spec["boundaries"]["default"]}) == DEFAULTS
+
+
+def test_map_options_are_built_once_from_the_section():
+    from elastocap.studies.options import DEFAULTS, MapOptions
+
+    options = MapOptions.from_section({"grid": {"E": {"min": 2.0, "max": 60.0, "n": 3},
+                                                "B": {"min": 1.5, "max": 4.0, "n": 2, "spacing": "linear"}},
+                                       "n_nodes": 21, "boundaries": {"extra_B": [3.0], "rel_tol": 0.01}})
+    E, B = options.grid.points()
+    assert E.size == 6 and B[-1] == 4.0 and options.boundaries.extra_B == (3.0,)
+    assert options.boundaries.chunks == DEFAULTS.boundaries.chunks and options.rtol == DEFAULTS.rtol
+    solver = options.solver_options({"rtol": 1e-6, "max_steps": 7, "contact": "sharp", "delta": 0.02})
+    assert (solver.n_nodes, solver.rtol, solver.max_steps) == (21, DEFAULTS.rtol, 7)
+    for section, key in (({"gird": {}}, "dynamics.map.gird"),
+                         ({"boundaries": {"reltol": 0.1}}, "dynamics.map.boundaries.reltol"),
+                         ({"grid": {"E": {"min": 1, "max": 2, "n": 2, "spcing": "log"}}}, "dynamics.map.grid.E.spcing")):
+        with pytest.raises(ValueError, match=key.replace(".", r"\.")):
+            MapOptions.from_section(section)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        options.n_nodes = 81
+    hash(options)

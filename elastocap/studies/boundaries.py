@@ -27,22 +27,23 @@ edge, the smallest E with a regime-III equilibrium, each by bisection in ln E on
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
 
-from elastocap.grids import grid_axis
 from elastocap.statics import exact
 from elastocap.statics.branch import REGIME_ORDER
 from elastocap.statics.edge import regime_I_upper_edge
+from elastocap.dynamics.options import SolverOptions
 from elastocap.studies.dynamic_map import (AT_REST, COLUMNS as MAP_COLUMNS, as_table, end_label, points_at, relate,
                                            run_point, statics_at)
+from elastocap.studies.options import MapOptions
 
 FAMILIES = ("contact", "coalescence", "final", "relation")
 COLUMNS = ["B", "kind", "E_below", "E_above", "E_boundary", "outcome_below", "outcome_above", "n_runs", "status",
            "reason"]
 RUN_COLUMNS = MAP_COLUMNS + ["role"]
-REL_TOL = 0.005
 EDGE_COLUMNS = ["B", "static_I_upper", "static_I_upper_status", "static_II_III", "static_II_III_status"]
 
 
@@ -75,9 +76,9 @@ def bracket_width(E_lo: float, E_hi: float) -> float:
 class RowTracer:
     """The runs of one B row (cached by E) and the bisection of its crossings."""
 
-    def __init__(self, B: float, cfg: dict, options, allow_tensile=False, rel_tol=REL_TOL):
-        self.B, self.cfg, self.options = float(B), cfg, options
-        self.allow_tensile, self.rel_tol = allow_tensile, rel_tol
+    def __init__(self, B: float, options: MapOptions, solver: SolverOptions | None, allow_tensile=False):
+        self.B, self.options, self.solver = float(B), options, solver
+        self.allow_tensile, self.rel_tol = allow_tensile, options.boundaries.rel_tol
         self.rows: dict[float, dict] = {}
         self.runs: list[dict] = []
 
@@ -86,8 +87,8 @@ class RowTracer:
 
     def run(self, E: float) -> dict:
         if E not in self.rows:
-            point = points_at([E], [self.B], self.cfg).iloc[0].to_dict()
-            row = run_point(point, self.options) | {"role": "bisection"}
+            point = points_at([E], [self.B], self.options).iloc[0].to_dict()
+            row = run_point(point, self.solver) | {"role": "bisection"}
             self.runs.append(row)
             self.add(row)
         return self.rows[E]
@@ -171,33 +172,39 @@ def _family(kind_name: str) -> str:
     return "final" if kind_name.startswith("final_") else kind_name
 
 
-def boundary_rows(cfg: dict) -> np.ndarray:
+def boundary_rows(options: MapOptions) -> np.ndarray:
     """The B rows traced: the map's B axis and ``boundaries.extra_B`` (sorted, without repeats)."""
-    rows = list(grid_axis(cfg["grid"]["B"]))
-    for B in cfg.get("boundaries", {}).get("extra_B", []):
+    options = MapOptions.from_section(options)
+    rows = list(options.grid.B.values())
+    for B in options.boundaries.extra_B:
         if not np.any(np.isclose(rows, B, rtol=1e-9, atol=0.0)):
             rows.append(float(B))
     return np.array(sorted(rows))
 
 
-def trace_rows(B_rows, cfg: dict, options, map_table: pd.DataFrame | None = None, *, allow_tensile=False,
-               rel_tol=REL_TOL) -> tuple[pd.DataFrame, pd.DataFrame]:
+def trace_rows(B_rows, options: MapOptions, solver: SolverOptions, map_table: pd.DataFrame | None = None, *,
+               allow_tensile=False, rel_tol=None) -> tuple[pd.DataFrame, pd.DataFrame]:
     """The crossings (``COLUMNS``) of each B row and every run made for them (``RUN_COLUMNS``; role ``row`` for
-    a row's own points where the map has no such row, ``bisection`` for the rest). The row's points are the
-    map's E axis; their runs are taken from ``map_table`` where it has the row."""
-    E_axis = grid_axis(cfg["grid"]["E"])
+    a row's own points where the map has no such row, ``bisection`` for the rest), each run with ``solver``
+    (``MapOptions.solver_options``) and bisected to ``rel_tol`` (None: ``options.boundaries.rel_tol``;
+    ``options`` may be a ``dynamics.map`` section). The row's points are the map's E axis; their runs are
+    taken from ``map_table`` where it has the row."""
+    options = MapOptions.from_section(options)
+    if rel_tol is not None:
+        options = options.updated(boundaries=replace(options.boundaries, rel_tol=rel_tol))
+    E_axis = options.grid.E.values()
     crossings, runs = [], []
     for B in B_rows:
-        tracer = RowTracer(B, cfg, options, allow_tensile, rel_tol)
+        tracer = RowTracer(B, options, solver, allow_tensile)
         known = map_table[np.isclose(map_table["B"], B, rtol=1e-12, atol=0.0)] if map_table is not None else None
         if known is not None and len(known) == len(E_axis):
             for row in known.sort_values("E").to_dict("records"):
                 tracer.add(row)
         else:
-            points = points_at(E_axis, np.full(E_axis.size, float(B)), cfg)
+            points = points_at(E_axis, np.full(E_axis.size, float(B)), options)
             statics = statics_at(points["E"], points["B"], allow_tensile)
             for point, static in zip(points.to_dict("records"), statics):
-                row = relate(run_point(point, options), static) | {"role": "row"}
+                row = relate(run_point(point, solver), static) | {"role": "row"}
                 tracer.runs.append(row)
                 tracer.add(row)
         E_row = sorted(tracer.rows)

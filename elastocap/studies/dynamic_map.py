@@ -1,6 +1,6 @@
 """The dynamic regime map: where the dynamics end over the (E, B) plane, beside the statics.
 
-Each point of a grid (the statics grid's form, ``config.grid_points``) is one run of ``dynamics.simulate`` to
+Each point of a grid (``options.MapOptions.grid``, the statics grid's form) is one run of ``dynamics.simulate`` to
 rest (or to the clamp), with k = Gamma h0 / (3 E l) at each point from ``tanner_gamma`` and ``aspect`` = h0/l
 (or a fixed ``k``). From the trajectory alone (``analysis.measures``): the final regime (film states carry the
 sharp labels of ``contact.film_regime``), whether the sheets touched on the way (``touched``: the label reached
@@ -28,12 +28,12 @@ import numpy as np
 import pandas as pd
 
 from elastocap.analysis.measures import CONTACT_REGIMES, matching_equilibrium, t_contact, t_star, tau_wait
-from elastocap.grids import grid_points
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
 from elastocap.params import tanner_constant
 from elastocap.statics.grid import solve_points
+from elastocap.studies.options import MapOptions
 
 MATCH_TOL = 0.02
 """Largest |Zm_end - Zm_static| for a run to count as ending on a static branch (film states sit O(delta) from
@@ -49,27 +49,30 @@ COLUMNS = ["point", "E", "B", "k", "contact", "delta", "run_status", "reason", "
 STATIC_COLUMNS = ["static_regime", "static_zm", "static_regimes", "n_static", "dzm_static", "relation"]
 
 
-def map_points(cfg: dict) -> pd.DataFrame:
-    """The grid of ``dynamics.map`` (E varying fastest), with k at each point."""
-    E, B = grid_points(cfg["grid"])
-    return points_at(E, B, cfg)
+def map_points(options: MapOptions) -> pd.DataFrame:
+    """The map's grid (E varying fastest), with k at each point (``options`` may be a ``dynamics.map``
+    section)."""
+    options = MapOptions.from_section(options)
+    E, B = options.grid.points()
+    return points_at(E, B, options)
 
 
-def points_at(E, B, cfg: dict) -> pd.DataFrame:
+def points_at(E, B, options: MapOptions) -> pd.DataFrame:
     """Map points at the given (E, B) pairs with the map's k, contact model and delta (``point`` numbered 0..)."""
+    options = MapOptions.from_section(options)
     E, B = np.asarray(E, dtype=float), np.asarray(B, dtype=float)
-    if cfg.get("k") is not None:
-        k = np.full(E.size, float(cfg["k"]))
+    if options.k is not None:
+        k = np.full(E.size, float(options.k))
     else:
-        k = np.array([tanner_constant(e, cfg["aspect"], cfg["tanner_gamma"]) for e in E])
-    film = cfg["contact"] == "film"
-    return pd.DataFrame({"point": np.arange(E.size), "E": E, "B": B, "k": k, "contact": cfg["contact"],
-                         "delta": cfg["delta"] if film else math.nan})
+        k = np.array([tanner_constant(e, options.aspect, options.tanner_gamma) for e in E])
+    film = options.contact == "film"
+    return pd.DataFrame({"point": np.arange(E.size), "E": E, "B": B, "k": k, "contact": options.contact,
+                         "delta": options.delta if film else math.nan})
 
 
-def map_options(cfg: dict, solver: dict) -> SolverOptions:
-    """The solver options of every map and boundary run: ``dynamics.solver`` with the map's n_nodes and rtol."""
-    return SolverOptions.from_section(solver, n_nodes=cfg["n_nodes"], rtol=cfg["rtol"])
+def map_options(section: dict, solver: dict) -> SolverOptions:
+    """The solver options of the map's runs from a ``dynamics.map`` section (``MapOptions.solver_options``)."""
+    return MapOptions.from_section(section).solver_options(solver)
 
 
 def statics_at(E, B, allow_tensile=False) -> list[pd.DataFrame]:

@@ -1,0 +1,136 @@
+"""The settings of the dynamic regime map and of its boundary tracing (the ``dynamics.map`` configuration
+section and its ``boundaries`` subsection) and their defaults: the one source read by ``dynamic_map`` and
+``boundaries`` (the schema's sections are checked against them by a test). Built once, by
+``MapOptions.from_section``, where the section enters."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, field, fields, replace
+
+import numpy as np
+
+from elastocap.dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DEFAULT_DELTA
+from elastocap.dynamics.options import SolverOptions
+from elastocap.grids import grid_axis, grid_points
+
+
+def _known(cls, section, where: str) -> dict:
+    """``section`` as a dict, refused with a message naming every key ``cls`` has no field for."""
+    section = dict(section or {})
+    unknown = sorted(set(section) - {f.name for f in fields(cls)})
+    if unknown:
+        raise ValueError(f"unknown keys {', '.join(f'{where}.{k}' for k in unknown)}; "
+                         f"known: {sorted(f.name for f in fields(cls))}")
+    return section
+
+
+@dataclass(frozen=True)
+class Axis:
+    """One grid axis: ``n`` values from ``min`` to ``max``, evenly spaced in ``log`` or ``linear``."""
+
+    min: float
+    max: float
+    n: int
+    spacing: str = "log"
+
+    def values(self) -> np.ndarray:
+        return grid_axis(asdict(self))
+
+
+@dataclass(frozen=True)
+class Grid:
+    """The map's (E, B) grid."""
+
+    E: Axis
+    B: Axis
+
+    @classmethod
+    def from_section(cls, section, where="dynamics.map.grid") -> "Grid":
+        section = _known(cls, section, where)
+        return cls(**{name: Axis(**_known(Axis, axis, f"{where}.{name}")) for name, axis in section.items()})
+
+    def points(self) -> tuple[np.ndarray, np.ndarray]:
+        """Flattened (E, B), E varying fastest (``grids.grid_points``)."""
+        return grid_points(self.as_dict())
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class BoundaryOptions:
+    """The map's boundaries traced (``studies.boundaries``): on every B row of the map and ``extra_B``, each
+    pair of neighbouring points whose outcome differs is bisected in ln E until the bracket
+    (E_above - E_below) / E_boundary is below ``rel_tol``; the rows split into ``chunks`` jobs."""
+
+    enabled: bool = True
+    rel_tol: float = 0.005
+    extra_B: tuple[float, ...] = (2.0, 4.0)
+    chunks: int = 8
+
+    @classmethod
+    def from_section(cls, section, where="dynamics.map.boundaries") -> "BoundaryOptions":
+        section = _known(cls, section, where)
+        if "extra_B" in section:
+            section["extra_B"] = tuple(section["extra_B"])
+        return cls(**section)
+
+
+DEFAULT_GRID = Grid(E=Axis(min=1.0, max=300.0, n=48), B=Axis(min=1.2, max=8.0, n=32))
+
+
+@dataclass(frozen=True)
+class MapOptions:
+    """The dynamic regime map (``studies.dynamic_map``): one run to rest per point of ``grid``, with
+    k = Gamma h0 / (3 E l) from ``tanner_gamma`` and ``aspect`` = h0 / l (or the fixed ``k``), the contact
+    model ``contact`` with film thickness ``delta`` (physics, defaults of ``dynamics.contact_model``), at
+    ``n_nodes`` and ``rtol`` (the rest of the solver options from ``dynamics.solver``), split into ``chunks``
+    jobs; ``boundaries`` for the boundary tracing."""
+
+    enabled: bool = True
+    grid: Grid = DEFAULT_GRID
+    aspect: float = 0.0072
+    tanner_gamma: float = 60
+    k: float | None = None
+    contact: str = DEFAULT_CONTACT
+    delta: float = DEFAULT_DELTA
+    n_nodes: int = 41
+    rtol: float = 1.0e-5
+    chunks: int = 16
+    boundaries: BoundaryOptions = field(default_factory=BoundaryOptions)
+
+    def __post_init__(self):
+        if self.contact not in CONTACT_MODELS:
+            raise ValueError(f"dynamics.map.contact must be one of {list(CONTACT_MODELS)}, got {self.contact!r}")
+
+    @classmethod
+    def from_section(cls, section, where="dynamics.map") -> "MapOptions":
+        """The options of a ``dynamics.map`` section (missing keys take the defaults; ``boundaries`` may be
+        absent, as in the map rule's params); an unknown key raises ``ValueError`` naming it. Options are
+        returned as they are."""
+        if isinstance(section, cls):
+            return section
+        section = _known(cls, section, where)
+        if "grid" in section:
+            section["grid"] = Grid.from_section(section["grid"], f"{where}.grid")
+        if "boundaries" in section:
+            section["boundaries"] = BoundaryOptions.from_section(section["boundaries"], f"{where}.boundaries")
+        return cls(**section)
+
+    def solver_options(self, solver: dict) -> SolverOptions:
+        """The solver options of every map and boundary run: the ``dynamics.solver`` section with the map's
+        n_nodes and rtol."""
+        return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol)
+
+    def updated(self, **changes) -> "MapOptions":
+        return replace(self, **changes)
+
+    def as_dict(self) -> dict:
+        out = asdict(self)
+        out["boundaries"]["extra_B"] = list(out["boundaries"]["extra_B"])
+        return out
+
+
+DEFAULTS = MapOptions()
+
+__all__ = ["Axis", "Grid", "BoundaryOptions", "MapOptions", "DEFAULT_GRID", "DEFAULTS"]
