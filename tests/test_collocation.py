@@ -144,10 +144,13 @@ def test_regime_three_domain_violation_is_reported():
 
 
 def test_newton_divergence_inside_batch_is_reported():
-    r = col.polish("III", np.full(3, 192.0), 3.9, [0.66, 0.3, 0.66], [0.28, 0.29, 0.28])
-    np.testing.assert_array_equal(r.converged, [True, False, True])
-    assert r.status[1] == "max_iter" and r.iterations[1] == col.MAX_ITER
-    assert r.zm[0] == r.zm[2]
+    # at 4 nodes the middle guess runs out of iterations, at 8 (the default) its iterates overflow first
+    for n_nodes, status in ((4, "max_iter"), (8, "nonfinite")):
+        r = col.polish("III", np.full(3, 192.0), 3.9, [0.66, 0.3, 0.66], [0.28, 0.29, 0.28], n_nodes=n_nodes)
+        np.testing.assert_array_equal(r.converged, [True, False, True])
+        assert r.status[1] == status and r.status[0] == r.status[2] == "ok"
+        assert r.zm[0] == r.zm[2]
+    assert col.polish("III", 192.0, 3.9, 0.3, 0.29, n_nodes=4).iterations[0] == col.MAX_ITER
 
 
 def test_far_guesses_fail_visibly_or_land_on_a_true_root():

@@ -43,11 +43,13 @@ def test_analysis_options_are_built_once_from_the_section():
     hash(options)
 
 
-def test_collocation_node_range_is_the_schema_range():
+def test_collocation_node_range_and_default_are_the_schema_ones():
     from elastocap.statics.api import COLLOCATION_NODES
+    from elastocap.statics.collocation import DEFAULT_NODES
 
     spec = SCHEMA["statics"]["properties"]["collocation"]["properties"]["n_nodes"]
     assert (spec["minimum"], spec["maximum"]) == COLLOCATION_NODES
+    assert spec["default"] == DEFAULT_NODES
 
 
 def _accepts(parse, value):

@@ -40,7 +40,9 @@ from elastocap.discretization import chebyshev as cheb
 from elastocap.model import REGIMES, disjoining_pressure
 
 REGIMES_AND_FILM = REGIMES + ("film",)
-DEFAULT_NODES = 4
+DEFAULT_NODES = 8
+"""Chebyshev nodes per region when a caller gives none: the default of ``statics.collocation.n_nodes`` in the
+configuration (tested against the schema), so that the API, the CLI and the workflow verify alike."""
 DEFAULT_FILM_NODES = 64
 MAX_ITER = 50
 _CHUNK = 4096

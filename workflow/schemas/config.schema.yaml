@@ -76,7 +76,9 @@ properties:
         default: {}
         properties:
           n_nodes: {type: integer, minimum: 4, maximum: 200, default: 8,
-                    description: "Chebyshev nodes per region; 8 represent the quintic wet-region solution exactly"}
+                    description: "Chebyshev nodes per region of the verifying collocation (the default of every statics
+                      call, elastocap.statics.collocation.DEFAULT_NODES); the sharp wet-region solution is a
+                      quintic, which any n >= 2 reproduces up to rounding"}
           tol: {type: number, exclusiveMinimum: 0, maximum: 1.0e-2, default: 1.0e-11}
           threads: {type: integer, minimum: 1, maximum: 256, default: 1}
       agreement:
