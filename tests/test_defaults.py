@@ -113,3 +113,28 @@ def test_map_options_are_built_once_from_the_section():
     with pytest.raises(dataclasses.FrozenInstanceError):
         options.n_nodes = 81
     hash(options)
+
+
+def test_contact_threshold_defaults_are_the_schema_defaults():
+    """dynamics.contact_threshold in the schema describes exactly ContactThresholdOptions (its check
+    subsection ThresholdCheck), with the same defaults."""
+    from elastocap.studies.options import ContactThresholdOptions, ThresholdCheck
+
+    section = SCHEMA["dynamics"]["properties"]["contact_threshold"]
+    spec = section["properties"]
+    assert set(spec) == set(f.name for f in dataclasses.fields(ContactThresholdOptions))
+    assert set(spec["check"]["properties"]) == set(f.name for f in dataclasses.fields(ThresholdCheck))
+    defaults = ContactThresholdOptions().as_dict()
+    for name, value in spec.items():
+        if name != "check":
+            assert value["default"] == defaults[name], name
+    for name, value in spec["check"]["properties"].items():
+        assert value["default"] == defaults["check"][name], name
+    assert ContactThresholdOptions.from_section(section["default"]) == ContactThresholdOptions()
+    options = ContactThresholdOptions.from_section({"check": {"B": []}, "E_range": [6.0, 30.0]})
+    assert options.check.B == () and options.E_range == (6.0, 30.0) and options.check.n_nodes == 81
+    assert options.solver_options({"n_nodes": 81, "rtol": 1e-3}).n_nodes == options.n_nodes
+    for section, key in (({"t_end": 5.0}, "dynamics.contact_threshold.t_end"),
+                         ({"check": {"nodes": 81}}, "dynamics.contact_threshold.check.nodes")):
+        with pytest.raises(ValueError, match=key.replace(".", r"\.")):
+            ContactThresholdOptions.from_section(section)

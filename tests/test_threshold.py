@@ -7,6 +7,7 @@ import pytest
 
 from elastocap.dynamics.options import DEFAULTS
 from elastocap.studies.contact_threshold import Outcome, bisect_threshold, contact_threshold_curve
+from elastocap.studies.options import ContactThresholdOptions, ThresholdCheck
 
 
 def fake(E_c, undecided=()):
@@ -57,9 +58,9 @@ def test_a_run_that_decides_nothing_stops_the_row_with_its_status():
 
 def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():
     """The 0.1 % bracket found at 41 nodes, every run to rest, holds at 81 nodes (check_status "same")."""
-    table, runs = contact_threshold_curve([2.0], aspect=0.0072, tanner_gamma=60.0, E_range=[11.5, 12.5],
-                                          rel_tol=1e-3, options=DEFAULTS.updated(n_nodes=41, rtol=1e-6),
-                                          check_B=[2.0], check_n_nodes=81)
+    threshold = ContactThresholdOptions(aspect=0.0072, tanner_gamma=60.0, E_range=(11.5, 12.5), rel_tol=1e-3,
+                                        check=ThresholdCheck(B=(2.0,), n_nodes=81))
+    table, runs = contact_threshold_curve([2.0], threshold, DEFAULTS.updated(n_nodes=41, rtol=1e-6))
     row = table.iloc[0]
     assert row["status"] == "ok" and row["E_above"] / row["E_below"] <= 1.001
     assert row["check_status"] == "same", row["check_reason"]

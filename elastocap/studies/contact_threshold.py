@@ -13,7 +13,7 @@ safety bound) decides nothing: the bisection of its row stops there, with the ru
 Each B row is bisected in ln E until E_above / E_below <= 1 + rel_tol. The first row starts from the configured
 bracket; each next row from a narrow bracket around the curve extrapolated from the rows already done (widened
 until it holds, within the configured bracket), which is what makes a fine curve affordable. On the check rows
-the final bracket is run again at a second resolution (``check_n_nodes``): the threshold counts as found only
+the final bracket is run again at a second resolution (``check.n_nodes``): the threshold counts as found only
 where both resolutions give the same bracket.
 
 Where E_c(B) lies above the static regime-I edge (large B), the run just below E_c does not come to rest open:
@@ -34,6 +34,7 @@ from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
 from elastocap.params import tanner_constant
+from elastocap.studies.options import ContactThresholdOptions
 
 AT_REST = (RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.STALLED_SEALED)
 """End states of a run at rest (or filled): a run ending so without contact never touches."""
@@ -194,16 +195,19 @@ def _check_rows(B_values, check_B):
     return sorted({int(np.argmin(np.abs(lnB - math.log(b)))) for b in check_B})
 
 
-def contact_threshold_curve(B_rows, *, aspect, tanner_gamma, E_range, rel_tol, options: SolverOptions,
-                            bracket_width=0.02, contact="sharp", delta=None, check_B=(), check_n_nodes=81,
-                            sources=None):
-    """E_c(B) on every row of ``B_rows`` (module docstring). Returns (thresholds, runs): one row per B
-    (``THRESHOLD_COLUMNS``) and one per run (``RUN_COLUMNS``, ``role`` ``bisection`` or ``check``)."""
+def contact_threshold_curve(B_rows, threshold: ContactThresholdOptions, options: SolverOptions, *,
+                            contact="sharp", delta=None, sources=None):
+    """E_c(B) on every row of ``B_rows`` (module docstring) under ``threshold``, each run with ``options``
+    (``threshold.solver_options``; the check runs at ``threshold.check.n_nodes``). Returns (thresholds, runs):
+    one row per B (``THRESHOLD_COLUMNS``) and one per run (``RUN_COLUMNS``, ``role`` ``bisection`` or
+    ``check``)."""
+    aspect, tanner_gamma, E_range = threshold.aspect, threshold.tanner_gamma, threshold.E_range
+    check_B = threshold.check.B
     B_rows = [float(b) for b in B_rows]
     sources = list(sources) if sources is not None else ["map"] * len(B_rows)
     order = sorted(range(len(B_rows)), key=lambda i: B_rows[i])
     checked = {order[j] for j in _check_rows([B_rows[i] for i in order], check_B)} if check_B else set()
-    check_options = options.updated(n_nodes=check_n_nodes)
+    check_options = options.updated(n_nodes=threshold.check.n_nodes)
     rows, runs, done = [], [], []
     for i in order:
         B = B_rows[i]
@@ -212,8 +216,8 @@ def contact_threshold_curve(B_rows, *, aspect, tanner_gamma, E_range, rel_tol, o
             return run_outcome(E, B, aspect=aspect, tanner_gamma=tanner_gamma, options=opts, contact=contact,
                                delta=delta)
 
-        b = bisect_threshold(probe, E_lo=E_range[0], E_hi=E_range[1], rel_tol=rel_tol, guess=_guess(done, B),
-                             width=bracket_width)
+        b = bisect_threshold(probe, E_lo=E_range[0], E_hi=E_range[1], rel_tol=threshold.rel_tol,
+                             guess=_guess(done, B), width=threshold.bracket_width)
         lo, hi, below, above, status, reason = b.E_below, b.E_above, b.below, b.above, b.status, b.reason
         runs += [dict(asdict(o), role="bisection") for o in b.runs]
         E_c = math.sqrt(lo * hi) if status == "ok" else math.nan

@@ -1,7 +1,8 @@
-"""The settings of the dynamic regime map and of its boundary tracing (the ``dynamics.map`` configuration
-section and its ``boundaries`` subsection) and their defaults: the one source read by ``dynamic_map`` and
-``boundaries`` (the schema's sections are checked against them by a test). Built once, by
-``MapOptions.from_section``, where the section enters."""
+"""The settings of the studies of many runs and their defaults: the dynamic regime map and its boundary tracing
+(the ``dynamics.map`` configuration section and its ``boundaries`` subsection, ``MapOptions``) and the contact
+threshold (``dynamics.contact_threshold``, ``ContactThresholdOptions``): the one source read by
+``dynamic_map``, ``boundaries`` and ``contact_threshold`` (the schema's sections are checked against them by a
+test). Built once, by ``from_section``, where the section enters."""
 
 from __future__ import annotations
 
@@ -133,4 +134,66 @@ class MapOptions:
 
 DEFAULTS = MapOptions()
 
-__all__ = ["Axis", "Grid", "BoundaryOptions", "MapOptions", "DEFAULT_GRID", "DEFAULTS"]
+
+@dataclass(frozen=True)
+class ThresholdCheck:
+    """The final bracket of the rows nearest each ``B`` run again at ``n_nodes`` (the check_status column)."""
+
+    B: tuple[float, ...] = (1.2, 2.0, 8.0)
+    n_nodes: int = 81
+
+
+@dataclass(frozen=True)
+class ContactThresholdOptions:
+    """The contact threshold E_c(B) of the sharp model (``studies.contact_threshold``): bisected in ln E on
+    every B row of the map and ``extra_B`` until E_above / E_below <= 1 + ``rel_tol``, within ``E_range`` (the
+    first row's bracket), each next row from the extrapolated curve times (1 + ``bracket_width``)^(-1, +1);
+    Tanner with ``tanner_gamma`` and ``aspect`` = h0 / l; runs at ``n_nodes`` and ``rtol`` (the rest of the
+    solver options from ``dynamics.solver``); ``check`` for the second resolution."""
+
+    enabled: bool = True
+    extra_B: tuple[float, ...] = (2.0, 4.0)
+    aspect: float = 0.0072
+    tanner_gamma: float = 60
+    E_range: tuple[float, float] = (5.0, 40.0)
+    rel_tol: float = 1.0e-3
+    bracket_width: float = 5.0e-3
+    n_nodes: int = 41
+    rtol: float = 1.0e-6
+    check: ThresholdCheck = field(default_factory=ThresholdCheck)
+
+    @classmethod
+    def from_section(cls, section, where="dynamics.contact_threshold") -> "ContactThresholdOptions":
+        """The options of a ``dynamics.contact_threshold`` section (missing keys take the defaults); an unknown
+        key raises ``ValueError`` naming it. Options are returned as they are."""
+        if isinstance(section, cls):
+            return section
+        section = _known(cls, section, where)
+        for key in ("extra_B", "E_range"):
+            if key in section:
+                section[key] = tuple(section[key])
+        if "check" in section:
+            check = _known(ThresholdCheck, section["check"], f"{where}.check")
+            if "B" in check:
+                check["B"] = tuple(check["B"])
+            section["check"] = ThresholdCheck(**check)
+        return cls(**section)
+
+    def solver_options(self, solver: dict) -> SolverOptions:
+        """The solver options of the bisection runs: the ``dynamics.solver`` section with this n_nodes and
+        rtol."""
+        return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol)
+
+    def updated(self, **changes) -> "ContactThresholdOptions":
+        return replace(self, **changes)
+
+    def as_dict(self) -> dict:
+        out = asdict(self)
+        for key in ("extra_B", "E_range"):
+            out[key] = list(out[key])
+        out["check"]["B"] = list(out["check"]["B"])
+        return out
+
+
+__all__ = ["Axis", "Grid", "BoundaryOptions", "MapOptions", "DEFAULT_GRID", "DEFAULTS", "ThresholdCheck",
+           "ContactThresholdOptions"]
