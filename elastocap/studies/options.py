@@ -13,6 +13,10 @@ import numpy as np
 from elastocap.dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DEFAULT_DELTA
 from elastocap.dynamics.options import SolverOptions
 from elastocap.grids import grid_axis, grid_points
+from elastocap.params import TANNER_GAMMA
+
+FIG4B_ASPECT = 0.0072
+"""h0 / l of the paper's Fig. 4(b) sheets (the map's and the contact threshold's default)."""
 
 
 def _known(cls, section, where: str) -> dict:
@@ -90,8 +94,8 @@ class MapOptions:
 
     enabled: bool = True
     grid: Grid = DEFAULT_GRID
-    aspect: float = 0.0072
-    tanner_gamma: float = 60
+    aspect: float = FIG4B_ASPECT
+    tanner_gamma: float = TANNER_GAMMA
     k: float | None = None
     contact: str = DEFAULT_CONTACT
     delta: float = DEFAULT_DELTA
@@ -153,8 +157,8 @@ class ContactThresholdOptions:
 
     enabled: bool = True
     extra_B: tuple[float, ...] = (2.0, 4.0)
-    aspect: float = 0.0072
-    tanner_gamma: float = 60
+    aspect: float = FIG4B_ASPECT
+    tanner_gamma: float = TANNER_GAMMA
     E_range: tuple[float, float] = (5.0, 40.0)
     rel_tol: float = 1.0e-3
     bracket_width: float = 5.0e-3

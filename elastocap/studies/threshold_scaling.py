@@ -39,13 +39,13 @@ def eps_ladder(eps_min, eps_max, n):
     return [float(e) for e in np.geomspace(eps_min, eps_max, n)]
 
 
-def measure_run(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact, delta, fraction=0.99) -> dict:
+def measure_run(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact, delta) -> dict:
     """One run to rest at (E, B) and its near-threshold measures."""
     run = simulate(E, B, k=tanner_constant(E, aspect, tanner_gamma), contact=contact, delta=delta, options=options,
                    profile_times=[])
     tr = run.trajectory
     out = contact_outcome(run)
-    ts = t_star(tr, fraction=fraction)
+    ts = t_star(tr)
     tw = tau_wait(tr, run_status=str(run.status))
     first = t_contact(tr)
     return dict(E=float(E), touched=out["touched"], t_star=ts.value, t_star_reason=ts.reason, tau_wait=tw.value,
