@@ -10,7 +10,7 @@ import sys
 from . import params
 from .dynamics.api import simulate
 from .dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DEFAULT_DELTA
-from .dynamics.options import DEFAULTS
+from .dynamics.options import DEFAULTS, NODE_COUNTS
 from .params import parameters
 from .statics.api import COLLOCATION_NODES, equilibria
 
@@ -56,7 +56,7 @@ def integer_between(lo: int, hi: int):
 
 
 node_count = integer_between(*COLLOCATION_NODES)
-dynamic_node_count = integer_between(8, 4000)
+dynamic_node_count = integer_between(*NODE_COUNTS)
 step_count = integer_between(1, 10_000_000)
 
 

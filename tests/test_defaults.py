@@ -138,3 +138,23 @@ def test_contact_threshold_defaults_are_the_schema_defaults():
                          ({"check": {"nodes": 81}}, "dynamics.contact_threshold.check.nodes")):
         with pytest.raises(ValueError, match=key.replace(".", r"\.")):
             ContactThresholdOptions.from_section(section)
+
+
+def _n_nodes_specs(node, path=()):
+    """Every n_nodes of the schema's dynamics section (items of arrays included), with its path."""
+    if isinstance(node, dict):
+        for key, value in node.items():
+            if key == "n_nodes" and isinstance(value, dict):
+                yield path + (key,), value.get("items", value)
+            else:
+                yield from _n_nodes_specs(value, path + (key,))
+
+
+def test_every_dynamic_node_range_is_the_solver_range():
+    from elastocap.dynamics.options import NODE_COUNTS
+
+    root = load_schema(ROOT / "workflow/schemas/config.schema.yaml")
+    specs = list(_n_nodes_specs(root["properties"]["dynamics"])) + list(_n_nodes_specs(root["$defs"]["case"]))
+    assert len(specs) >= 6
+    for path, spec in specs:
+        assert (spec["minimum"], spec["maximum"]) == NODE_COUNTS, path

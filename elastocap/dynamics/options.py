@@ -59,3 +59,7 @@ class SolverOptions:
 
 
 DEFAULTS = SolverOptions()
+
+NODE_COUNTS = (8, 4000)
+"""The node counts on the wet region that every dynamic run accepts: the CLI's ``simulate --n-nodes`` and each
+``n_nodes`` of the configuration's dynamic sections (tested against the schema)."""
