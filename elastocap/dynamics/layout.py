@@ -98,6 +98,15 @@ class StateLayout:
             mask[self.izc] = True
         return mask
 
+    def error_groups(self) -> list[np.ndarray]:
+        """The unknowns of ``error_mask`` in groups whose local errors are judged separately (the RMS over a group,
+        the largest over the groups): the gap at the nodes, Zm, and Zc. Zm alone is its own group, so that its
+        error is not diluted by the many nodal gaps."""
+        groups = [np.arange(self.size)[self.field("H")], np.array([self.izm])]
+        if self.izc is not None:
+            groups.append(np.array([self.izc]))
+        return groups
+
     def unpack(self, y) -> State:
         """The unknowns by name (the node fields are views into ``y``)."""
         nodes = y[: self.izm].reshape(self.n_nodes, N_FIELDS)

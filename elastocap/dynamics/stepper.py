@@ -138,33 +138,57 @@ def high_order_error(ts, ys, a0):
     return -(prod / a0) * dd
 
 
-def lagrange(ts, ys, t):
-    """The polynomial through the points (ts, ys) evaluated at t."""
-    out = None
-    for j, (tj, yj) in enumerate(zip(ts, ys)):
+def lagrange_weights(ts, t):
+    """Weights w_j of the polynomial through the points at times ``ts``, evaluated at t: p(t) = sum_j w_j y_j."""
+    out = []
+    for j, tj in enumerate(ts):
         wj = 1.0
         for i, ti in enumerate(ts):
             if i != j:
                 wj *= (t - ti) / (tj - ti)
-        out = wj * yj if out is None else out + wj * yj
+        out.append(wj)
     return out
+
+
+def lagrange_derivative_weights(ts, t):
+    """Weights of the derivative at t of the polynomial through the points at times ``ts``:
+    w_j'(t) = w_j(t) sum_{i != j} 1 / (t - t_i) away from the nodes; at a node t = t_m the limits
+    w_m' = sum_{i != m} 1 / (t_m - t_i) and w_j' = (1 / (t_j - t_m)) prod_{i != j, m} (t_m - t_i) / (t_j - t_i)."""
+    d = [t - ti for ti in ts]
+    at = [m for m, dm in enumerate(d) if dm == 0.0]
+    if not at:
+        w = lagrange_weights(ts, t)
+        inverse = sum(1.0 / dm for dm in d)
+        return [wj * (inverse - 1.0 / dj) for wj, dj in zip(w, d)]
+    m = at[0]
+    out = []
+    for j, tj in enumerate(ts):
+        if j == m:
+            out.append(sum(1.0 / (tj - ti) for i, ti in enumerate(ts) if i != m))
+            continue
+        wj = 1.0 / (tj - ts[m])
+        for i, ti in enumerate(ts):
+            if i != j and i != m:
+                wj *= (ts[m] - ti) / (tj - ti)
+        out.append(wj)
+    return out
+
+
+def _combine(weights, ys):
+    out = weights[0] * ys[0]
+    for w, y in zip(weights[1:], ys[1:]):
+        out += w * y
+    return out
+
+
+def lagrange(ts, ys, t):
+    """The polynomial through the points (ts, ys) evaluated at t."""
+    return _combine(lagrange_weights(ts, t), ys)
 
 
 def lagrange_derivative(ts, ys, t):
     """The derivative at t of the polynomial through the points (ts, ys)."""
-    out = None
-    for j, (tj, yj) in enumerate(zip(ts, ys)):
-        wj = 0.0
-        for m, tm in enumerate(ts):
-            if m == j:
-                continue
-            term = 1.0 / (tj - tm)
-            for i, ti in enumerate(ts):
-                if i != j and i != m:
-                    term *= (t - ti) / (tj - ti)
-            wj += term
-        out = wj * yj if out is None else out + wj * yj
-    return out
+    return _combine(lagrange_derivative_weights(ts, t), ys)
 
 
 def _error_factor(h, hp, hpp):
@@ -189,7 +213,7 @@ class BDF2:
     (iterations), ``n_jacobians`` (linearisations), ``n_factorisations``.
     """
 
-    def __init__(self, problem, t0, y0, *, rtol=1e-6, atol=1e-9, error_mask=None, h0=None, h_min=1e-14,
+    def __init__(self, problem, t0, y0, *, rtol=1e-6, atol=1e-9, error_mask=None, error_groups=None, h0=None, h_min=1e-14,
                  h_max=math.inf, h_max_rel=math.inf, newton_tol=1e-10, max_newton=12, max_ratio=2.0,
                  history=None, max_order=2):
         self.problem = problem
@@ -197,6 +221,8 @@ class BDF2:
         n = y0.size
         self.mask = np.ones(n, bool) if error_mask is None else np.asarray(error_mask, bool)
         self._masked = np.flatnonzero(self.mask)
+        self._groups = ([np.asarray(g, dtype=np.int64) for g in error_groups] if error_groups is not None
+                        else [self._masked])
         self.atol = np.broadcast_to(np.asarray(atol, dtype=float), (n,))
         self.rtol, self.h_min, self.h_max, self.h_max_rel = rtol, h_min, h_max, h_max_rel
         self.newton_tol, self.max_newton, self.max_ratio = newton_tol, max_newton, max_ratio
@@ -256,14 +282,14 @@ class BDF2:
 
         First with the kept factorisation while a0 is within a factor ``REUSE`` of the a0 it was made with (the
         corrections are then scaled by 2 / (1 + a0 / a0_factor), as in SUNDIALS IDA); if that stalls, once more
-        from y0 with a matrix linearised at y0.
+        with a matrix linearised at the best iterate so far (the smallest relative residual; y0 if none).
         """
         p = self.problem
         result = (False, y0, None, math.inf)
         reusable = (self._fac is not None and not self._refresh and 1.0 / REUSE < a0 / self._fac_a0 < REUSE)
         self._refresh = False
         for fresh in ((False, True) if reusable else (True,)):
-            y = y0.copy()
+            y = result[1].copy() if result[3] < math.inf else y0.copy()
             if fresh:
                 self._linearise(t, y, a0 * p.g(t, y) + ghist)
                 try:
@@ -281,6 +307,7 @@ class BDF2:
         previous = math.inf
         rel = math.inf
         scale = None
+        best = (False, y, None, math.inf)
         for it in range(self.max_newton + 1):
             R, gy = p.bdf_residual(t, y, a0, ghist)
             gdot = a0 * gy + ghist
@@ -288,7 +315,7 @@ class BDF2:
                 scale = self._row_scale(y, gdot, np.abs(a0 * gy) + np.abs(ghist))
             rel = float(np.max(np.abs(R) / scale))
             if not rel < math.inf:
-                return False, y, gdot, math.inf
+                return best
             if rel < self.newton_tol:
                 if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
                     self._refresh = True
@@ -296,6 +323,8 @@ class BDF2:
                 return True, y, gdot, rel
             if it == 0:
                 first = rel
+            if rel < best[3]:
+                best = (False, y, gdot, rel)
             slow = rel > (10.0 if fresh else 0.3) * previous
             if it == self.max_newton or (it >= 1 and slow):
                 break
@@ -305,13 +334,16 @@ class BDF2:
             y = y - damping * dy
             if not (np.isfinite(dy.sum()) and p.admissible(t, y)):
                 break
-        return False, y, gdot, rel
+        return best
 
     # ---- one step --------------------------------------------------------------------------------------
     def _err_norm(self, e, y):
-        i = self._masked
-        r = e[i] / (self.atol[i] + self.rtol * np.abs(y[i]))
-        return math.sqrt(float(np.dot(r, r)) / i.size)
+        """The largest over the error groups of the RMS of e / (atol + rtol |y|) within the group."""
+        out = 0.0
+        for i in self._groups:
+            r = e[i] / (self.atol[i] + self.rtol * np.abs(y[i]))
+            out = max(out, math.sqrt(float(np.dot(r, r)) / i.size))
+        return out
 
     def _step_order(self):
         """Order of the next step: 1 from a single point, then 2; above 2 (``max_order`` > 2) the order chosen by
