@@ -16,6 +16,8 @@ import math
 import numpy as np
 import pandas as pd
 
+from elastocap.analysis.primitives import interpolate_zm
+
 COLUMNS = ["case", "E", "B", "k", "delta", "run_status", "t_contact", "t_coalesce", "t_zone_end", "zone_lifetime",
            "tau_wait", "tau_wait_reason", "t_star", "zm_end", "final_regime", "zm_film_static", "sharp_case",
            "sharp_run_status", "sharp_t_contact", "sharp_zm_end", "sharp_final_regime", "dzm_half_contact",
@@ -33,8 +35,8 @@ def _coalescence_and_zone_end(events):
 
 
 def _zm_at(trajectory, T):
-    tr = trajectory[np.isfinite(trajectory["T"])]
-    return float(np.interp(T, tr["T"], tr["zm"])) if len(tr) and T <= tr["T"].iloc[-1] else math.nan
+    """Zm at T (``primitives.interpolate_zm``: Hermite with the solver's speed); NaN past the run's end."""
+    return float(interpolate_zm(trajectory, [T])[0])
 
 
 def film_study(measures: pd.DataFrame, trajectories: dict, events: dict) -> pd.DataFrame:

@@ -85,17 +85,21 @@ def first_crossing(x, y, level, dydx=None):
 
 
 def interpolate_zm(trajectory, T):
-    """Zm of a trajectory at times ``T`` inside its sampled range: the monotone piecewise-cubic (PCHIP)
-    interpolant of its samples (``samples``: sorted, repeated times once); NaN outside the range."""
-    from scipy.interpolate import PchipInterpolator
+    """Zm of a trajectory at times ``T`` inside its sampled range (``samples``: sorted, repeated times once);
+    NaN outside the range. With the solver's speed ``dzm_dT`` finite at every sample, the cubic Hermite
+    interpolant of (Zm, dZm/dT) (error O(dT^4)); otherwise the monotone piecewise cubic (PCHIP) of Zm."""
+    from scipy.interpolate import CubicHermiteSpline, PchipInterpolator
 
-    _, Ts, zm, _ = trajectory_arrays(trajectory)
+    _, Ts, zm, speed = trajectory_arrays(trajectory)
     T = np.asarray(T, dtype=float)
     out = np.full(T.shape, math.nan)
     if Ts.size < 2:
         return out
     inside = (T >= Ts[0]) & (T <= Ts[-1])
-    out[inside] = PchipInterpolator(Ts, zm)(T[inside])
+    if speed is not None and np.all(np.isfinite(speed)):
+        out[inside] = CubicHermiteSpline(Ts, zm, speed)(T[inside])
+    else:
+        out[inside] = PchipInterpolator(Ts, zm)(T[inside])
     return out
 
 

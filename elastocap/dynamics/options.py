@@ -23,7 +23,10 @@ class SolverOptions:
       than steady_tol per e-fold of time; a slow plateau does not stop the run);
     * ``max_steps``: step budget over the whole run;
     * ``max_switches``: regime switches after which the run stops as ``chattering``;
-    * ``h_max_rel``: largest step as a fraction of T (dense log-spaced output);
+    * ``h_max_rel``: largest step as a fraction of T;
+    * ``row_spacing_rel``: largest gap between trajectory rows as a fraction of T: inside a longer step rows
+      come from the stepper's interpolant at the times ``(1 + row_spacing_rel)^j`` (``source = "interpolated"``),
+      so the rows are log-spaced whatever the steps;
     * ``profiles_per_decade``: sheet profiles recorded per decade of T (and at every event and the end);
     * ``film_contact_factor``: film states count as touching where H <= this times delta (their regime labels,
       ``contact.film_regime``).
@@ -37,6 +40,7 @@ class SolverOptions:
     max_steps: int = 200000
     max_switches: int = 40
     h_max_rel: float = 0.05
+    row_spacing_rel: float = 0.05
     profiles_per_decade: int = 4
     film_contact_factor: float = 1.5
 

@@ -154,7 +154,7 @@ class Run:
     # ---- the run -------------------------------------------------------------------------------------
     def _stepper(self, problem, t, y, h0):
         o = self.options
-        return BDF2(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_mask=problem.layout.error_mask(),
+        return BDF2(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_groups=problem.layout.error_groups(),
                     h0=h0, h_max_rel=o.h_max_rel, max_order=STEPPER_ORDER)
 
     def _count(self, stepper):
@@ -217,7 +217,7 @@ class Run:
     def _regime(self, problem, stepper, watched, pending):
         """Accepted steps in one regime until it ends: (outcome, message), the outcome a ``NextRegime`` or the
         run's final ``RunStatus``. A regime event is located (the step ends on its zero); film label events in
-        a step are records (``_label_changes``)."""
+        a step are records (``_inside_step``)."""
         o = self.options
         events, outcomes = watched
         while True:
@@ -231,9 +231,9 @@ class Run:
             ended = [j for j in fired if outcomes[j] is not None]
             if ended and not events.locate(stepper, ended[0], t_old):
                 return RunStatus.EVENT_LOCATION_FAILED, f"could not locate event {events.events[ended[0]].name}"
-            if fired and not ended:
-                self._label_changes(problem, stepper, [(events.events[j], events.before[j]) for j in fired], t_old)
-                events.disarm(fired)
+            crossings = [(events.events[j], events.before[j]) for j in fired] if fired and not ended else []
+            self._inside_step(problem, stepper, t_old, crossings, pending)
+            events.disarm(fired if crossings else [])
             zmdot = self._record_step(problem, stepper, pending)
             if ended:
                 return self._regime_end(problem, stepper, events.events[ended[0]], outcomes[ended[0]])
@@ -291,23 +291,45 @@ class Run:
             return RunStatus.T_END, f"reached t_end = {o.t_end:g}"
         return None
 
-    def _label_changes(self, problem, stepper, fired, t_old):
-        """Film label events inside the last step: each located on the dense output (the step is kept: no
-        equation changes), recorded as an interpolated row with the label of the side it crossed to."""
-        located = sorted((interpolate_event(stepper, e, t_old, v0), e.name, v0) for e, v0 in fired)
+    def _inside_step(self, problem, stepper, t_old, crossings, pending):
+        """What falls inside the last step (from t_old), in time order, from the stepper's interpolant (the step is
+        kept): the film label changes of ``crossings`` (events with their values at t_old), each an interpolated
+        row with the label of the side it crossed to and an event; the rows due on the log grid
+        ``(1 + row_spacing_rel)^j``; and the profiles due (popped from ``pending``), each with a row at its time."""
+        T = stepper.t
+        marks = [(interpolate_event(stepper, e, t_old, v0), 0, (e.name, v0)) for e, v0 in crossings]
+        marks += [(t, 1, None) for t in self._row_times(t_old, T)]
+        while pending and pending[0] < T:
+            marks.append((max(pending.pop(0), t_old), 2, None))
+        marks = [m for m in marks if m[0] < T]
+        if not marks:
+            return
         dense, rate = stepper.dense_output(), stepper.dense_output(derivative=True)
-        for te, name, v0 in located:
-            if te >= stepper.t:
-                continue
+        for te, kind, crossing in sorted(marks, key=lambda m: (m[0], m[1])):
             ye = dense(te)
-            label = self.film_labels.across(name, v0, problem.unpack(ye))
-            if label[0] == self.label:
-                continue
             gdot = np.zeros(problem.m)
             gdot[problem.ig_zm] = rate(te)[problem.layout.izm]
+            if kind in (1, 2):
+                if self.rows[-1]["T"] != te:
+                    self._record(problem, ye, te, gdot, np.nan, source="interpolated")
+                if kind == 2:
+                    self._profile(problem, ye, te)
+                continue
+            label = self.film_labels.across(crossing[0], crossing[1], problem.unpack(ye))
+            if label[0] == self.label:
+                continue
             self._record(problem, ye, te, gdot, np.nan, label, source="interpolated")
             self._event(f"{self.label}->{label[0]}", problem, ye, te, label)
             self.label = label[0]
+
+    def _row_times(self, t0, t1):
+        """The row grid's times strictly inside (t0, t1): (1 + row_spacing_rel)^j; none in a step no longer than
+        the spacing (its own rows are close enough)."""
+        if t0 <= 0.0 or t1 <= t0 * (1.0 + self.options.row_spacing_rel) * (1.0 + 1e-9):
+            return []
+        base = math.log1p(self.options.row_spacing_rel)
+        first, last = math.floor(math.log(t0) / base) + 1, math.ceil(math.log(t1) / base) - 1
+        return [t for t in (math.exp(j * base) for j in range(first, last + 1)) if t0 < t < t1]
 
     def _result(self, status, message) -> SimulationResult:
         status = RunStatus(status)

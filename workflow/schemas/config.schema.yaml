@@ -165,7 +165,10 @@ properties:
                        description: "at rest when T |dZm/dT| stays below this while T doubles"}
           max_steps: {type: integer, minimum: 1, maximum: 100000000, default: 200000}
           max_switches: {type: integer, minimum: 1, maximum: 100000, default: 40}
-          h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.05}
+          h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.05,
+                      description: largest step as a fraction of T}
+          row_spacing_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.05,
+                            description: "largest gap between trajectory rows as a fraction of T (rows inside a longer step from the stepper's interpolant)"}
           profiles_per_decade: {type: integer, minimum: 1, maximum: 100, default: 4}
           contact: {type: string, enum: [sharp, film], default: film,
                     description: "the cases' default contact model (physics, elastocap.dynamics.contact_model)"}
