@@ -19,9 +19,10 @@ BLAS thread, and every time below is the minimum over ``--repeats`` repetitions 
    are the algebraic equations in y. From the same early state to the current solver's end time, rtol 1e-6,
    atol 1e-9, error control on c only (``suppress_algebraic``); CPU of the integrator call (one output, no
    recording, no rest test). Its ratio to the current kernel and its final Zm.
-4. The map: ``dynamics.map`` of config/config.yaml (film, 41 nodes, rtol 1e-5), ``--map-points`` points spread
-   over the grid (every j-th point), ``dynamic_map.run_point`` as the workflow calls it; mean ``cpu_s`` per
-   point of both (target <= 0.09 s for the current solver).
+4. The map: ``dynamics.map`` of config/config.yaml (film, 41 nodes, rtol 1e-5; each solver with the map's
+   options as its own code reads them: the baseline caps steps at 0.05 T, the current map at ``h_max_rel``),
+   ``--map-points`` points spread over the grid (every j-th point), ``dynamic_map.run_point`` as the workflow
+   calls it; mean ``cpu_s`` per point of both (target <= 0.09 s for the current solver).
 """
 
 from __future__ import annotations
@@ -69,14 +70,22 @@ print(json.dumps(out))
 
 MAP = r'''
 import json, sys, yaml
-from elastocap.studies.dynamic_map import map_points, run_point
+try:
+    from elastocap.studies.dynamic_map import map_points, run_point
+except ImportError:   # the baseline's map module sat at the package top
+    from elastocap.dynamic_map import map_points, run_point
 from elastocap.dynamics.options import DEFAULTS
 cfg = yaml.safe_load(open(sys.argv[1]))
 m = cfg["dynamics"]["map"]
+try:
+    from elastocap.studies.options import MapOptions
+    m = MapOptions.from_section(m)
+    options = m.solver_options(cfg["dynamics"]["solver"])
+except ImportError:   # the baseline: the section as a mapping, the map's n_nodes and rtol over dynamics.solver
+    solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULTS.names()}
+    options = DEFAULTS.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
 points = map_points(m)
 every = max(1, len(points) // int(sys.argv[2]))
-solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULTS.names()}
-options = DEFAULTS.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
 rows = [run_point(p, options) for p in points.iloc[::every].to_dict("records")]
 print(json.dumps([dict(point=int(r["point"]), cpu_s=r["cpu_s"], status=r["run_status"],
                        regime=r.get("final_regime"), zm=r.get("zm_end")) for r in rows]))

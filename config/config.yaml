@@ -26,6 +26,7 @@ dynamics:
     delta: 1.0e-2
     n_nodes: 41             # statuses and final regimes agree with 81 nodes (README)
     rtol: 1.0e-5            # final regimes and relations agree with 1e-6 (README)
+    h_max_rel: 1.0          # steps as long as the error allows on the way to rest (rows stay 5 % apart in T)
     chunks: 16
     boundaries:             # every outcome change between neighbours bisected in ln E to 0.5 % of E
       rel_tol: 0.005

@@ -89,8 +89,11 @@ class MapOptions:
     """The dynamic regime map (``studies.dynamic_map``): one run to rest per point of ``grid``, with
     k = Gamma h0 / (3 E l) from ``tanner_gamma`` and ``aspect`` = h0 / l (or the fixed ``k``), the contact
     model ``contact`` with film thickness ``delta`` (physics, defaults of ``dynamics.contact_model``), at
-    ``n_nodes`` and ``rtol`` (the rest of the solver options from ``dynamics.solver``), split into ``chunks``
-    jobs; ``boundaries`` for the boundary tracing."""
+    ``n_nodes``, ``rtol`` and steps up to ``h_max_rel`` T (the rest of the solver options from
+    ``dynamics.solver``), split into ``chunks`` jobs; ``boundaries`` for the boundary tracing.
+
+    ``h_max_rel`` = 1 lets the map's runs take the steps their error allows on the long approach to rest (the
+    cases keep ``dynamics.solver``'s 0.05); their rows stay log-spaced (``row_spacing_rel``)."""
 
     enabled: bool = True
     grid: Grid = DEFAULT_GRID
@@ -101,6 +104,7 @@ class MapOptions:
     delta: float = DEFAULT_DELTA
     n_nodes: int = 41
     rtol: float = 1.0e-5
+    h_max_rel: float = 1.0
     chunks: int = 16
     boundaries: BoundaryOptions = field(default_factory=BoundaryOptions)
 
@@ -124,8 +128,8 @@ class MapOptions:
 
     def solver_options(self, solver: dict) -> SolverOptions:
         """The solver options of every map and boundary run: the ``dynamics.solver`` section with the map's
-        n_nodes and rtol."""
-        return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol)
+        n_nodes, rtol and h_max_rel."""
+        return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol, h_max_rel=self.h_max_rel)
 
     def updated(self, **changes) -> "MapOptions":
         return replace(self, **changes)

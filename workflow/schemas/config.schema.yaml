@@ -294,6 +294,8 @@ properties:
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-5,
                  description: "local error tolerance of the map's runs (final regimes and relations agree with 1e-6)"}
+          h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 1.0,
+                      description: "largest step of the map's and boundaries' runs as a fraction of T (dynamics.solver.h_max_rel for these runs; rows stay log-spaced by row_spacing_rel)"}
           chunks: {type: integer, minimum: 1, maximum: 100000, default: 16}
           boundaries:
             type: object
