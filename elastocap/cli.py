@@ -117,7 +117,7 @@ def _cmd_equilibria(args) -> int:
 def _cmd_simulate(args) -> int:
     from pathlib import Path
 
-    from .io import write_table
+    from .io import write_rows_csv, write_table
     from .params import tanner_constant
 
     if args.no_tanner:
@@ -136,10 +136,13 @@ def _cmd_simulate(args) -> int:
     result = simulate(args.E, args.B, k=k, contact=args.contact, delta=args.delta, t_end=args.t_end,
                       n_nodes=args.n_nodes, rtol=args.rtol, max_steps=args.max_steps,
                       steady_tol=args.steady_tol)
-    write_table(result.trajectory, out)
-    write_table(result.profiles, out.with_name(out.stem + ".profiles" + out.suffix))
-    write_table(result.events, out.with_name(out.stem + ".events" + out.suffix))
-    print(f"{result.status}: {result.message} ({len(result.trajectory)} rows -> {out})")
+    for name, path in (("trajectory", out), ("profiles", out.with_name(out.stem + ".profiles" + out.suffix)),
+                       ("events", out.with_name(out.stem + ".events" + out.suffix))):
+        if out.suffix == ".csv":
+            write_rows_csv(*result.table_rows(name), path)
+        else:
+            write_table(getattr(result, name), path)
+    print(f"{result.status}: {result.message} ({len(result.records.rows)} rows -> {out})")
     return 0 if result.success else 1
 
 

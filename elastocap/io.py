@@ -6,14 +6,16 @@ schema), so that the same frame gives the same bytes.
 
 from __future__ import annotations
 
+import csv
 import json
+import math
+import numbers
 import os
 import tempfile
 from pathlib import Path
 
-import pandas as pd
-
 METADATA_KEY = b"elastocap"
+CSV_FLOAT_FORMAT = "%.12g"
 
 
 def _atomic(path, write):
@@ -32,7 +34,7 @@ def _atomic(path, write):
         raise
 
 
-def write_table(frame: pd.DataFrame, path, metadata: dict | None = None) -> None:
+def write_table(frame, path, metadata: dict | None = None) -> None:
     """Write `frame` to `path` (parquet for .parquet, else CSV), atomically."""
     path = Path(path)
     if path.suffix == ".parquet":
@@ -46,10 +48,37 @@ def write_table(frame: pd.DataFrame, path, metadata: dict | None = None) -> None
             table = table.replace_schema_metadata(meta)
         _atomic(path, lambda tmp: pq.write_table(table, tmp, compression="zstd"))
     else:
-        _atomic(path, lambda tmp: frame.to_csv(tmp, index=False, float_format="%.12g", lineterminator="\n"))
+        _atomic(path, lambda tmp: frame.to_csv(tmp, index=False, float_format=CSV_FLOAT_FORMAT, lineterminator="\n"))
 
 
-def read_table(path) -> pd.DataFrame:
+def _csv_field(value):
+    """A value as ``write_table`` writes it to CSV: floats by ``CSV_FLOAT_FORMAT``, NaN and None empty."""
+    if value is None:
+        return ""
+    if isinstance(value, (bool, str)) or type(value).__name__ == "bool_":
+        return str(value)
+    if isinstance(value, numbers.Integral):
+        return str(int(value))
+    if isinstance(value, numbers.Real):
+        return "" if math.isnan(value) else CSV_FLOAT_FORMAT % value
+    return str(value)
+
+
+def write_rows_csv(columns, rows, path) -> None:
+    """Rows of plain values under ``columns`` to a CSV at ``path``, atomically, as ``write_table`` writes the same
+    table from a DataFrame (without loading pandas)."""
+    def write(tmp):
+        with open(tmp, "w", newline="") as handle:
+            out = csv.writer(handle, lineterminator="\n")
+            out.writerow(columns)
+            out.writerows([_csv_field(v) for v in row] for row in rows)
+
+    _atomic(path, write)
+
+
+def read_table(path):
+    import pandas as pd
+
     path = Path(path)
     return pd.read_parquet(path) if path.suffix == ".parquet" else pd.read_csv(path)
 

@@ -86,3 +86,27 @@ def test_simulate_parquet_and_failure_exit_1(tmp_path):
     import pandas as pd
 
     assert_stopped_by_max_steps(proc, pd.read_parquet(out))
+
+
+def test_simulate_csv_is_the_api_table_and_loads_no_pandas(tmp_path):
+    """The CLI writes its CSV tables from the run's rows without pandas; they are byte for byte what
+    ``io.write_table`` writes from the API's DataFrames for the same run (sharp, with a regime switch)."""
+    from elastocap.dynamics.simulate import simulate
+    from elastocap.io import write_table
+
+    out = tmp_path / "run.csv"
+    code = ("import runpy, sys; sys.argv = ['elastocap'] + sys.argv[1:]\n"
+            "try:\n    runpy.run_module('elastocap', run_name='__main__')\n"
+            "except SystemExit:\n    pass\n"
+            "print('pandas' in sys.modules, 'scipy.sparse' in sys.modules)")
+    proc = subprocess.run([sys.executable, "-c", code, "simulate", "--E", "20", "--B", "2", "--k", "0.01",
+                           "--contact", "sharp", "--t-end", "0.05", "--n-nodes", "21", "--out", str(out)],
+                          capture_output=True, text=True, env=subprocess_env(), timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines()[-1] == "False False"
+    run = simulate(20.0, 2.0, k=0.01, contact="sharp", t_end=0.05, n_nodes=21)
+    assert len(run.events) >= 1
+    for name, path in (("trajectory", out), ("profiles", tmp_path / "run.profiles.csv"),
+                       ("events", tmp_path / "run.events.csv")):
+        write_table(getattr(run, name), tmp_path / f"api.{name}.csv")
+        assert path.read_bytes() == (tmp_path / f"api.{name}.csv").read_bytes(), name

@@ -14,8 +14,6 @@ few vector operations. Two factorisations:
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 from scipy.linalg.lapack import dgbtrf, dgbtrs
 
 
@@ -40,9 +38,30 @@ class Pattern:
     def size(self) -> int:
         return self.rows.size
 
-    def csr(self, values) -> sp.csr_matrix:
+    def csr(self, values):
+        """The matrix as a ``scipy.sparse.csr_matrix`` (scipy.sparse is loaded here, not by the solver's path)."""
+        import scipy.sparse as sp
+
         data = np.bincount(self._inverse, weights=values, minlength=self._nnz)
         return sp.csr_matrix((data, self._csr_indices, self._csr_indptr), shape=self.shape)
+
+    def matvec(self, values, x) -> np.ndarray:
+        """A @ x."""
+        return np.bincount(self.rows, weights=values * x[self.cols], minlength=self.shape[0])
+
+    def dense(self, values, rows=None, cols=None) -> np.ndarray:
+        """The matrix, or its submatrix on the given rows and columns (in their order), as a dense array."""
+        rows = np.arange(self.shape[0]) if rows is None else np.asarray(rows)
+        cols = np.arange(self.shape[1]) if cols is None else np.asarray(cols)
+        row_at = np.full(self.shape[0], -1)
+        col_at = np.full(self.shape[1], -1)
+        row_at[rows] = np.arange(rows.size)
+        col_at[cols] = np.arange(cols.size)
+        r, c = row_at[self.rows], col_at[self.cols]
+        keep = (r >= 0) & (c >= 0)
+        out = np.zeros((rows.size, cols.size))
+        np.add.at(out, (r[keep], c[keep]), np.asarray(values)[keep])
+        return out
 
     def matvec_abs(self, values, x) -> np.ndarray:
         """|A| @ x for x >= 0 (with repeated entries counted separately: an upper bound of |A| @ x)."""
@@ -53,6 +72,8 @@ class SparseLU:
     """SuperLU factorisation of the matrix with ``values`` on ``pattern``."""
 
     def __init__(self, pattern: Pattern, values):
+        import scipy.sparse.linalg as spla
+
         try:
             self._lu = spla.splu(pattern.csr(values).tocsc())
         except RuntimeError as exc:
@@ -98,7 +119,7 @@ class BorderedBandedLU:
 
     def __init__(self, layout: BorderedBandedLayout, values, refine_with: Pattern | None = None):
         self.layout = layout
-        self._matrix = refine_with.csr(values) if refine_with is not None else None
+        self._matrix = (refine_with, np.array(values, dtype=float)) if refine_with is not None else None
         ab, right, bottom = layout.blocks(values)
         self._lu, self._piv, info = dgbtrf(ab, layout.kl, layout.ku, overwrite_ab=1)
         if info != 0:
@@ -131,5 +152,6 @@ class BorderedBandedLU:
         borders whose Schur complement is ill-conditioned (columns Zm and Zc, which enter mostly as Zm - Zc)."""
         x = self._solve(rhs)
         if self._matrix is not None:
-            x = x + self._solve(rhs - self._matrix @ x)
+            pattern, values = self._matrix
+            x = x + self._solve(rhs - pattern.matvec(values, x))
         return x

@@ -49,7 +49,6 @@ import math
 
 import casadi as ca
 import numpy as np
-import scipy.sparse.linalg as spla
 
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern
@@ -344,8 +343,7 @@ class ElastocapillaryProblem:
         for _ in range(1 if self.film is None else 50):
             R = self.residual(0.0, y, gdot)[plate_rows]
             A, _ = self.linearise(0.0, y, gdot)
-            J = self.pattern.csr(A)[plate_rows][:, plate_cols].tocsc()
-            x = spla.spsolve(J, -R)
+            x = np.linalg.solve(self.pattern.dense(A, plate_rows, plate_cols), -R)
             y[plate_cols] += x
             if np.max(np.abs(x)) < 1e-14:
                 break

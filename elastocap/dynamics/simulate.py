@@ -21,11 +21,11 @@ is not the static equilibrium (whose volume differs) but the sharp model's stall
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import pandas as pd
 
 from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, regime_events, switch_state
 from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
@@ -57,21 +57,64 @@ PROFILE_COLUMNS = ["T", "Z", "H", "wet"]
 
 
 @dataclass
+class RunTables:
+    """The records of a run as they were taken: trajectory and event rows (dicts keyed by ``TRAJECTORY_COLUMNS``
+    and ``EVENT_COLUMNS``) and the profiles as (T, Z, H, wet) arrays, one tuple per profile."""
+
+    rows: list
+    profiles: list
+    events: list
+
+
+@dataclass
 class SimulationResult:
-    """Outcome of ``simulate``: ``status`` (a ``RunStatus``), ``success``, ``message``, the tables, counters."""
+    """Outcome of ``simulate``: ``status`` (a ``RunStatus``), ``success``, ``message``, the tables, counters.
+
+    ``trajectory``, ``profiles`` and ``events`` are DataFrames built from ``records`` when first read (pandas
+    is imported then, not before: a caller that writes the rows itself, as the CLI does, never loads it)."""
 
     status: RunStatus
     success: bool
     message: str
-    trajectory: pd.DataFrame
-    profiles: pd.DataFrame
-    events: pd.DataFrame
+    records: RunTables
     parameters: dict = field(default_factory=dict)
     n_steps: int = 0
     n_rejected: int = 0
     n_newton: int = 0
     n_jacobians: int = 0
     n_factorisations: int = 0
+
+    @functools.cached_property
+    def trajectory(self):
+        import pandas as pd
+
+        return pd.DataFrame(self.records.rows, columns=TRAJECTORY_COLUMNS)
+
+    @functools.cached_property
+    def profiles(self):
+        import pandas as pd
+
+        arrays = self.records.profiles
+        if not arrays:
+            return pd.DataFrame(columns=PROFILE_COLUMNS)
+        return pd.DataFrame({name: np.concatenate([p[i] for p in arrays]) for i, name in enumerate(PROFILE_COLUMNS)})
+
+    @functools.cached_property
+    def events(self):
+        import pandas as pd
+
+        return pd.DataFrame(self.records.events, columns=EVENT_COLUMNS)
+
+    def table_rows(self, name):
+        """(columns, rows) of the table ``name`` (trajectory, profiles, events) as plain Python rows, without
+        pandas."""
+        if name == "trajectory":
+            return TRAJECTORY_COLUMNS, [[r[c] for c in TRAJECTORY_COLUMNS] for r in self.records.rows]
+        if name == "events":
+            return EVENT_COLUMNS, [[r[c] for c in EVENT_COLUMNS] for r in self.records.events]
+        if name == "profiles":
+            return PROFILE_COLUMNS, [list(row) for p in self.records.profiles for row in zip(*p)]
+        raise ValueError(f"no table {name!r}")
 
 
 def rigid_speed(zm, E, B, k):
@@ -333,14 +376,9 @@ class Run:
 
     def _result(self, status, message) -> SimulationResult:
         status = RunStatus(status)
-        traj = pd.DataFrame(self.rows, columns=TRAJECTORY_COLUMNS)
-        profiles = (pd.DataFrame({name: np.concatenate([p[i] for p in self.profiles])
-                                  for i, name in enumerate(PROFILE_COLUMNS)}) if self.profiles
-                    else pd.DataFrame(columns=PROFILE_COLUMNS))
-        events = pd.DataFrame(self.events, columns=EVENT_COLUMNS)
-        return SimulationResult(status=status, success=status.is_success, message=message, trajectory=traj,
-                                profiles=profiles, events=events, parameters=dict(self.parameters),
-                                **self.counters)
+        return SimulationResult(status=status, success=status.is_success, message=message,
+                                records=RunTables(self.rows, self.profiles, self.events),
+                                parameters=dict(self.parameters), **self.counters)
 
 
 def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, options: SolverOptions | None = None,
