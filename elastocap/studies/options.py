@@ -156,8 +156,9 @@ class ContactThresholdOptions:
     """The contact threshold E_c(B) of the sharp model (``studies.contact_threshold``): bisected in ln E on
     every B row of the map and ``extra_B`` until E_above / E_below <= 1 + ``rel_tol``, within ``E_range`` (the
     first row's bracket), each next row from the extrapolated curve times (1 + ``bracket_width``)^(-1, +1);
-    Tanner with ``tanner_gamma`` and ``aspect`` = h0 / l; runs at ``n_nodes`` and ``rtol`` (the rest of the
-    solver options from ``dynamics.solver``); ``check`` for the second resolution."""
+    Tanner with ``tanner_gamma`` and ``aspect`` = h0 / l; runs at ``n_nodes``, ``rtol`` and steps up to
+    ``h_max_rel`` T (the rest of the solver options from ``dynamics.solver``); ``check`` for the second
+    resolution. With ``h_max_rel`` 1 or 0.05 the brackets at B = 2 and 8 are the same at 41 and at 81 nodes."""
 
     enabled: bool = True
     extra_B: tuple[float, ...] = (2.0, 4.0)
@@ -168,6 +169,7 @@ class ContactThresholdOptions:
     bracket_width: float = 5.0e-3
     n_nodes: int = 41
     rtol: float = 1.0e-6
+    h_max_rel: float = 1.0
     check: ThresholdCheck = field(default_factory=ThresholdCheck)
 
     @classmethod
@@ -188,9 +190,9 @@ class ContactThresholdOptions:
         return cls(**section)
 
     def solver_options(self, solver: dict) -> SolverOptions:
-        """The solver options of the bisection runs: the ``dynamics.solver`` section with this n_nodes and
-        rtol."""
-        return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol)
+        """The solver options of the bisection runs: the ``dynamics.solver`` section with this n_nodes, rtol
+        and h_max_rel."""
+        return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol, h_max_rel=self.h_max_rel)
 
     def updated(self, **changes) -> "ContactThresholdOptions":
         return replace(self, **changes)
