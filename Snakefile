@@ -1,8 +1,14 @@
 # elastocap: the single entry point. `snakemake -j2` runs the full reproduction on config/config.yaml;
 # `--configfile FILE` replaces that default (config/smoke.yaml is the CI smoke run).
+import os
 import sys
 
 from snakemake.utils import min_version, validate
+
+# One BLAS thread per job: the jobs are the parallelism (-j), and the solvers' small systems gain nothing from
+# threads; with two jobs of two BLAS threads each on two cores a 204 x 204 dense solve took 100 ms, not 1.5 ms.
+for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_threads, "1")
 
 from elastocap.config import check_config, load_schema
 

@@ -2,6 +2,9 @@ import os
 import sys
 from pathlib import Path
 
+for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_threads, "1")   # as the Snakefile sets for its jobs (set before numpy loads)
+
 import pytest
 
 from workflow_copy import copy_workflow  # noqa: F401  (re-exported for the tests)

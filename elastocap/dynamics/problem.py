@@ -335,15 +335,16 @@ class ElastocapillaryProblem:
             y[lay.izc] = zc
         y[lay.itheta] = theta_sq
         y[lay.field("pressure")] = P
-        plate_rows = np.concatenate([self.rows[n] for n in ("moment0", "tip", "plate_V", "plate_M", "plate_T",
-                                                            "plate_H", "match_H", "match_slope")])
+        plate_rows = np.sort(np.concatenate([self.rows[n] for n in ("moment0", "tip", "plate_V", "plate_M",
+                                                                    "plate_T", "plate_H", "match_H",
+                                                                    "match_slope")]))
         plate_cols = np.sort(np.concatenate([np.arange(lay.izm)[lay.field(n)]
                                              for n in ("H", "slope", "moment", "shear")]))
         gdot = np.zeros(self.m)
         for _ in range(1 if self.film is None else 50):
             R = self.residual(0.0, y, gdot)[plate_rows]
             A, _ = self.linearise(0.0, y, gdot)
-            x = np.linalg.solve(self.pattern.dense(A, plate_rows, plate_cols), -R)
+            x = solve_banded_dense(self.pattern.dense(A, plate_rows, plate_cols), -R)
             y[plate_cols] += x
             if np.max(np.abs(x)) < 1e-14:
                 break
@@ -354,6 +355,20 @@ class ElastocapillaryProblem:
         u = self.unpack(y)
         d = np.asarray(Z) - u.zm
         return u.H[-1] + u.slope[-1] * d + u.moment[-1] * d**2 / 2 + u.shear[-1] * d**3 / 6
+
+
+def solve_banded_dense(J, rhs):
+    """x with J x = rhs for a square J whose nonzeros lie in a narrow band (the plate block in the rows' banded
+    order): LAPACK's banded LU (``scipy.linalg.solve_banded``), unblocked at this bandwidth, so no BLAS threads
+    contend (a dense solve of this size took 100 ms with two busy cores against 1.5 ms on one thread)."""
+    from scipy.linalg import solve_banded
+
+    r, c = np.nonzero(J)
+    kl, ku = int(max(0, (r - c).max())), int(max(0, (c - r).max()))
+    n = J.shape[0]
+    ab = np.zeros((kl + ku + 1, n))
+    ab[ku + r - c, c] = J[r, c]
+    return solve_banded((kl, ku), ab, rhs)
 
 
 def early_state(problem: ElastocapillaryProblem, zm0):
