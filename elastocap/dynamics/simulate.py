@@ -347,11 +347,12 @@ class Run:
         marks = [m for m in marks if m[0] < T]
         if not marks:
             return
-        dense, rate = stepper.dense_output(), stepper.dense_output(derivative=True)
+        dense = stepper.dense_output()
+        rate = stepper.dense_output(derivative=True, component=problem.layout.izm)
         for te, kind, crossing in sorted(marks, key=lambda m: (m[0], m[1])):
             ye = dense(te)
             gdot = np.zeros(problem.m)
-            gdot[problem.ig_zm] = rate(te)[problem.layout.izm]
+            gdot[problem.ig_zm] = rate(te)
             if kind in (1, 2):
                 if self.rows[-1]["T"] != te:
                     self._record(problem, ye, te, gdot, np.nan, source="interpolated")

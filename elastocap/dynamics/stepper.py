@@ -175,10 +175,10 @@ def lagrange_derivative_weights(ts, t):
 
 
 def _combine(weights, ys):
-    out = weights[0] * ys[0]
-    for w, y in zip(weights[1:], ys[1:]):
-        out += w * y
-    return out
+    """sum_j w_j y_j for arrays (stacked once: one matrix-vector product) or scalars."""
+    if np.ndim(ys[0]) == 0:
+        return sum(w * y for w, y in zip(weights, ys))
+    return np.dot(weights, np.array(ys) if isinstance(ys, list) else ys)
 
 
 def lagrange(ts, ys, t):
@@ -466,14 +466,16 @@ class BDF2:
         self._order, self._at_order = best, 0
         return best_fac
 
-    def dense_output(self, derivative=False):
-        """The interpolant of the last step (through its order + 1 points), or its derivative."""
+    def dense_output(self, derivative=False, component=None):
+        """The interpolant of the last step (through its order + 1 points), or its derivative; of the unknown
+        ``component`` only (a scalar) when given."""
         pts = self._pts[-(self.order + 1):]
         ts = [q[0] for q in pts]
-        ys = [q[1] for q in pts]
-        if derivative:
-            return lambda t: lagrange_derivative(ts, ys, t)
-        return lambda t: lagrange(ts, ys, t)
+        ys = np.array([q[1] for q in pts])
+        if component is not None:
+            ys = ys[:, component]
+        weights = lagrange_derivative_weights if derivative else lagrange_weights
+        return lambda t: np.dot(weights(ts, t), ys)
 
     def redo_last_step(self, t_target):
         """Replace the last accepted step by one from its start to ``t_target`` (not later); (ok, y)."""
