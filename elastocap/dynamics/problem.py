@@ -51,6 +51,7 @@ import casadi as ca
 import numpy as np
 import scipy.sparse.linalg as spla
 
+from elastocap.dynamics import codegen
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern
 from elastocap.model import disjoining_pressure
@@ -180,9 +181,10 @@ class _Buffered:
 
 class _Compiled:
     """The CasADi functions of one (regime, node count, contact model) and their state layout (shared by
-    every problem of that key)."""
+    every problem of that key). ``generated``: as compiled generated C (``elastocap.dynamics.codegen``) where
+    a compiler is found, else (and by default) through CasADi's interpreter."""
 
-    def __init__(self, regime, n_nodes, film):
+    def __init__(self, regime, n_nodes, film, generated=False):
         self.layout = lay = StateLayout(n_nodes, regime)
         y = ca.SX.sym("y", lay.size)
         m = lay.N + (2 if regime == "III" else 1)
@@ -201,21 +203,34 @@ class _Compiled:
         self.pattern = Pattern(rows, cols, (lay.size, lay.size))
         rg_rows, rg_cols = Rg.sparsity().get_triplet()
         self.gdot_pattern = Pattern(rg_rows, rg_cols, (lay.size, m))
-        self.residual = _Buffered(ca.Function("residual", [y, gdot, p], [R_banded]))
-        self.linearise = _Buffered(ca.Function("linearise", [y, gdot, p], [A, Bm, Rg]))
-        self.g = _Buffered(ca.Function("g", [y], [g]))
-        # the same with gdot = a0 g(y) + ghist formed inside: one call per Newton iteration
         ghist, a0 = ca.SX.sym("ghist", m), ca.SX.sym("a0")
-        bdf = {"gdot": a0 * g + ghist}
-        self.bdf_residual = _Buffered(ca.Function("bdf_residual", [y, ghist, a0, p],
-                                                  [ca.substitute(R_banded, gdot, bdf["gdot"]), g]))
-        self.diagnostics = _Buffered(ca.Function("diagnostics", [y, gdot, p], [diagnostics]))
+        functions = {
+            "residual": ca.Function("residual", [y, gdot, p], [R_banded]),
+            "linearise": ca.Function("linearise", [y, gdot, p], [A, Bm, Rg]),
+            "g": ca.Function("g", [y], [g]),
+            # the residual with gdot = a0 g(y) + ghist formed inside: one call per Newton iteration
+            "bdf_residual": ca.Function("bdf_residual", [y, ghist, a0, p],
+                                        [ca.substitute(R_banded, gdot, a0 * g + ghist), g]),
+            "diagnostics": ca.Function("diagnostics", [y, gdot, p], [diagnostics]),
+        }
+        self.generated = False
+        if generated:
+            key = f"elastocap_{regime}_{n_nodes}_{'film' if film else 'sharp'}_"
+            native = codegen.compile_functions(functions, key)
+            if native is not None:
+                functions, self.generated = native, True
+        for name, fn in functions.items():
+            setattr(self, name, _Buffered(fn))
         self.m = m
 
 
-@functools.lru_cache(maxsize=16)
 def compiled(regime: str, n_nodes: int, film: bool) -> _Compiled:
-    return _Compiled(regime, n_nodes, film)
+    return _cached(regime, n_nodes, film, codegen.enabled())
+
+
+@functools.lru_cache(maxsize=16)
+def _cached(regime, n_nodes, film, generated) -> _Compiled:
+    return _Compiled(regime, n_nodes, film, generated)
 
 
 class ElastocapillaryProblem:

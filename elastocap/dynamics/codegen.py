@@ -1,0 +1,172 @@
+"""CasADi functions as generated C, compiled once and cached on disk (``elastocap.dynamics.problem``).
+
+``compile_functions`` writes the C source of a set of CasADi functions (``casadi.CodeGenerator``), compiles it
+with the system C compiler into a shared library and loads each function back with ``casadi.external``. The
+generated code evaluates the same expression graph as CasADi's SX virtual machine, operation for operation;
+with floating-point contraction off (no fused multiply-add) its outputs are the same doubles.
+
+The library is cached in ``cache_dir()`` (``$ELASTOCAP_CACHE`` or ``~/.cache/elastocap/casadi``) under a hash
+of the source, the compiler, its version and the flags, so a changed equation or compiler compiles anew. A
+library is compiled to a temporary file and moved into place with ``os.replace`` while holding a lock on
+its name: parallel jobs wait for one compilation and never read a partial file.
+
+Where no compiler is found or compilation fails, ``compile_functions`` returns None and prints a one-line
+notice (once per process); the caller keeps the interpreted functions.
+
+Generated code is used when ``enabled()``: ``$ELASTOCAP_CODEGEN`` (``1``/``0``) if set, else the process-wide
+setting of ``enable`` (off by default; the map and boundary jobs turn it on, docs/notes_issue17-codegen.md).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import hashlib
+import os
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+
+CFLAGS = ("-O1", "-shared", "-fPIC", "-ffp-contract=off")
+"""-O1: the calls are as fast as at -O2 at half the compile time (benchmarks/bench_codegen.py);
+-ffp-contract=off: no fused multiply-add, so the doubles are the interpreter's."""
+ENV_SWITCH = "ELASTOCAP_CODEGEN"
+ENV_CACHE = "ELASTOCAP_CACHE"
+
+_enabled = False
+_noticed = False
+_compiler_ids: dict[str, str] = {}
+
+
+def enable(on: bool = True) -> None:
+    """Use generated C for the dynamic problem's functions built from now on in this process (unless
+    ``$ELASTOCAP_CODEGEN`` says otherwise)."""
+    global _enabled
+    _enabled = bool(on)
+
+
+def enabled() -> bool:
+    env = os.environ.get(ENV_SWITCH, "").strip().lower()
+    if env in ("1", "true", "yes", "on"):
+        return True
+    if env in ("0", "false", "no", "off"):
+        return False
+    return _enabled
+
+
+def cache_dir() -> Path:
+    env = os.environ.get(ENV_CACHE)
+    if env:
+        return Path(env).expanduser()
+    return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "elastocap" / "casadi"
+
+
+def compiler() -> list[str] | None:
+    """The C compiler's command: ``$CC`` (split as a shell would) or ``cc`` or ``gcc`` on PATH; None if none
+    is found."""
+    words = shlex.split(os.environ.get("CC", ""))
+    if words:
+        path = shutil.which(words[0])
+        return [path, *words[1:]] if path else None
+    for name in ("cc", "gcc"):
+        path = shutil.which(name)
+        if path:
+            return [path]
+    return None
+
+
+def _notice(message: str) -> None:
+    global _noticed
+    if not _noticed:
+        _noticed = True
+        print(f"elastocap: {message}; CasADi's interpreter evaluates the dynamic problem instead",
+              file=sys.stderr)
+
+
+def _compiler_id(cc: list[str]) -> str:
+    key = " ".join(cc)
+    if key not in _compiler_ids:
+        out = subprocess.run([*cc, "--version"], capture_output=True, text=True, timeout=60)
+        _compiler_ids[key] = key + "\n" + out.stdout
+    return _compiler_ids[key]
+
+
+@contextlib.contextmanager
+def _locked(path: Path):
+    try:
+        import fcntl
+    except ImportError:  # no POSIX locks: the atomic replace alone keeps the cache whole
+        yield
+        return
+    with open(path, "a") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+
+
+def _renamed(fn: ca.Function, prefix: str) -> ca.Function:
+    """``fn`` (an SX function) as ``prefix + name``: every library exports its own symbols."""
+    inputs = fn.sx_in()
+    return ca.Function(prefix + fn.name(), inputs, fn.call(inputs), fn.name_in(), fn.name_out())
+
+
+def source(functions: list[ca.Function]) -> str:
+    """The C source of ``functions``."""
+    gen = ca.CodeGenerator("elastocap_generated.c")
+    for fn in functions:
+        gen.add(fn)
+    return gen.dump()
+
+
+def library(functions: list[ca.Function], prefix: str) -> Path | None:
+    """The cached shared library of ``functions`` (compiled if absent), named after ``prefix``; None, with the
+    notice, if it cannot be built."""
+    cc = compiler()
+    if cc is None:
+        _notice("no C compiler found ($CC, cc, gcc)")
+        return None
+    try:
+        text = source(functions)
+        digest = hashlib.sha256("\n".join([text, _compiler_id(cc), " ".join(CFLAGS), ca.__version__]).encode())
+        directory = cache_dir()
+        directory.mkdir(parents=True, exist_ok=True)
+        target = directory / f"{prefix}_{digest.hexdigest()[:24]}.so"
+        if target.exists():
+            return target
+        with _locked(directory / ".lock"):
+            if target.exists():
+                return target
+            with tempfile.TemporaryDirectory(dir=directory, prefix=".build-") as tmp:
+                c_file, so_file = Path(tmp) / f"{prefix}.c", Path(tmp) / f"{prefix}.so"
+                c_file.write_text(text)
+                run = subprocess.run([*cc, *CFLAGS, "-o", str(so_file), str(c_file)], capture_output=True,
+                                     text=True)
+                if run.returncode != 0:
+                    first = (run.stderr.strip().splitlines() or ["no message"])[0]
+                    _notice(f"compiling generated C failed ({' '.join(cc)}: {first})")
+                    return None
+                os.replace(so_file, target)
+        return target
+    except (OSError, subprocess.SubprocessError, RuntimeError) as exc:
+        _notice(f"generated C unavailable ({type(exc).__name__}: {exc})")
+        return None
+
+
+def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[str, ca.Function] | None:
+    """``functions`` (by name) as loaded generated code, the same names, inputs and outputs; None if they
+    cannot be built (the notice says why)."""
+    renamed = {name: _renamed(fn, prefix) for name, fn in functions.items()}
+    path = library(list(renamed.values()), prefix)
+    if path is None:
+        return None
+    try:
+        return {name: ca.external(fn.name(), str(path)) for name, fn in renamed.items()}
+    except RuntimeError as exc:
+        _notice(f"loading generated C failed ({exc})")
+        return None

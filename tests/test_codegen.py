@@ -1,0 +1,106 @@
+"""Generated C for the dynamic problem's CasADi functions (elastocap.dynamics.codegen): the same outputs as the
+interpreter, the cache reused, and the interpreter as the fallback with one notice."""
+
+import numpy as np
+import pytest
+
+from elastocap.dynamics import codegen
+from elastocap.dynamics.problem import _Compiled
+from elastocap.dynamics.simulate import simulate
+
+N_NODES = 11
+KEYS = [("I", True), ("III", False)]
+needs_compiler = pytest.mark.skipif(codegen.compiler() is None, reason="no C compiler")
+FUNCTIONS = ("residual", "linearise", "g", "bdf_residual", "diagnostics")
+
+
+@pytest.fixture(scope="module")
+def cache(tmp_path_factory):
+    return tmp_path_factory.mktemp("casadi_cache")
+
+
+@pytest.fixture
+def fresh_notice(monkeypatch):
+    monkeypatch.setattr(codegen, "_noticed", False)
+
+
+def _outputs(fns, name, args):
+    return getattr(fns, name)(*args)
+
+
+def _random_inputs(fns, name, rng):
+    return [rng.uniform(0.05, 1.5, a.size) for a in getattr(fns, name).inputs]
+
+
+@needs_compiler
+@pytest.mark.parametrize("regime, film", KEYS)
+def test_generated_outputs_equal_the_interpreter(regime, film, cache, monkeypatch):
+    monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
+    interpreted = _Compiled(regime, N_NODES, film)
+    generated = _Compiled(regime, N_NODES, film, generated=True)
+    assert generated.generated and not interpreted.generated
+    rng = np.random.default_rng(17)
+    for name in FUNCTIONS:
+        for _ in range(5):
+            args = _random_inputs(interpreted, name, rng)
+            for a, b in zip(_outputs(interpreted, name, args), _outputs(generated, name, args), strict=True):
+                scale = np.max(np.abs(a), initial=0.0)
+                np.testing.assert_allclose(b, a, rtol=1e-15, atol=1e-15 * scale, err_msg=name)
+
+
+@needs_compiler
+def test_cache_is_reused(cache, monkeypatch):
+    monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
+    _Compiled("I", N_NODES, True, generated=True)
+    compiles = []
+    real_run = codegen.subprocess.run
+
+    def counting_run(cmd, *args, **kwargs):
+        if "--version" not in cmd:
+            compiles.append(cmd)
+        return real_run(cmd, *args, **kwargs)
+
+    monkeypatch.setattr(codegen.subprocess, "run", counting_run)
+    again = _Compiled("I", N_NODES, True, generated=True)
+    assert again.generated and compiles == []
+    assert not list(cache.glob(".build-*"))
+
+
+@needs_compiler
+def test_same_run_compiled_or_interpreted(cache, monkeypatch):
+    monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
+    final = {}
+    for switch in ("0", "1"):
+        monkeypatch.setenv(codegen.ENV_SWITCH, switch)
+        run = simulate(23.0, 2.0, k=0.009, contact="film", n_nodes=N_NODES, rtol=1e-5, profile_times=[])
+        final[switch] = run.trajectory["zm"].iloc[-1], run.status, run.n_steps, run.n_newton
+    assert final["0"][1:] == final["1"][1:]
+    assert final["1"][0] == pytest.approx(final["0"][0], rel=1e-12)
+
+
+@pytest.mark.parametrize("cc", ["no-such-compiler-elastocap", "false"])
+def test_fallback_without_compiler_prints_one_notice(cc, tmp_path, monkeypatch, capsys, fresh_notice):
+    monkeypatch.setenv(codegen.ENV_CACHE, str(tmp_path))
+    monkeypatch.setenv("CC", cc)
+    interpreted = _Compiled("I", N_NODES, False)
+    fallback = _Compiled("I", N_NODES, False, generated=True)
+    assert not fallback.generated
+    _Compiled("II", N_NODES, False, generated=True)
+    notice = capsys.readouterr().err.strip().splitlines()
+    assert len(notice) == 1 and "interpreter" in notice[0]
+    args = _random_inputs(interpreted, "residual", np.random.default_rng(0))
+    np.testing.assert_array_equal(_outputs(fallback, "residual", args)[0], _outputs(interpreted, "residual", args)[0])
+    assert not list(tmp_path.glob("*.so"))
+
+
+def test_switch(monkeypatch):
+    monkeypatch.setattr(codegen, "_enabled", False)
+    monkeypatch.delenv(codegen.ENV_SWITCH, raising=False)
+    assert not codegen.enabled()
+    codegen.enable()
+    assert codegen.enabled()
+    monkeypatch.setenv(codegen.ENV_SWITCH, "0")
+    assert not codegen.enabled()
+    codegen.enable(False)
+    monkeypatch.setenv(codegen.ENV_SWITCH, "1")
+    assert codegen.enabled()
