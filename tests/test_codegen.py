@@ -37,8 +37,8 @@ def _random_inputs(fns, name, rng):
 def test_generated_outputs_equal_the_interpreter(regime, film, cache, monkeypatch):
     monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
     interpreted = _Compiled(regime, N_NODES, film)
-    generated = _Compiled(regime, N_NODES, film, generated=True)
-    assert generated.generated and not interpreted.generated
+    generated = _Compiled(regime, N_NODES, film, generated=codegen.ALL)
+    assert set(generated.generated) == set(FUNCTIONS) and not interpreted.generated
     rng = np.random.default_rng(17)
     for name in FUNCTIONS:
         for _ in range(5):
@@ -51,7 +51,7 @@ def test_generated_outputs_equal_the_interpreter(regime, film, cache, monkeypatc
 @needs_compiler
 def test_cache_is_reused(cache, monkeypatch):
     monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
-    _Compiled("I", N_NODES, True, generated=True)
+    _Compiled("I", N_NODES, True, generated=codegen.ALL)
     compiles = []
     real_run = codegen.subprocess.run
 
@@ -61,8 +61,10 @@ def test_cache_is_reused(cache, monkeypatch):
         return real_run(cmd, *args, **kwargs)
 
     monkeypatch.setattr(codegen.subprocess, "run", counting_run)
-    again = _Compiled("I", N_NODES, True, generated=True)
+    again = _Compiled("I", N_NODES, True, generated=codegen.ALL)
     assert again.generated and compiles == []
+    _Compiled("I", N_NODES, True, generated=codegen.HOT)
+    assert len(compiles) == 1, "another set of functions is another library"
     assert not list(cache.glob(".build-*"))
 
 
@@ -70,12 +72,12 @@ def test_cache_is_reused(cache, monkeypatch):
 def test_same_run_compiled_or_interpreted(cache, monkeypatch):
     monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
     final = {}
-    for switch in ("0", "1"):
+    for switch in ("0", "all"):
         monkeypatch.setenv(codegen.ENV_SWITCH, switch)
         run = simulate(23.0, 2.0, k=0.009, contact="film", n_nodes=N_NODES, rtol=1e-5, profile_times=[])
         final[switch] = run.trajectory["zm"].iloc[-1], run.status, run.n_steps, run.n_newton
-    assert final["0"][1:] == final["1"][1:]
-    assert final["1"][0] == pytest.approx(final["0"][0], rel=1e-12)
+    assert final["0"][1:] == final["all"][1:]
+    assert final["all"][0] == pytest.approx(final["0"][0], rel=1e-12)
 
 
 @pytest.mark.parametrize("cc", ["no-such-compiler-elastocap", "false"])
@@ -83,9 +85,9 @@ def test_fallback_without_compiler_prints_one_notice(cc, tmp_path, monkeypatch, 
     monkeypatch.setenv(codegen.ENV_CACHE, str(tmp_path))
     monkeypatch.setenv("CC", cc)
     interpreted = _Compiled("I", N_NODES, False)
-    fallback = _Compiled("I", N_NODES, False, generated=True)
+    fallback = _Compiled("I", N_NODES, False, generated=codegen.ALL)
     assert not fallback.generated
-    _Compiled("II", N_NODES, False, generated=True)
+    _Compiled("II", N_NODES, False, generated=codegen.HOT)
     notice = capsys.readouterr().err.strip().splitlines()
     assert len(notice) == 1 and "interpreter" in notice[0]
     args = _random_inputs(interpreted, "residual", np.random.default_rng(0))
@@ -94,13 +96,14 @@ def test_fallback_without_compiler_prints_one_notice(cc, tmp_path, monkeypatch, 
 
 
 def test_switch(monkeypatch):
-    monkeypatch.setattr(codegen, "_enabled", False)
+    monkeypatch.setattr(codegen, "_chosen", ())
     monkeypatch.delenv(codegen.ENV_SWITCH, raising=False)
-    assert not codegen.enabled()
+    assert codegen.generated() == ()
     codegen.enable()
-    assert codegen.enabled()
-    monkeypatch.setenv(codegen.ENV_SWITCH, "0")
-    assert not codegen.enabled()
-    codegen.enable(False)
-    monkeypatch.setenv(codegen.ENV_SWITCH, "1")
-    assert codegen.enabled()
+    assert codegen.generated() == codegen.HOT
+    for env, chosen in (("0", ()), ("1", codegen.HOT), ("all", codegen.ALL)):
+        monkeypatch.setenv(codegen.ENV_SWITCH, env)
+        assert codegen.generated() == chosen
+    monkeypatch.setenv(codegen.ENV_SWITCH, "maybe")
+    with pytest.warns(UserWarning, match=codegen.ENV_SWITCH):
+        assert codegen.generated() == codegen.HOT

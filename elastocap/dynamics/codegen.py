@@ -13,8 +13,9 @@ its name: parallel jobs wait for one compilation and never read a partial file.
 Where no compiler is found or compilation fails, ``compile_functions`` returns None and prints a one-line
 notice (once per process); the caller keeps the interpreted functions.
 
-Generated code is used when ``enabled()``: ``$ELASTOCAP_CODEGEN`` (``1``/``0``) if set, else the process-wide
-setting of ``enable`` (off by default; the map and boundary jobs turn it on, docs/notes_issue17-codegen.md).
+Which functions are generated (``generated()``): ``$ELASTOCAP_CODEGEN`` if set (``0``: none, ``1``: ``HOT``,
+``all``: every function), else the process-wide setting of ``enable`` (none by default; the map and boundary
+jobs turn ``HOT`` on, docs/notes_issue17-codegen.md).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import warnings
 from pathlib import Path
 
 import casadi as ca
@@ -36,26 +38,36 @@ CFLAGS = ("-O1", "-shared", "-fPIC", "-ffp-contract=off")
 -ffp-contract=off: no fused multiply-add, so the doubles are the interpreter's."""
 ENV_SWITCH = "ELASTOCAP_CODEGEN"
 ENV_CACHE = "ELASTOCAP_CACHE"
+HOT = ("bdf_residual", "diagnostics", "g")
+"""The functions called several times per step: at 41 nodes 1.8 s CPU to compile (9 s with the Jacobian
+``linearise``, called about once per two steps; 81 nodes: 4.5 s and 21 s), for most of the saving
+(benchmarks/bench_codegen.py)."""
+ALL = "all"
 
-_enabled = False
+_chosen: tuple[str, ...] | str = ()
 _noticed = False
 _compiler_ids: dict[str, str] = {}
 
 
-def enable(on: bool = True) -> None:
-    """Use generated C for the dynamic problem's functions built from now on in this process (unless
-    ``$ELASTOCAP_CODEGEN`` says otherwise)."""
-    global _enabled
-    _enabled = bool(on)
+def enable(functions: tuple[str, ...] | str = HOT) -> None:
+    """Generate C for ``functions`` (names, ``ALL``, or ``()`` for none) of the dynamic problems built from now
+    on in this process, unless ``$ELASTOCAP_CODEGEN`` says otherwise."""
+    global _chosen
+    _chosen = functions if functions == ALL else tuple(functions)
 
 
-def enabled() -> bool:
+def generated() -> tuple[str, ...] | str:
+    """The functions to generate: a tuple of names, or ``ALL`` (module docstring)."""
     env = os.environ.get(ENV_SWITCH, "").strip().lower()
-    if env in ("1", "true", "yes", "on"):
-        return True
-    if env in ("0", "false", "no", "off"):
-        return False
-    return _enabled
+    if env in ("1", "true", "yes", "on", "hot"):
+        return HOT
+    if env == ALL:
+        return ALL
+    if env in ("0", "false", "no", "off", "none"):
+        return ()
+    if env:
+        warnings.warn(f"${ENV_SWITCH}={env!r} is not 0, 1 or all: ignored", stacklevel=2)
+    return _chosen
 
 
 def cache_dir() -> Path:
@@ -83,8 +95,7 @@ def _notice(message: str) -> None:
     global _noticed
     if not _noticed:
         _noticed = True
-        print(f"elastocap: {message}; CasADi's interpreter evaluates the dynamic problem instead",
-              file=sys.stderr)
+        print(f"elastocap: {message}; CasADi's interpreter evaluates the dynamic problem", file=sys.stderr)
 
 
 def _compiler_id(cc: list[str]) -> str:

@@ -181,10 +181,11 @@ class _Buffered:
 
 class _Compiled:
     """The CasADi functions of one (regime, node count, contact model) and their state layout (shared by
-    every problem of that key). ``generated``: as compiled generated C (``elastocap.dynamics.codegen``) where
-    a compiler is found, else (and by default) through CasADi's interpreter."""
+    every problem of that key). The functions named in ``generated`` (or all, ``codegen.ALL``) are compiled
+    generated C (``elastocap.dynamics.codegen``) where a compiler is found; the others, and all by default,
+    go through CasADi's interpreter."""
 
-    def __init__(self, regime, n_nodes, film, generated=False):
+    def __init__(self, regime, n_nodes, film, generated=()):
         self.layout = lay = StateLayout(n_nodes, regime)
         y = ca.SX.sym("y", lay.size)
         m = lay.N + (2 if regime == "III" else 1)
@@ -213,19 +214,20 @@ class _Compiled:
                                         [ca.substitute(R_banded, gdot, a0 * g + ghist), g]),
             "diagnostics": ca.Function("diagnostics", [y, gdot, p], [diagnostics]),
         }
-        self.generated = False
-        if generated:
+        chosen = {name: fn for name, fn in functions.items() if generated == codegen.ALL or name in generated}
+        self.generated = ()
+        if chosen:
             key = f"elastocap_{regime}_{n_nodes}_{'film' if film else 'sharp'}_"
-            native = codegen.compile_functions(functions, key)
+            native = codegen.compile_functions(chosen, key)
             if native is not None:
-                functions, self.generated = native, True
+                functions, self.generated = {**functions, **native}, tuple(native)
         for name, fn in functions.items():
             setattr(self, name, _Buffered(fn))
         self.m = m
 
 
 def compiled(regime: str, n_nodes: int, film: bool) -> _Compiled:
-    return _cached(regime, n_nodes, film, codegen.enabled())
+    return _cached(regime, n_nodes, film, codegen.generated())
 
 
 @functools.lru_cache(maxsize=16)

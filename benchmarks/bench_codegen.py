@@ -1,0 +1,174 @@
+"""Generated C (``elastocap.dynamics.codegen``) against CasADi's interpreter, measured in the same run.
+
+Run: .venv/bin/python benchmarks/bench_codegen.py [--repeats R] [--map-points M] [--nodes 41 81] [--cflags ...]
+
+Both evaluations run in this one process (one BLAS thread); every CPU time is ``time.process_time`` (the
+compiler's own CPU from ``os.times`` of the children) and the minimum over ``--repeats`` repetitions, the
+two evaluations interleaved so that both see the same load. The cache of compiled libraries is a fresh
+temporary directory, so every compile below is cold.
+
+1. Per call: each function of the film problem (regime I) at each ``--nodes``, called as the stepper calls it
+   (``_Buffered``: inputs copied in, outputs copied out) at the early state; microseconds per call, the ratio
+   interpreted / compiled, and the CPU seconds to compile that function alone.
+2. Compile: CPU seconds to generate, compile and load one (regime, n_nodes, contact model) set, for
+   ``codegen.HOT`` and for all functions, against the seconds to build the interpreted functions.
+3. Whole runs: ``--map-points`` points of ``dynamics.map`` (config/config.yaml: film, 41 nodes, rtol 1e-5,
+   ``dynamic_map.run_point`` with the map's solver options) and the fig4c film case at 81 nodes
+   (dynamics.solver, rtol 1e-6, to rest), interpreted, with ``HOT`` generated and with all generated; CPU of
+   the runs (kernel: functions built) and the ratio to the interpreter, then the ratio with the set's compile
+   charged once to those runs (a cold cache), the number of runs that pay for one compile, and the largest
+   |dZm| of the final states against the interpreter's (the same expression graph: rounding).
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+from elastocap.config import resolve_case  # noqa: E402
+from elastocap.dynamics import codegen  # noqa: E402
+from elastocap.dynamics.problem import ElastocapillaryProblem, _Compiled, early_state  # noqa: E402
+from elastocap.dynamics.simulate import simulate  # noqa: E402
+from elastocap.studies.dynamic_map import map_points, run_point  # noqa: E402
+from elastocap.studies.options import MapOptions  # noqa: E402
+
+FUNCTIONS = ("residual", "linearise", "g", "bdf_residual", "diagnostics")
+
+
+def _cpu_with_children():
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
+def build(n_nodes, generated):
+    """(the functions of the film problem at n_nodes with ``generated`` compiled, CPU seconds to build them,
+    compiler included)."""
+    t0 = _cpu_with_children()
+    fns = _Compiled("I", n_nodes, True, generated=generated)
+    return fns, _cpu_with_children() - t0
+
+
+def per_call(fns, n_nodes, calls):
+    """Microseconds per call of each function at the early state of a film problem."""
+    problem = ElastocapillaryProblem(30.0, 2.0, k=0.006, n_nodes=n_nodes, film=(0.01, 1.0))
+    y = early_state(problem, 1e-3)
+    gdot = np.zeros(problem.m)
+    args = {"residual": (y, gdot, problem.p), "linearise": (y, gdot, problem.p), "g": (y,),
+            "bdf_residual": (y, gdot, 1.0, problem.p), "diagnostics": (y, gdot, problem.p)}
+    out = {}
+    for name in FUNCTIONS:
+        fn, a = getattr(fns, name), args[name]
+        t0 = time.process_time()
+        for _ in range(calls):
+            fn(*a)
+        out[name] = (time.process_time() - t0) / calls * 1e6
+    return out
+
+
+def whole_runs(points, map_options, case, case_options):
+    """CPU seconds and final Zm of the map points and of the fig4c run, through whichever functions are on."""
+    t0 = time.process_time()
+    rows = [run_point(p, map_options) for p in points]
+    map_cpu = time.process_time() - t0
+    t0 = time.process_time()
+    run = simulate(case["E"], case["B"], k=case["k"], contact="film", delta=case["delta"], options=case_options,
+                   profile_times=[])
+    case_cpu = time.process_time() - t0
+    return dict(map=map_cpu, case=case_cpu, map_zm=np.array([r.get("zm_end", np.nan) for r in rows], float),
+                case_zm=float(run.trajectory["zm"].iloc[-1]), statuses=[r["run_status"] for r in rows],
+                case_status=str(run.status), steps=int(run.n_steps))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--calls", type=int, default=2000)
+    parser.add_argument("--nodes", type=int, nargs="+", default=[41, 81])
+    parser.add_argument("--map-points", type=int, default=16, help="map points sampled (0: skip whole runs)")
+    parser.add_argument("--cflags", nargs="+", default=None, help=f"compiler flags (default {codegen.CFLAGS})")
+    args = parser.parse_args()
+    if codegen.compiler() is None:
+        sys.exit("no C compiler ($CC, cc, gcc): nothing to compare")
+    if args.cflags:
+        codegen.CFLAGS = tuple(args.cflags)
+    cfg = yaml.safe_load(open(ROOT / "config" / "config.yaml"))
+    sets = {"hot": codegen.HOT, "all": codegen.ALL}
+    with tempfile.TemporaryDirectory() as cache:
+        os.environ[codegen.ENV_CACHE] = cache
+        os.environ.pop(codegen.ENV_SWITCH, None)
+        print(f"compiler {' '.join(codegen.compiler())}, flags {' '.join(codegen.CFLAGS)}; min over "
+              f"{args.repeats} repeats, process CPU (compiler: children's CPU); hot = {', '.join(codegen.HOT)}")
+        print("1. per call (us, through the buffer interface), film problem, regime I")
+        print(" | ".join(["nodes", "function", "interpreted us", "compiled us", "ratio", "compile alone s"]))
+        compile_s = {}
+        for n in args.nodes:
+            interp, build_i = build(n, ())
+            alone = {name: build(n, (name,))[1] for name in FUNCTIONS}
+            compile_s[n] = {key: build(n, chosen)[1] for key, chosen in sets.items()}
+            native = build(n, codegen.ALL)[0]
+            assert set(native.generated) == set(FUNCTIONS), "compilation failed"
+            best_i, best_c = {}, {}
+            for _ in range(args.repeats):
+                for fns, best in ((interp, best_i), (native, best_c)):
+                    for name, us in per_call(fns, n, args.calls).items():
+                        best[name] = min(best.get(name, np.inf), us)
+            for name in FUNCTIONS:
+                print(f"{n} | {name} | {best_i[name]:.1f} | {best_c[name]:.1f} | {best_i[name] / best_c[name]:.1f} | "
+                      f"{alone[name]:.2f}")
+            print(f"2. {n} nodes, build CPU s: interpreted {build_i:.2f}; generated, compiled and loaded: hot "
+                  f"{compile_s[n]['hot']:.2f}, all {compile_s[n]['all']:.2f}")
+        if not args.map_points:
+            return
+        section = MapOptions.from_section(cfg["dynamics"]["map"])
+        map_options = section.solver_options(cfg["dynamics"]["solver"])
+        points = map_points(section)
+        every = max(1, len(points) // args.map_points)
+        sample = points.iloc[::every].to_dict("records")
+        case, case_options = resolve_case(cfg["dynamics"]["cases"]["fig4c"], cfg["dynamics"]["solver"])
+        for n in {map_options.n_nodes, case_options.n_nodes} - set(compile_s):
+            compile_s[n] = {key: build(n, chosen)[1] for key, chosen in sets.items()}
+        modes = {"interpreted": (), **sets}
+        results = {}
+        for _ in range(args.repeats):
+            for mode, chosen in modes.items():
+                codegen.enable(chosen)
+                out = whole_runs(sample, map_options, case, case_options)
+                best = results.setdefault(mode, out)
+                best["map"], best["case"] = min(best["map"], out["map"]), min(best["case"], out["case"])
+        codegen.enable(())
+        i = results["interpreted"]
+        n_map, n_case = map_options.n_nodes, case_options.n_nodes
+        print("3. whole runs, kernel CPU s; ratio interpreted / generated; with the compile charged once")
+        print(f"map, {len(sample)} points at {n_map} nodes, interpreted {i['map']:.2f} s "
+              f"({i['map'] / len(sample):.3f} s per point); fig4c film at {n_case} nodes ({i['steps']} steps), "
+              f"interpreted {i['case']:.2f} s")
+        for mode in sets:
+            c = results[mode]
+            saved_point = (i["map"] - c["map"]) / len(sample)
+            dzm = np.nanmax(np.abs(i["map_zm"] - c["map_zm"]))
+            print(f"{mode}: map {c['map']:.2f} s, ratio {i['map'] / c['map']:.2f}, with the "
+                  f"{compile_s[n_map][mode]:.1f} s compile {i['map'] / (c['map'] + compile_s[n_map][mode]):.2f}, "
+                  f"compile paid after {compile_s[n_map][mode] / saved_point if saved_point > 0 else np.inf:.0f} "
+                  f"points; statuses equal {i['statuses'] == c['statuses']}, max |dZm| {dzm:.1e}")
+            saved_run = i["case"] - c["case"]
+            print(f"{mode}: fig4c {c['case']:.2f} s, ratio {i['case'] / c['case']:.2f}, with the "
+                  f"{compile_s[n_case][mode]:.1f} s compile {i['case'] / (c['case'] + compile_s[n_case][mode]):.2f}, "
+                  f"compile paid after {compile_s[n_case][mode] / saved_run if saved_run > 0 else np.inf:.0f} runs; "
+                  f"status {c['case_status']} (interpreted {i['case_status']}), "
+                  f"|dZm| {abs(i['case_zm'] - c['case_zm']):.1e}")
+
+
+if __name__ == "__main__":
+    main()
