@@ -38,10 +38,12 @@ CFLAGS = ("-O1", "-shared", "-fPIC", "-ffp-contract=off")
 -ffp-contract=off: no fused multiply-add, so the doubles are the interpreter's."""
 ENV_SWITCH = "ELASTOCAP_CODEGEN"
 ENV_CACHE = "ELASTOCAP_CACHE"
-HOT = ("bdf_residual", "diagnostics", "g")
-"""The functions called several times per step: at 41 nodes 1.8 s CPU to compile (9 s with the Jacobian
-``linearise``, called about once per two steps; 81 nodes: 4.5 s and 21 s), for most of the saving
-(benchmarks/bench_codegen.py)."""
+HOT = ("bdf_residual", "diagnostics")
+"""The functions worth compiling for many runs: the residual of every Newton iteration (about 6 calls per step,
+17 -> 7 us at 41 nodes) and the diagnostics of every row (3.5 per step, 5.5 -> 4.5 us), 1.8 s CPU to
+compile at 41 nodes and 3.5 s at 81. The Jacobian ``linearise`` (about one call per two steps, 46 -> 12 us)
+alone takes 6.2 s and 12.6 s; ``g`` and ``residual`` are called less than once per step
+(benchmarks/bench_codegen.py, docs/notes_issue17-codegen.md)."""
 ALL = "all"
 
 _chosen: tuple[str, ...] | str = ()

@@ -1,10 +1,12 @@
 from _common import setup_log
+from elastocap.dynamics import codegen
 from elastocap.grids import chunk_bounds
 from elastocap.io import read_table, write_table
 from elastocap.studies.boundaries import boundary_rows, trace_rows
 from elastocap.studies.options import MapOptions
 
 log = setup_log(snakemake)
+codegen.enable()  # the map's and boundaries' thousands of runs pay for one cached compile
 options = MapOptions.from_section({**snakemake.params.map, "boundaries": snakemake.params.boundaries})
 rows = boundary_rows(options)
 lo, hi = chunk_bounds(len(rows), options.boundaries.chunks, int(snakemake.wildcards.chunk))

@@ -1,10 +1,12 @@
 from _common import setup_log
+from elastocap.dynamics import codegen
 from elastocap.grids import chunk_bounds
 from elastocap.io import write_table
 from elastocap.studies.dynamic_map import map_points, run_chunk
 from elastocap.studies.options import MapOptions
 
 log = setup_log(snakemake)
+codegen.enable()  # the map's and boundaries' thousands of runs pay for one cached compile
 options = MapOptions.from_section(snakemake.params.map)
 points = map_points(options)
 lo, hi = chunk_bounds(len(points), options.chunks, int(snakemake.wildcards.chunk))
