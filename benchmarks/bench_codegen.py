@@ -1,6 +1,7 @@
 """Generated C (``elastocap.dynamics.codegen``) against CasADi's interpreter, measured in the same run.
 
-Run: .venv/bin/python benchmarks/bench_codegen.py [--repeats R] [--map-points M] [--nodes 41 81] [--cflags ...]
+Run: .venv/bin/python benchmarks/bench_codegen.py [--repeats R] [--map-points M] [--nodes 41 81] [--sharp]
+     [--cflags ...] [--quick]
 
 Both evaluations run in this one process (one BLAS thread); every CPU time is ``time.process_time`` (the
 compiler's own CPU from ``os.times`` of the children) and the minimum over ``--repeats`` repetitions, the
@@ -11,7 +12,8 @@ temporary directory, so every compile below is cold.
    (``_Buffered``: inputs copied in, outputs copied out) at the early state; microseconds per call, the ratio
    interpreted / compiled, and the CPU seconds to compile that function alone.
 2. Compile: CPU seconds to generate, compile and load one (regime, n_nodes, contact model) set, for
-   ``codegen.HOT`` and for all functions, against the seconds to build the interpreted functions.
+   ``codegen.HOT`` and for all functions, against the seconds to build the interpreted functions (film; with
+   ``--sharp`` also the sharp model's three regimes).
 3. Whole runs: ``--map-points`` points of ``dynamics.map`` (config/config.yaml: film, 41 nodes, rtol 1e-5,
    ``dynamic_map.run_point`` with the map's solver options) and the fig4c film case at 81 nodes
    (dynamics.solver, rtol 1e-6, to rest), interpreted, with ``HOT`` generated and with all generated; CPU of
@@ -52,11 +54,11 @@ def _cpu_with_children():
     return t.user + t.system + t.children_user + t.children_system
 
 
-def build(n_nodes, generated):
-    """(the functions of the film problem at n_nodes with ``generated`` compiled, CPU seconds to build them,
-    compiler included)."""
+def build(n_nodes, generated, regime="I", film=True):
+    """(the functions of the problem at n_nodes with ``generated`` compiled (film: regime I), CPU seconds to
+    build them, compiler included)."""
     t0 = _cpu_with_children()
-    fns = _Compiled("I", n_nodes, True, generated=generated)
+    fns = _Compiled(regime, n_nodes, film, generated=generated)
     return fns, _cpu_with_children() - t0
 
 
@@ -98,9 +100,14 @@ def main():
     parser.add_argument("--nodes", type=int, nargs="+", default=[41, 81])
     parser.add_argument("--map-points", type=int, default=16, help="map points sampled (0: skip whole runs)")
     parser.add_argument("--cflags", nargs="+", default=None, help=f"compiler flags (default {codegen.CFLAGS})")
+    parser.add_argument("--sharp", action="store_true", help="also the compile CPU of the sharp sets (I, II, III)")
+    parser.add_argument("--quick", action="store_true", help="41 nodes, one repeat, 4 map points")
     args = parser.parse_args()
+    if args.quick:
+        args.nodes, args.repeats, args.map_points, args.calls = [41], 1, 4, 500
     if codegen.compiler() is None:
-        sys.exit("no C compiler ($CC, cc, gcc): nothing to compare")
+        print("no C compiler ($CC, cc, gcc): nothing to compare")
+        return
     if args.cflags:
         codegen.CFLAGS = tuple(args.cflags)
     cfg = yaml.safe_load(open(ROOT / "config" / "config.yaml"))
@@ -129,6 +136,11 @@ def main():
                       f"{alone[name]:.2f}")
             print(f"2. {n} nodes, build CPU s: interpreted {build_i:.2f}; generated, compiled and loaded: hot "
                   f"{compile_s[n]['hot']:.2f}, all {compile_s[n]['all']:.2f}")
+            if args.sharp:
+                sharp = {regime: {key: build(n, chosen, regime, False)[1] for key, chosen in sets.items()}
+                         for regime in ("I", "II", "III")}
+                print(f"2. {n} nodes, sharp, compile CPU s hot / all: "
+                      + ", ".join(f"{r} {v['hot']:.2f} / {v['all']:.2f}" for r, v in sharp.items()))
         if not args.map_points:
             return
         section = MapOptions.from_section(cfg["dynamics"]["map"])

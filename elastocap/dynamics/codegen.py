@@ -2,13 +2,15 @@
 
 ``compile_functions`` writes the C source of a set of CasADi functions (``casadi.CodeGenerator``), compiles it
 with the system C compiler into a shared library and loads each function back with ``casadi.external``. The
-generated code evaluates the same expression graph as CasADi's SX virtual machine, operation for operation;
-with floating-point contraction off (no fused multiply-add) its outputs are the same doubles.
+generated code evaluates the same expression graph as CasADi's SX virtual machine, operation for operation,
+with the same libm; with floating-point contraction off (no fused multiply-add) and no fast-math its outputs
+are the interpreter's doubles (tests/test_codegen.py: within 1e-15, and a run's final Zm within 1e-12).
 
-The library is cached in ``cache_dir()`` (``$ELASTOCAP_CACHE`` or ``~/.cache/elastocap/casadi``) under a hash
-of the source, the compiler, its version and the flags, so a changed equation or compiler compiles anew. A
-library is compiled to a temporary file and moved into place with ``os.replace`` while holding a lock on
-its name: parallel jobs wait for one compilation and never read a partial file.
+The library is cached in ``cache_dir()`` (``$ELASTOCAP_CACHE``, else ``$XDG_CACHE_HOME/elastocap/casadi`` or
+``~/.cache/elastocap/casadi``) under a hash of the source, the compiler, its version, the flags and the
+machine type, so a changed equation or compiler compiles anew. A library is compiled in a temporary
+directory and moved into place with ``os.replace`` while holding a lock on the cache: parallel jobs wait for
+one compilation and never read a partial file.
 
 Where no compiler is found or compilation fails, ``compile_functions`` returns None and prints a one-line
 notice (once per process); the caller keeps the interpreted functions.
@@ -23,6 +25,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import platform
 import shlex
 import shutil
 import subprocess
@@ -146,7 +149,8 @@ def library(functions: list[ca.Function], prefix: str) -> Path | None:
         return None
     try:
         text = source(functions)
-        digest = hashlib.sha256("\n".join([text, _compiler_id(cc), " ".join(CFLAGS), ca.__version__]).encode())
+        digest = hashlib.sha256("\n".join([text, _compiler_id(cc), " ".join(CFLAGS), ca.__version__,
+                                            platform.machine(), platform.system()]).encode())
         directory = cache_dir()
         directory.mkdir(parents=True, exist_ok=True)
         target = directory / f"{prefix}_{digest.hexdigest()[:24]}.so"
