@@ -16,8 +16,9 @@ temporary directory, so every compile below is cold.
    ``--sharp`` also the sharp model's three regimes).
 3. Whole runs: ``--map-points`` points of ``dynamics.map`` (config/config.yaml: film, 41 nodes, rtol 1e-5,
    ``dynamic_map.run_point`` with the map's solver options) and the fig4c film case at 81 nodes
-   (dynamics.solver, rtol 1e-6, to rest), interpreted, with ``HOT`` generated and with all generated; CPU of
-   the runs (kernel: functions built) and the ratio to the interpreter, then the ratio with the set's compile
+   (dynamics.solver, rtol 1e-6, to rest), interpreted, with ``HOT`` generated and with all generated, each
+   run in the three modes back to back and timed by its minimum over the repeats; CPU of the runs (kernel:
+   functions built) and the ratio to the interpreter, then the ratio with the set's compile
    charged once to those runs (a cold cache), the number of runs that pay for one compile, and the largest
    |dZm| of the final states against the interpreter's (the same expression graph: rounding).
 """
@@ -79,18 +80,32 @@ def per_call(fns, n_nodes, calls):
     return out
 
 
-def whole_runs(points, map_options, case, case_options):
-    """CPU seconds and final Zm of the map points and of the fig4c run, through whichever functions are on."""
-    t0 = time.process_time()
-    rows = [run_point(p, map_options) for p in points]
-    map_cpu = time.process_time() - t0
-    t0 = time.process_time()
-    run = simulate(case["E"], case["B"], k=case["k"], contact="film", delta=case["delta"], options=case_options,
-                   profile_times=[])
-    case_cpu = time.process_time() - t0
-    return dict(map=map_cpu, case=case_cpu, map_zm=np.array([r.get("zm_end", np.nan) for r in rows], float),
-                case_zm=float(run.trajectory["zm"].iloc[-1]), statuses=[r["run_status"] for r in rows],
-                case_status=str(run.status), steps=int(run.n_steps))
+def whole_runs(points, map_options, case, case_options, modes, repeats):
+    """Per mode (a set of generated functions): CPU seconds and final Zm of the map points and of the fig4c
+    run. Every run is repeated in every mode back to back (the modes see the same load) and timed by its
+    minimum over ``repeats``."""
+    runs = [("map", p) for p in points] + [("case", None)]
+    best = {mode: [np.inf] * len(runs) for mode in modes}
+    final = {mode: [None] * len(runs) for mode in modes}
+    for _ in range(repeats):
+        for j, (kind, point) in enumerate(runs):
+            for mode, chosen in modes.items():
+                codegen.enable(chosen)
+                t0 = time.process_time()
+                if kind == "map":
+                    row = run_point(point, map_options)
+                    out = (row.get("zm_end", np.nan), row["run_status"], 0)
+                else:
+                    run = simulate(case["E"], case["B"], k=case["k"], contact="film", delta=case["delta"],
+                                   options=case_options, profile_times=[])
+                    out = (float(run.trajectory["zm"].iloc[-1]), str(run.status), int(run.n_steps))
+                best[mode][j] = min(best[mode][j], time.process_time() - t0)
+                final[mode][j] = out
+    codegen.enable(())
+    return {mode: dict(map=sum(best[mode][:-1]), case=best[mode][-1],
+                       map_zm=np.array([f[0] for f in final[mode][:-1]], float),
+                       statuses=[f[1] for f in final[mode][:-1]], case_zm=final[mode][-1][0],
+                       case_status=final[mode][-1][1], steps=final[mode][-1][2]) for mode in modes}
 
 
 def main():
@@ -152,14 +167,10 @@ def main():
         for n in {map_options.n_nodes, case_options.n_nodes} - set(compile_s):
             compile_s[n] = {key: build(n, chosen)[1] for key, chosen in sets.items()}
         modes = {"interpreted": (), **sets}
-        results = {}
-        for _ in range(args.repeats):
-            for mode, chosen in modes.items():
-                codegen.enable(chosen)
-                out = whole_runs(sample, map_options, case, case_options)
-                best = results.setdefault(mode, out)
-                best["map"], best["case"] = min(best["map"], out["map"]), min(best["case"], out["case"])
-        codegen.enable(())
+        for n in {map_options.n_nodes, case_options.n_nodes}:   # built before timing
+            for chosen in modes.values():
+                build(n, chosen)
+        results = whole_runs(sample, map_options, case, case_options, modes, args.repeats)
         i = results["interpreted"]
         n_map, n_case = map_options.n_nodes, case_options.n_nodes
         print("3. whole runs, kernel CPU s; ratio interpreted / generated; with the compile charged once")
