@@ -107,3 +107,9 @@ def test_switch(monkeypatch):
     monkeypatch.setenv(codegen.ENV_SWITCH, "maybe")
     with pytest.warns(UserWarning, match=codegen.ENV_SWITCH):
         assert codegen.generated() == codegen.HOT
+
+
+def test_the_set_grows_with_the_runs_that_share_it():
+    assert codegen.for_runs(2) == ()
+    assert codegen.for_runs(codegen.HOT_FROM_RUNS) == codegen.HOT
+    assert codegen.for_runs(1536) == codegen.ALL

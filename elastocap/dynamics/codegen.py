@@ -17,7 +17,7 @@ notice (once per process); the caller keeps the interpreted functions.
 
 Which functions are generated (``generated()``): ``$ELASTOCAP_CODEGEN`` if set (``0``: none, ``1``: ``HOT``,
 ``all``: every function), else the process-wide setting of ``enable`` (none by default; the map and boundary
-jobs turn ``HOT`` on, docs/notes_issue17-codegen.md).
+jobs choose by the map's size, ``for_runs``, docs/notes_issue17-codegen.md).
 """
 
 from __future__ import annotations
@@ -42,11 +42,15 @@ CFLAGS = ("-O1", "-shared", "-fPIC", "-ffp-contract=off")
 ENV_SWITCH = "ELASTOCAP_CODEGEN"
 ENV_CACHE = "ELASTOCAP_CACHE"
 HOT = ("bdf_residual", "diagnostics")
-"""The functions worth compiling for many runs: the residual of every Newton iteration (about 6 calls per step,
-17 -> 7 us at 41 nodes) and the diagnostics of every row (3.5 per step, 5.5 -> 4.5 us), 1.8 s CPU to
-compile at 41 nodes and 3.5 s at 81. The Jacobian ``linearise`` (about one call per two steps, 46 -> 12 us)
-alone takes 6.2 s and 12.6 s; ``g`` and ``residual`` are called less than once per step
-(benchmarks/bench_codegen.py, docs/notes_issue17-codegen.md)."""
+"""The functions called several times per step: the residual of every Newton iteration (about 6 calls per map
+step, 22 -> 7 us at 41 nodes) and the diagnostics of every row (3.5 per step, 6 -> 4 us): 1.5-2.2 s CPU to
+compile at 41 nodes, 3-4 s at 81. The Jacobian ``linearise`` (one call per two steps, 63 -> 13 us) alone
+takes 6.7 s and 13-15 s (benchmarks/bench_codegen.py, docs/notes_issue17-codegen.md)."""
+HOT_FROM_RUNS = 100
+"""Runs of one set from which ``HOT`` pays for its cold compile (measured at 41 nodes: after 30-95 map points)."""
+ALL_FROM_RUNS = 1000
+"""Runs of one set from which compiling every function pays for the Jacobian's extra compile (8.4 s at 41
+nodes for 0.01-0.016 s a map point: after 500-850 points)."""
 ALL = "all"
 
 _chosen: tuple[str, ...] | str = ()
@@ -59,6 +63,14 @@ def enable(functions: tuple[str, ...] | str = HOT) -> None:
     on in this process, unless ``$ELASTOCAP_CODEGEN`` says otherwise."""
     global _chosen
     _chosen = functions if functions == ALL else tuple(functions)
+
+
+def for_runs(n_runs: int) -> tuple[str, ...] | str:
+    """The functions worth compiling for ``n_runs`` runs of one (regime, nodes, contact model) set sharing the
+    cache: none, ``HOT`` from ``HOT_FROM_RUNS``, every function from ``ALL_FROM_RUNS``."""
+    if n_runs >= ALL_FROM_RUNS:
+        return ALL
+    return HOT if n_runs >= HOT_FROM_RUNS else ()
 
 
 def generated() -> tuple[str, ...] | str:

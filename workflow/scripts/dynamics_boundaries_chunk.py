@@ -6,9 +6,9 @@ from elastocap.studies.boundaries import boundary_rows, trace_rows
 from elastocap.studies.options import MapOptions
 
 log = setup_log(snakemake)
-codegen.enable()  # the map's and boundaries' thousands of runs pay for one cached compile
 options = MapOptions.from_section({**snakemake.params.map, "boundaries": snakemake.params.boundaries})
 rows = boundary_rows(options)
+codegen.enable(codegen.for_runs(len(options.grid.points()[0])))  # the map's set: compiled by the map jobs
 lo, hi = chunk_bounds(len(rows), options.boundaries.chunks, int(snakemake.wildcards.chunk))
 crossings, runs = trace_rows(rows[lo:hi], options, options.solver_options(snakemake.params.solver),
                              read_table(snakemake.input.map), allow_tensile=snakemake.params.allow_tensile)

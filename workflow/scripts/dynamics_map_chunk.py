@@ -6,9 +6,9 @@ from elastocap.studies.dynamic_map import map_points, run_chunk
 from elastocap.studies.options import MapOptions
 
 log = setup_log(snakemake)
-codegen.enable()  # the map's and boundaries' thousands of runs pay for one cached compile
 options = MapOptions.from_section(snakemake.params.map)
 points = map_points(options)
+codegen.enable(codegen.for_runs(len(points)))  # every chunk shares the cached compile
 lo, hi = chunk_bounds(len(points), options.chunks, int(snakemake.wildcards.chunk))
 table = run_chunk(points.iloc[lo:hi], options.solver_options(snakemake.params.solver),
                   allow_tensile=snakemake.params.allow_tensile)
