@@ -37,7 +37,8 @@ from pathlib import Path
 import casadi as ca
 
 CFLAGS = ("-O1", "-shared", "-fPIC", "-ffp-contract=off")
-"""-O1: the calls are as fast as at -O2 at half the compile time (benchmarks/bench_codegen.py);
+"""-O1: the calls as fast as at -O2 (within the machine's noise) at less than half the compile (every function
+of the film set: 7.2 vs 15.5 s at 41 nodes, 18 vs 40 s at 81; -O0: 2.4 s, the Jacobian 3x slower);
 -ffp-contract=off: no fused multiply-add, so the doubles are the interpreter's."""
 ENV_SWITCH = "ELASTOCAP_CODEGEN"
 ENV_CACHE = "ELASTOCAP_CACHE"
