@@ -50,6 +50,7 @@ import math
 import casadi as ca
 import numpy as np
 
+from elastocap.dynamics import codegen
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern
 from elastocap.model import disjoining_pressure
@@ -179,9 +180,11 @@ class _Buffered:
 
 class _Compiled:
     """The CasADi functions of one (regime, node count, contact model) and their state layout (shared by
-    every problem of that key)."""
+    every problem of that key). The functions named in ``generated`` (or all, ``codegen.ALL``) are compiled
+    generated C (``elastocap.dynamics.codegen``) where a compiler is found; the others, and all by default,
+    go through CasADi's interpreter."""
 
-    def __init__(self, regime, n_nodes, film):
+    def __init__(self, regime, n_nodes, film, generated=()):
         self.layout = lay = StateLayout(n_nodes, regime)
         y = ca.SX.sym("y", lay.size)
         m = lay.N + (2 if regime == "III" else 1)
@@ -200,21 +203,35 @@ class _Compiled:
         self.pattern = Pattern(rows, cols, (lay.size, lay.size))
         rg_rows, rg_cols = Rg.sparsity().get_triplet()
         self.gdot_pattern = Pattern(rg_rows, rg_cols, (lay.size, m))
-        self.residual = _Buffered(ca.Function("residual", [y, gdot, p], [R_banded]))
-        self.linearise = _Buffered(ca.Function("linearise", [y, gdot, p], [A, Bm, Rg]))
-        self.g = _Buffered(ca.Function("g", [y], [g]))
-        # the same with gdot = a0 g(y) + ghist formed inside: one call per Newton iteration
         ghist, a0 = ca.SX.sym("ghist", m), ca.SX.sym("a0")
-        bdf = {"gdot": a0 * g + ghist}
-        self.bdf_residual = _Buffered(ca.Function("bdf_residual", [y, ghist, a0, p],
-                                                  [ca.substitute(R_banded, gdot, bdf["gdot"]), g]))
-        self.diagnostics = _Buffered(ca.Function("diagnostics", [y, gdot, p], [diagnostics]))
+        functions = {
+            "residual": ca.Function("residual", [y, gdot, p], [R_banded]),
+            "linearise": ca.Function("linearise", [y, gdot, p], [A, Bm, Rg]),
+            "g": ca.Function("g", [y], [g]),
+            # the residual with gdot = a0 g(y) + ghist formed inside: one call per Newton iteration
+            "bdf_residual": ca.Function("bdf_residual", [y, ghist, a0, p],
+                                        [ca.substitute(R_banded, gdot, a0 * g + ghist), g]),
+            "diagnostics": ca.Function("diagnostics", [y, gdot, p], [diagnostics]),
+        }
+        chosen = {name: fn for name, fn in functions.items() if generated == codegen.ALL or name in generated}
+        self.generated = ()
+        if chosen:
+            key = f"elastocap_{regime}_{n_nodes}_{'film' if film else 'sharp'}_"
+            native = codegen.compile_functions(chosen, key)
+            if native is not None:
+                functions, self.generated = {**functions, **native}, tuple(native)
+        for name, fn in functions.items():
+            setattr(self, name, _Buffered(fn))
         self.m = m
 
 
-@functools.lru_cache(maxsize=16)
 def compiled(regime: str, n_nodes: int, film: bool) -> _Compiled:
-    return _Compiled(regime, n_nodes, film)
+    return _cached(regime, n_nodes, film, codegen.generated())
+
+
+@functools.lru_cache(maxsize=16)
+def _cached(regime, n_nodes, film, generated) -> _Compiled:
+    return _Compiled(regime, n_nodes, film, generated)
 
 
 class ElastocapillaryProblem:
