@@ -17,7 +17,7 @@ notice (once per process); the caller keeps the interpreted functions.
 
 Which functions are generated (``generated()``): ``$ELASTOCAP_CODEGEN`` if set (``0``: none, ``1``: ``HOT``,
 ``all``: every function), else the process-wide setting of ``enable`` (none by default; the map and boundary
-jobs choose by the map's size, ``for_runs``, docs/notes_issue17-codegen.md).
+jobs choose by the map's size, ``for_runs``, docs/decisions/codegen.md).
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ HOT = ("bdf_residual", "diagnostics")
 """The functions called several times per step: the residual of every Newton iteration (about 6 calls per map
 step, 22 -> 7 us at 41 nodes) and the diagnostics of every row (3.5 per step, 6 -> 4 us): 1.5-2.2 s CPU to
 compile at 41 nodes, 3-4 s at 81. The Jacobian ``linearise`` (one call per two steps, 63 -> 13 us) alone
-takes 6.7 s and 13-15 s (benchmarks/bench_codegen.py, docs/notes_issue17-codegen.md)."""
+takes 6.7 s and 13-15 s (benchmarks/bench_codegen.py, docs/decisions/codegen.md)."""
 HOT_FROM_RUNS = 100
 """Runs of one set from which ``HOT`` pays for its cold compile (measured at 41 nodes: after 30-95 map points)."""
 ALL_FROM_RUNS = 1000
