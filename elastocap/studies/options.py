@@ -158,7 +158,10 @@ class ContactThresholdOptions:
     first row's bracket), each next row from the extrapolated curve times (1 + ``bracket_width``)^(-1, +1);
     Tanner with ``tanner_gamma`` and ``aspect`` = h0 / l; runs at ``n_nodes``, ``rtol`` and steps up to
     ``h_max_rel`` T (the rest of the solver options from ``dynamics.solver``); ``check`` for the second
-    resolution. With ``h_max_rel`` 1 or 0.05 the brackets at B = 2 and 8 are the same at 41 and at 81 nodes."""
+    resolution. ``h_max_rel`` stays 0.05 here: near the threshold the closest approach is H(0) ~ 2e-5, and at
+    rtol 1e-6 with steps up to T the run at E = 11.8533, B = 2 (41 nodes) touched at T = 8.38 while the same run
+    converged in time (rtol 1e-8, either step cap) and the 0.05 run at rtol 1e-6 do not (min H(0) 3.4e-5,
+    2.1e-5): a time error, which moved E_c at B = 2 by one bracket."""
 
     enabled: bool = True
     extra_B: tuple[float, ...] = (2.0, 4.0)
@@ -169,7 +172,7 @@ class ContactThresholdOptions:
     bracket_width: float = 5.0e-3
     n_nodes: int = 41
     rtol: float = 1.0e-6
-    h_max_rel: float = 1.0
+    h_max_rel: float = 0.05
     check: ThresholdCheck = field(default_factory=ThresholdCheck)
 
     @classmethod

@@ -206,8 +206,8 @@ properties:
                             times (1 + bracket_width)^(-1, +1), widened until it holds"}
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 41}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
-          h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 1.0,
-                      description: "largest step of the bisection runs as a fraction of T (dynamics.solver.h_max_rel for these runs)"}
+          h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.05,
+                      description: "largest step of the bisection runs as a fraction of T (dynamics.solver.h_max_rel for these runs; 1 moved E_c at B = 2 by a time error)"}
           check:
             type: object
             additionalProperties: false
