@@ -14,6 +14,8 @@ import os
 import tempfile
 from pathlib import Path
 
+import numpy as np
+
 METADATA_KEY = b"elastocap"
 CSV_FLOAT_FORMAT = "%.12g"
 
@@ -55,7 +57,7 @@ def _csv_field(value):
     """A value as ``write_table`` writes it to CSV: floats by ``CSV_FLOAT_FORMAT``, NaN and None empty."""
     if value is None:
         return ""
-    if isinstance(value, (bool, str)) or type(value).__name__ == "bool_":
+    if isinstance(value, (bool, np.bool_, str)):
         return str(value)
     if isinstance(value, numbers.Integral):
         return str(int(value))

@@ -65,7 +65,7 @@ class Pattern:
 
     def matvec_abs(self, values, x) -> np.ndarray:
         """|A| @ x for x >= 0 (with repeated entries counted separately: an upper bound of |A| @ x)."""
-        return np.bincount(self.rows, weights=np.abs(values) * x[self.cols], minlength=self.shape[0])
+        return self.matvec(np.abs(values), x)
 
 
 class SparseLU:

@@ -47,6 +47,9 @@ def rapid_switching(switch_times, T):
     recent = list(switch_times)[-CHATTER_SWITCHES:]
     return len(recent) == CHATTER_SWITCHES and recent[-1] - recent[0] <= CHATTER_SPAN * T
 
+_LABEL, _ROW, _PROFILE = 0, 1, 2
+"""What falls inside a step (``Run._inside_step``), in the order handled at equal times."""
+
 STEPPER_ORDER = 5
 """Highest order of the variable-order BDF stepper (``stepper.BDF2`` with ``max_order``; 2 is plain BDF2)."""
 
@@ -340,10 +343,10 @@ class Run:
         row with the label of the side it crossed to and an event; the rows due on the log grid
         ``(1 + row_spacing_rel)^j``; and the profiles due (popped from ``pending``), each with a row at its time."""
         T = stepper.t
-        marks = [(interpolate_event(stepper, e, t_old, v0), 0, (e.name, v0)) for e, v0 in crossings]
-        marks += [(t, 1, None) for t in self._row_times(t_old, T)]
+        marks = [(interpolate_event(stepper, e, t_old, v0), _LABEL, (e.name, v0)) for e, v0 in crossings]
+        marks += [(t, _ROW, None) for t in self._row_times(t_old, T)]
         while pending and pending[0] < T:
-            marks.append((max(pending.pop(0), t_old), 2, None))
+            marks.append((max(pending.pop(0), t_old), _PROFILE, None))
         marks = [m for m in marks if m[0] < T]
         if not marks:
             return
@@ -353,10 +356,10 @@ class Run:
             ye = dense(te)
             gdot = np.zeros(problem.m)
             gdot[problem.ig_zm] = rate(te)
-            if kind in (1, 2):
+            if kind in (_ROW, _PROFILE):
                 if self.rows[-1]["T"] != te:
                     self._record(problem, ye, te, gdot, np.nan, source="interpolated")
-                if kind == 2:
+                if kind == _PROFILE:
                     self._profile(problem, ye, te)
                 continue
             label = self.film_labels.across(crossing[0], crossing[1], problem.unpack(ye))

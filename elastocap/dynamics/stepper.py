@@ -35,10 +35,10 @@ STEP_RATIO = {1: (1 + math.sqrt(2)) * 0.98, 2: (1 + math.sqrt(2)) * 0.98, 3: 1.5
 """Largest ratio of a step to the one before, by order: below 1 + sqrt(2) variable-step BDF2 is zero-stable; the
 higher orders are held to smaller ratios (their zero-stable ranges are narrower)."""
 REUSE = 1.67
+"""A factorisation is reused while a0 stays within this factor of the a0 it was made with (SUNDIALS IDA)."""
 REFRESH_RATE = 0.1
 """A kept Newton matrix is relinearised at the next step when it contracted the residual by less than this
 factor per iteration."""
-"""A factorisation is reused while a0 stays within this factor of the a0 it was made with (SUNDIALS IDA)."""
 
 __all__ = ["DAEProblem", "BDF2", "Event", "EventSet", "IntegrationResult", "integrate", "bdf_coefficients",
            "locate_event", "interpolate_event", "crossed"]
@@ -174,21 +174,14 @@ def lagrange_derivative_weights(ts, t):
     return out
 
 
-def _combine(weights, ys):
-    """sum_j w_j y_j for arrays (stacked once: one matrix-vector product) or scalars."""
-    if np.ndim(ys[0]) == 0:
-        return sum(w * y for w, y in zip(weights, ys))
-    return np.dot(weights, np.array(ys) if isinstance(ys, list) else ys)
-
-
 def lagrange(ts, ys, t):
     """The polynomial through the points (ts, ys) evaluated at t."""
-    return _combine(lagrange_weights(ts, t), ys)
+    return np.dot(lagrange_weights(ts, t), np.asarray(ys))
 
 
 def lagrange_derivative(ts, ys, t):
     """The derivative at t of the polynomial through the points (ts, ys)."""
-    return _combine(lagrange_derivative_weights(ts, t), ys)
+    return np.dot(lagrange_derivative_weights(ts, t), np.asarray(ys))
 
 
 def _error_factor(h, hp, hpp):
@@ -213,8 +206,8 @@ class BDF2:
     (iterations), ``n_jacobians`` (linearisations), ``n_factorisations``.
     """
 
-    def __init__(self, problem, t0, y0, *, rtol=1e-6, atol=1e-9, error_mask=None, error_groups=None, h0=None, h_min=1e-14,
-                 h_max=math.inf, h_max_rel=math.inf, newton_tol=1e-10, max_newton=12, max_ratio=2.0,
+    def __init__(self, problem, t0, y0, *, rtol=1e-6, atol=1e-9, error_mask=None, error_groups=None, h0=None,
+                 h_min=1e-14, h_max=math.inf, h_max_rel=math.inf, newton_tol=1e-10, max_newton=12, max_ratio=2.0,
                  history=None, max_order=2):
         self.problem = problem
         y0 = np.asarray(y0, dtype=float)
@@ -461,7 +454,7 @@ class BDF2:
             if e is None:
                 continue
             f = self.max_ratio if e == 0.0 else min(self.max_ratio, max(0.2, 0.9 * e ** (-1.0 / (q + 1))))
-            if f > best_fac * 1.0:
+            if f > best_fac:
                 best, best_fac = q, f
         self._order, self._at_order = best, 0
         return best_fac
