@@ -3,6 +3,6 @@ cores: 2
 rerun-incomplete: true
 printshellcmds: true
 show-failed-logs: true
-# The greedy job selector: the ILP one cost the Snakemake process itself about 20 % of a core (400 s of CPU
-# over a 36-minute reproduction) choosing among jobs that all take one core.
+# The greedy job selector: during a reproduction the Snakemake process itself used 416 s of CPU in 36 min, and
+# sampling it found its main thread in the ILP job selector in about a fifth of the samples; every job takes one core.
 scheduler: greedy
