@@ -5,8 +5,10 @@ import numpy as np
 import pytest
 
 from elastocap.dynamics import codegen
+from elastocap.dynamics.native import NativeNewton
 from elastocap.dynamics.problem import _Compiled
 from elastocap.dynamics.simulate import simulate
+from helpers import FIG4C
 
 N_NODES = 11
 KEYS = [("I", True), ("III", False)]
@@ -69,15 +71,34 @@ def test_cache_is_reused(cache, monkeypatch):
 
 
 @needs_compiler
-def test_same_run_compiled_or_interpreted(cache, monkeypatch):
+@pytest.mark.parametrize("case, contact", [(dict(E=23.0, B=2.0, k=0.009), "film"), (FIG4C, "sharp")])
+def test_same_run_compiled_or_interpreted(case, contact, cache, monkeypatch):
+    """The same run with every function and the Newton iterations compiled (``newton.c``) or interpreted: the
+    same steps, iterations, regimes and status, and the same final Zm to rounding. The sharp run passes through
+    II (III keeps the Python iterations: its solves are refined)."""
     monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
+    native_calls = []
+    real_call = NativeNewton.__call__
+
+    def counted(self, *args):
+        out = real_call(self, *args)
+        native_calls.append(out is not None)
+        return out
+
+    monkeypatch.setattr(NativeNewton, "__call__", counted)
     final = {}
     for switch in ("0", "all"):
         monkeypatch.setenv(codegen.ENV_SWITCH, switch)
-        run = simulate(23.0, 2.0, k=0.009, contact="film", n_nodes=N_NODES, rtol=1e-5, profile_times=[])
-        final[switch] = run.trajectory["zm"].iloc[-1], run.status, run.n_steps, run.n_newton
+        run = simulate(**case, contact=contact, n_nodes=N_NODES, rtol=1e-5, profile_times=[])
+        final[switch] = (run.trajectory["zm"].iloc[-1], run.status, run.n_steps, run.n_newton,
+                         tuple(run.trajectory["regime"].unique()))
+        if switch == "0":
+            assert not native_calls
+    assert sum(native_calls) > 100
     assert final["0"][1:] == final["all"][1:]
     assert final["all"][0] == pytest.approx(final["0"][0], rel=1e-12)
+    if contact == "sharp":
+        assert "II" in final["all"][4]
 
 
 @pytest.mark.parametrize("cc", ["no-such-compiler-elastocap", "false"])

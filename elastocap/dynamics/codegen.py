@@ -23,6 +23,7 @@ jobs choose by the map's size, ``for_runs``, docs/decisions/codegen.md).
 from __future__ import annotations
 
 import contextlib
+import ctypes
 import hashlib
 import os
 import platform
@@ -145,12 +146,22 @@ def _renamed(fn: ca.Function, prefix: str) -> ca.Function:
     return ca.Function(prefix + fn.name(), inputs, fn.call(inputs), fn.name_in(), fn.name_out())
 
 
-def source(functions: list[ca.Function]) -> str:
-    """The C source of ``functions``."""
+NEWTON_SOURCE = Path(__file__).with_name("newton.c")
+"""The Newton iterations of one step in C (``problem.NativeNewton``), compiled with a set that has ``bdf_residual``."""
+
+
+def source(functions: list[ca.Function], prefix: str = "") -> str:
+    """The C source of ``functions``; with their ``bdf_residual`` (named ``prefix + "bdf_residual"``), the Newton
+    iterations of ``NEWTON_SOURCE`` on it, exported as ``prefix + "newton"``."""
     gen = ca.CodeGenerator("elastocap_generated.c")
     for fn in functions:
         gen.add(fn)
-    return gen.dump()
+    text = gen.dump()
+    if any(fn.name() == prefix + "bdf_residual" for fn in functions):
+        text += "".join(f"\n#define ELASTOCAP_{name} {prefix}{symbol}" for name, symbol in
+                        (("RESIDUAL", "bdf_residual"), ("RESIDUAL_WORK", "bdf_residual_work"), ("NEWTON", "newton")))
+        text += "\n" + NEWTON_SOURCE.read_text()
+    return text
 
 
 def library(functions: list[ca.Function], prefix: str) -> Path | None:
@@ -161,7 +172,7 @@ def library(functions: list[ca.Function], prefix: str) -> Path | None:
         _notice("no C compiler found ($CC, cc, gcc)")
         return None
     try:
-        text = source(functions)
+        text = source(functions, prefix)
         digest = hashlib.sha256("\n".join([text, _compiler_id(cc), " ".join(CFLAGS), ca.__version__,
                                             platform.machine(), platform.system()]).encode())
         directory = cache_dir()
@@ -189,14 +200,18 @@ def library(functions: list[ca.Function], prefix: str) -> Path | None:
 
 
 def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[str, ca.Function] | None:
-    """``functions`` (by name) as loaded generated code, the same names, inputs and outputs; None if they
-    cannot be built (the notice says why)."""
+    """``functions`` (by name) as loaded generated code, the same names, inputs and outputs, and, when they include
+    ``bdf_residual``, the compiled Newton iterations under the name ``"newton"`` (a ``ctypes`` function of
+    ``NEWTON_SOURCE``); None if they cannot be built (the notice says why)."""
     renamed = {name: _renamed(fn, prefix) for name, fn in functions.items()}
     path = library(list(renamed.values()), prefix)
     if path is None:
         return None
     try:
-        return {name: ca.external(fn.name(), str(path)) for name, fn in renamed.items()}
-    except RuntimeError as exc:
+        out = {name: ca.external(fn.name(), str(path)) for name, fn in renamed.items()}
+        if "bdf_residual" in functions:
+            out["newton"] = getattr(ctypes.CDLL(str(path)), prefix + "newton")
+        return out
+    except (RuntimeError, OSError, AttributeError) as exc:
         _notice(f"loading generated C failed ({exc})")
         return None

@@ -120,6 +120,7 @@ class BorderedBandedLU:
     def __init__(self, layout: BorderedBandedLayout, values, refine_with: Pattern | None = None):
         self.layout = layout
         self._matrix = (refine_with, np.array(values, dtype=float)) if refine_with is not None else None
+        self._native = None
         ab, right, bottom = layout.blocks(values)
         self._lu, self._piv, info = dgbtrf(ab, layout.kl, layout.ku, overwrite_ab=1)
         if info != 0:
@@ -134,6 +135,18 @@ class BorderedBandedLU:
             raise SingularMatrix(f"Schur complement: {exc}") from exc
         if not np.all(np.isfinite(self._schur_inverse)):
             raise SingularMatrix("Schur complement singular")
+
+    def native_arrays(self):
+        """(lu, pivots, X, A21, inverse Schur complement) as contiguous arrays for compiled solves (``newton.c``:
+        lu column-major as dgbtrf leaves it, the others row-major), made once; None with refinement (not done
+        there)."""
+        if self._matrix is not None:
+            return None
+        if self._native is None:
+            self._native = (np.asfortranarray(self._lu), np.ascontiguousarray(self._piv, dtype=np.int32),
+                            np.ascontiguousarray(self._X), np.ascontiguousarray(self._A21),
+                            np.ascontiguousarray(self._schur_inverse))
+        return self._native
 
     def _banded_solve(self, b):
         x, info = dgbtrs(self._lu, self.layout.kl, self.layout.ku, b, self._piv)

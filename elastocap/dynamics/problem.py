@@ -53,6 +53,7 @@ import numpy as np
 from elastocap.dynamics import codegen
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern
+from elastocap.dynamics.native import NativeNewton
 from elastocap.model import disjoining_pressure
 from elastocap.roots import bracketed_root
 
@@ -215,10 +216,12 @@ class _Compiled:
         }
         chosen = {name: fn for name, fn in functions.items() if generated == codegen.ALL or name in generated}
         self.generated = ()
+        self.newton = None
         if chosen:
             key = f"elastocap_{regime}_{n_nodes}_{'film' if film else 'sharp'}_"
             native = codegen.compile_functions(chosen, key)
             if native is not None:
+                self.newton = native.pop("newton", None)
                 functions, self.generated = {**functions, **native}, tuple(native)
         for name, fn in functions.items():
             setattr(self, name, _Buffered(fn))
@@ -270,6 +273,7 @@ class ElastocapillaryProblem:
         self._row_group = self.pattern.rows * N_GROUPS + group
         delta, amp = film if film is not None else (0.0, 0.0)
         self.p = np.array([self.E, self.B, self.k, delta, amp])
+        self.iterations = NativeNewton(self._fn.newton, self) if self._fn.newton is not None else None
 
     def unpack(self, y):
         return self.layout.unpack(y)

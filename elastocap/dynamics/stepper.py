@@ -17,7 +17,9 @@ residual is below ``newton_tol`` relative to the sum of the magnitudes of that r
 Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
 ``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (R_y, R_gdot g_y)`` values on ``problem.pattern``,
 ``factorise(values) -> object with solve(rhs)``, ``row_scale(y, gterms)`` (per row, the sum of the magnitudes
-of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``.
+of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``;
+optionally ``iterations`` (None, or a callable that continues ``BDF2._iterate`` after its first iterate and returns
+``(converged, y, g, relative residual, iterations, solves)``, or None where it cannot; compiled code).
 """
 
 from __future__ import annotations
@@ -51,6 +53,7 @@ class DAEProblem:
     """
 
     _pattern = None
+    iterations = None
 
     @property
     def pattern(self):
@@ -322,12 +325,27 @@ class BDF2:
             if it == self.max_newton or (it >= 1 and slow):
                 break
             previous = rel
+            if it == 0 and getattr(p, "iterations", None) is not None:
+                native = p.iterations(self._fac, y, R, gy, rel, a0, ghist, scale, damping, self.newton_tol,
+                                      self.max_newton, 10.0 if fresh else 0.3)
+                if native is not None:
+                    return self._native_result(native, a0, ghist, fresh, first)
             dy = self._fac.solve(R)
             self.n_newton += 1
             y = y - damping * dy
             if not (np.isfinite(dy.sum()) and p.admissible(t, y)):
                 break
         return best
+
+    def _native_result(self, native, a0, ghist, fresh, first):
+        """``_iterate``'s result from the compiled iterations (``problem.iterations``): the same bookkeeping."""
+        ok, y, gy, rel, it, solves = native
+        self.n_newton += solves
+        if ok:
+            if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
+                self._refresh = True
+            self._g_new = gy
+        return ok, y, a0 * gy + ghist, rel
 
     # ---- one step --------------------------------------------------------------------------------------
     def _err_norm(self, e, y):

@@ -1,0 +1,65 @@
+"""The compiled Newton iterations of ``newton.c`` bound to one dynamic problem (``ElastocapillaryProblem``).
+
+``codegen.compile_functions`` builds them beside the generated residual; ``NativeNewton`` passes the problem's
+sizes, layout and parameters, the stepper's kept factorisation (``linalg.BorderedBandedLU``, its arrays as
+``native_arrays`` gives them) and one step's BDF terms through one ``ctypes`` call per Newton solve. It takes
+over ``stepper.BDF2._iterate`` after the first iterate, with the same iteration, tests and results to rounding.
+"""
+
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+
+from elastocap.dynamics.layout import N_FIELDS
+
+_SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "film", "max_newton")
+_REALS = ("a0", "damping", "tol", "slow_factor")
+_ARRAYS = ("lu", "piv", "X", "A21", "schur_inverse", "ghist", "p", "scale")
+
+
+class NewtonData(ctypes.Structure):
+    """``elastocap_newton_data`` of ``newton.c``, field for field."""
+
+    _fields_ = ([(name, ctypes.c_longlong) for name in _SIZES] + [(name, ctypes.c_double) for name in _REALS]
+                + [(name, ctypes.c_void_p) for name in _ARRAYS])
+
+
+class NativeNewton:
+    """``problem.iterations`` (the stepper's contract) through the compiled function ``newton.c`` exports."""
+
+    def __init__(self, function, problem):
+        function.argtypes = [ctypes.POINTER(NewtonData)] + [ctypes.c_void_p] * 4
+        function.restype = ctypes.c_int
+        self._function = function
+        lay, banded = problem.layout, problem.banded
+        self._p = np.ascontiguousarray(problem.p, dtype=float)
+        self._data = NewtonData(n=lay.size, nb=banded.nb, k=banded.k, kl=banded.kl, ku=banded.ku, ldab=banded.ldab,
+                                m=problem.m, izm=lay.izm, izc=-1 if lay.izc is None else lay.izc,
+                                n_nodes=lay.n_nodes, n_fields=N_FIELDS, film=problem.film is not None,
+                                p=self._p.ctypes.data)
+        self._pointer = ctypes.byref(self._data)
+        self._factors = None
+        self._out = np.zeros(3)
+
+    def __call__(self, factorisation, y, R, g, rel, a0, ghist, scale, damping, tol, max_newton, slow_factor):
+        arrays = factorisation.native_arrays()
+        if arrays is None:
+            return None
+        d = self._data
+        if self._factors is not factorisation:
+            self._factors = factorisation
+            for name, array in zip(("lu", "piv", "X", "A21", "schur_inverse"), arrays):
+                setattr(d, name, array.ctypes.data)
+        ghist = np.ascontiguousarray(ghist, dtype=float)
+        scale = np.ascontiguousarray(scale, dtype=float)
+        d.ghist, d.scale = ghist.ctypes.data, scale.ctypes.data
+        d.a0, d.damping, d.tol, d.slow_factor, d.max_newton = a0, damping, tol, slow_factor, max_newton
+        y, R, g = np.array(y, dtype=float), np.array(R, dtype=float), np.array(g, dtype=float)
+        out = self._out
+        out[0] = rel
+        status = self._function(self._pointer, y.ctypes.data, R.ctypes.data, g.ctypes.data, out.ctypes.data)
+        if status < 0:
+            return None
+        return status == 1, y, g, float(out[0]), int(out[1]), int(out[2])

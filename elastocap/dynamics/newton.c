@@ -1,0 +1,165 @@
+/* The simplified Newton iterations of one BDF step, compiled beside the generated residual.
+
+   The same iteration as elastocap/dynamics/stepper.py (BDF2._iterate) from its second iterate on, for problems
+   whose Newton matrix is factored by elastocap/dynamics/linalg.py (BorderedBandedLU, without refinement):
+   correction dy = damping A^-1 R with the kept factors, y <- y - dy, the iterate rejected when dy is not finite
+   or the state is not admissible (ElastocapillaryProblem.admissible), the residual of
+   docs/model.md section 3 evaluated by the generated function ELASTOCAP_RESIDUAL (bdf_residual:
+   (y, ghist, a0, p) -> (R, g)) and judged by its largest |R_i| / scale_i. It stops converged below tol, or
+   on a stall (the residual above slow_factor times the previous one) or after max_newton iterations with the
+   best iterate so far. The banded solve is LAPACK dgbtrs's algorithm on dgbtrf's factors (row interchanges
+   and unit lower band, then the upper band of width kl + ku), the border by the Schur complement's inverse.
+
+   This file is appended to the generated source by elastocap/dynamics/codegen.py, which defines
+   ELASTOCAP_RESIDUAL, ELASTOCAP_RESIDUAL_WORK and ELASTOCAP_NEWTON (the exported name). */
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+    long long n, nb, k, kl, ku, ldab, m;
+    long long izm, izc, n_nodes, n_fields, film;
+    long long max_newton;
+    double a0, damping, tol, slow_factor;
+    const double *lu;             /* dgbtrf factors, column-major ldab x nb */
+    const int *piv;               /* dgbtrf pivots, 0-based */
+    const double *X;              /* A11^-1 A12, row-major nb x k */
+    const double *A21;            /* row-major k x nb */
+    const double *schur_inverse;  /* row-major k x k */
+    const double *ghist, *p, *scale;
+} elastocap_newton_data;
+
+static void banded_solve(const elastocap_newton_data *d, double *b) {
+    const long long n = d->nb, kl = d->kl, kd = d->kl + d->ku, ldab = d->ldab;
+    const double *ab = d->lu;
+    for (long long j = 0; j + 1 < n; ++j) {
+        long long lm = kl < n - j - 1 ? kl : n - j - 1;
+        long long l = d->piv[j];
+        if (l != j) {
+            double t = b[l];
+            b[l] = b[j];
+            b[j] = t;
+        }
+        double bj = b[j];
+        for (long long i = 1; i <= lm; ++i) b[j + i] -= ab[kd + i + j * ldab] * bj;
+    }
+    for (long long j = n - 1; j >= 0; --j) {
+        if (b[j] != 0.0) {
+            b[j] /= ab[kd + j * ldab];
+            double t = b[j];
+            long long i0 = j - kd > 0 ? j - kd : 0;
+            for (long long i = j - 1; i >= i0; --i) b[i] -= t * ab[kd + i - j + j * ldab];
+        }
+    }
+}
+
+static void solve(const elastocap_newton_data *d, const double *rhs, double *x, double *work) {
+    const long long nb = d->nb, k = d->k;
+    memcpy(x, rhs, (size_t)nb * sizeof(double));
+    banded_solve(d, x);
+    for (long long r = 0; r < k; ++r) {
+        double s = 0.0;
+        for (long long c = 0; c < nb; ++c) s += d->A21[r * nb + c] * x[c];
+        work[r] = rhs[nb + r] - s;
+    }
+    for (long long r = 0; r < k; ++r) {
+        double s = 0.0;
+        for (long long c = 0; c < k; ++c) s += d->schur_inverse[r * k + c] * work[c];
+        x[nb + r] = s;
+    }
+    for (long long r = 0; r < nb; ++r) {
+        double s = 0.0;
+        for (long long c = 0; c < k; ++c) s += d->X[r * k + c] * x[nb + c];
+        x[r] -= s;
+    }
+}
+
+static int admissible(const elastocap_newton_data *d, const double *y) {
+    double zm = y[d->izm], zc = d->izc >= 0 ? y[d->izc] : 0.0;
+    if (!(zc < zm && zm < 1.0) || zc < -1e-12) return 0;
+    const long long f = d->n_fields, nn = d->n_nodes;
+    double least = INFINITY;
+    if (d->film) {
+        for (long long i = 0; i < nn; ++i) least = y[i * f] < least ? y[i * f] : least;
+    } else {
+        for (long long i = 0; i + 1 < nn; ++i) {
+            double s = y[i * f] + y[(i + 1) * f];
+            least = s < least ? s : least;
+        }
+    }
+    return least > 0.0;
+}
+
+/* From the first iterate y (residual R, relative residual rel) on: returns 1 converged (y, R, g of the
+   converged iterate), 0 not (y, R, g of the best iterate). out: [relative residual, iteration, solves]. */
+int ELASTOCAP_NEWTON(const elastocap_newton_data *d, double *y, double *R, double *g, double *out) {
+    const long long n = d->n, m = d->m;
+    long long sz_arg, sz_res, sz_iw, sz_w;
+    ELASTOCAP_RESIDUAL_WORK(&sz_arg, &sz_res, &sz_iw, &sz_w);
+    double *buffer = malloc(sizeof(double) * (size_t)(4 * n + 3 * m + d->k + sz_w + 1));
+    long long *iw = malloc(sizeof(long long) * (size_t)(sz_iw + 1));
+    const double **arg = malloc(sizeof(double *) * (size_t)(sz_arg > 4 ? sz_arg : 4));
+    double **res = malloc(sizeof(double *) * (size_t)(sz_res > 2 ? sz_res : 2));
+    if (!buffer || !iw || !arg || !res) {
+        free(buffer); free(iw); free(arg); free(res);
+        return -1;
+    }
+    double *best_y = buffer, *best_R = best_y + n, *dy = best_R + n, *trial_R = dy + n;
+    double *best_g = trial_R + n, *trial_g = best_g + m, *unused = trial_g + m, *work = unused + m;
+    double *w = work + d->k;
+    double best_rel = out[0], previous = out[0], rel = out[0];
+    memcpy(best_y, y, (size_t)n * sizeof(double));
+    memcpy(best_R, R, (size_t)n * sizeof(double));
+    memcpy(best_g, g, (size_t)m * sizeof(double));
+    int converged = 0;
+    long long it = 0, solves = 0;
+    double a0 = d->a0;
+    for (it = 1;; ++it) {
+        solve(d, R, dy, work);
+        ++solves;
+        double total = 0.0;
+        for (long long i = 0; i < n; ++i) {
+            dy[i] = d->damping * dy[i];
+            total += dy[i];
+            y[i] -= dy[i];
+        }
+        if (!isfinite(total) || !admissible(d, y)) break;
+        arg[0] = y; arg[1] = d->ghist; arg[2] = &a0; arg[3] = d->p;
+        res[0] = trial_R; res[1] = trial_g;
+        ELASTOCAP_RESIDUAL(arg, res, iw, w, 0);
+        memcpy(R, trial_R, (size_t)n * sizeof(double));
+        rel = 0.0;
+        int finite = 1;
+        for (long long i = 0; i < n; ++i) {
+            double q = fabs(R[i]) / d->scale[i];
+            if (!(q < INFINITY)) finite = 0;
+            if (q > rel || q != q) rel = q;
+        }
+        if (!finite) break;
+        if (rel < d->tol) {
+            memcpy(g, trial_g, (size_t)m * sizeof(double));
+            converged = 1;
+            break;
+        }
+        if (rel < best_rel) {
+            best_rel = rel;
+            memcpy(best_y, y, (size_t)n * sizeof(double));
+            memcpy(best_R, R, (size_t)n * sizeof(double));
+            memcpy(best_g, trial_g, (size_t)m * sizeof(double));
+        }
+        if (it == d->max_newton || rel > d->slow_factor * previous) break;
+        previous = rel;
+    }
+    if (!converged) {
+        memcpy(y, best_y, (size_t)n * sizeof(double));
+        memcpy(R, best_R, (size_t)n * sizeof(double));
+        memcpy(g, best_g, (size_t)m * sizeof(double));
+        rel = best_rel;
+    }
+    out[0] = rel;
+    out[1] = (double)it;
+    out[2] = (double)solves;
+    free(buffer); free(iw); free(arg); free(res);
+    return converged;
+}
