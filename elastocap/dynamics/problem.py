@@ -59,6 +59,8 @@ from elastocap.roots import bracketed_root
 
 N_GROUPS = N_FIELDS + 3
 """Unknowns grouped by size: the five node fields, Zm, theta_d^2, Zc."""
+DIAGNOSTICS_BATCH = 32
+"""States per mapped diagnostics call when a run's rows are completed (``rows.complete``)."""
 THETA_SERIES = 1e-6
 """Below this theta_d^2, cos(theta_d) is its Taylor series (regular derivative at theta_d = 0)."""
 TANNER_LINEAR_BELOW = 1e-6
@@ -225,7 +227,14 @@ class _Compiled:
                 functions, self.generated = {**functions, **native}, tuple(native)
         for name, fn in functions.items():
             setattr(self, name, _Buffered(fn))
+        self._diagnostics = functions["diagnostics"]
         self.m = m
+
+    @functools.cached_property
+    def diagnostics_batch(self):
+        """``diagnostics`` of ``DIAGNOSTICS_BATCH`` states at once (CasADi's serial map: each column evaluated as
+        one call would)."""
+        return _Buffered(self._diagnostics.map(DIAGNOSTICS_BATCH, "serial"))
 
 
 def compiled(regime: str, n_nodes: int, film: bool) -> _Compiled:
@@ -335,6 +344,21 @@ class ElastocapillaryProblem:
         """(inflow through the face above the tip node relative to the moving face (0 if sealed), the content
         the scheme conserves, the trapezoidal volume, the film's total disjoining force)."""
         return self._fn.diagnostics(y, np.zeros(self.m) if gdot is None else gdot, self.p)[0]
+
+    def diagnostics_many(self, Y, gdots):
+        """``diagnostics`` of the states in the rows of ``Y`` (with the rows of ``gdots``), as rows of an array."""
+        n = len(Y)
+        out = np.empty((n, 4))
+        batch = DIAGNOSTICS_BATCH
+        p = np.tile(self.p, batch)
+        for start in range(0, n, batch):
+            y, g = Y[start:start + batch], gdots[start:start + batch]
+            size = len(y)
+            if size < batch:
+                y = np.concatenate([y, np.repeat(y[-1:], batch - size, axis=0)])
+                g = np.concatenate([g, np.repeat(g[-1:], batch - size, axis=0)])
+            out[start:start + size] = self._fn.diagnostics_batch(y.ravel(), g.ravel(), p)[0].reshape(batch, 4)[:size]
+        return out
 
     def content(self, y) -> float:
         return float(self.diagnostics(y, None)[1])

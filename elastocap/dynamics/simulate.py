@@ -31,6 +31,7 @@ from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, re
 from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
+from elastocap.dynamics.rows import PendingRow, complete
 from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import BDF2, EventSet, interpolate_event
 from elastocap.model import early_profile, tanner_angle
@@ -155,16 +156,19 @@ class Run:
         return self.film_labels.label(y)
 
     def _record(self, problem, y, T, gdot, residual, label=None, source="numeric"):
-        u = problem.unpack(y)
-        zmdot = float(gdot[problem.ig_zm]) if gdot is not None else rigid_speed(u.zm, self.E, self.B, self.k)[0]
-        regime, zc = label or self._labels(problem, y)
-        inflow, content, volume, film_force = problem.diagnostics(y, gdot)
-        force = float(film_force) if self.film else reaction(problem, y)
-        self.rows.append(dict(T=T, zm=u.zm, zc=zc, h_tip=float(u.H[0]), h_min=float(u.H.min()), regime=regime,
-                              tip_force=force, theta_d=u.theta_d, volume=float(volume),
-                              inflow=float(inflow) if gdot is not None else zmdot, cell_volume=float(content),
-                              dzm_dT=zmdot, newton_residual=residual, status="ok", source=source))
+        """A row of the state y at T (``rows.PendingRow``, completed when the run ends); dZm/dT."""
+        zm = float(y[problem.layout.izm])
+        zmdot = float(gdot[problem.ig_zm]) if gdot is not None else rigid_speed(zm, self.E, self.B, self.k)[0]
+        self.rows.append(PendingRow(problem, y, T, gdot, zmdot, residual, label, source))
         return zmdot
+
+    def _set_last(self, column, value):
+        """Set a column of the last row (recorded or completed)."""
+        last = self.rows[-1]
+        if isinstance(last, PendingRow):
+            last.set(column, value)
+        else:
+            last[column] = value
 
     def _profile(self, problem, y, T):
         """The sheet profile at T (wet nodes, 40 points of the dry cubic, and in III 10 points of the coalesced
@@ -226,7 +230,7 @@ class Run:
         self._profile(problem, y, T0)
         status, message = self._integrate(problem, y, T0, self._profile_schedule(T0))
         if status not in (RunStatus.T_END, RunStatus.EQUILIBRIUM):
-            self.rows[-1]["status"] = str(status)
+            self._set_last("status", str(status))
         return self._result(status, message)
 
     def _profile_schedule(self, T0):
@@ -290,13 +294,14 @@ class Run:
     def _record_step(self, problem, stepper, pending):
         """The row of an accepted step, the profiles due by then, and the film label change it shows; dZm/dT."""
         T, y = stepper.t, stepper.y
-        zmdot = self._record(problem, y, T, stepper.gdot, stepper.newton_residual)
+        label = self._labels(problem, y)
+        zmdot = self._record(problem, y, T, stepper.gdot, stepper.newton_residual, label)
         while pending and T >= pending[0]:
             pending.pop(0)
             self._profile(problem, y, T)
-        if self.film is not None and self.rows[-1]["regime"] != self.label:
-            kind = f"{self.label}->{self.rows[-1]['regime']}"
-            self.label = self.rows[-1]["regime"]
+        if self.film is not None and label[0] != self.label:
+            kind = f"{self.label}->{label[0]}"
+            self.label = label[0]
             self._event(kind, problem, y, T)
         return zmdot
 
@@ -316,7 +321,7 @@ class Run:
     def _switch(self, problem, y, regime):
         """The problem of the next regime and the state carried into it (``contact.switch_state``)."""
         new = ElastocapillaryProblem(self.E, self.B, k=self.k, n_nodes=self.options.n_nodes, regime=regime)
-        self.rows[-1]["regime"] = regime
+        self._set_last("regime", regime)
         self.quiet_since = None
         return new, switch_state(problem, new, y)
 
@@ -357,7 +362,8 @@ class Run:
             gdot = np.zeros(problem.m)
             gdot[problem.ig_zm] = rate(te)
             if kind in (_ROW, _PROFILE):
-                if self.rows[-1]["T"] != te:
+                last = self.rows[-1]
+                if (last.T if isinstance(last, PendingRow) else last["T"]) != te:
                     self._record(problem, ye, te, gdot, np.nan, source="interpolated")
                 if kind == _PROFILE:
                     self._profile(problem, ye, te)
@@ -381,7 +387,8 @@ class Run:
     def _result(self, status, message) -> SimulationResult:
         status = RunStatus(status)
         return SimulationResult(status=status, success=status.is_success, message=message,
-                                records=RunTables(self.rows, self.profiles, self.events),
+                                records=RunTables(complete(self.rows, self._labels, self.film is not None),
+                                                  self.profiles, self.events),
                                 parameters=dict(self.parameters), **self.counters)
 
 

@@ -1,0 +1,71 @@
+"""Trajectory rows recorded as states during a run and completed in batches when it ends (``simulate.Run``).
+
+A row is taken at every accepted step, at the row grid's times and profiles inside a step, and at label
+changes. During the run only what the run itself reads is computed (the time, dZm/dT, and the label of a
+step row, which decides the film's label events); the other columns (``simulate.TRAJECTORY_COLUMNS``) depend on
+the state alone and are computed by ``complete`` for consecutive rows of one problem at once: the state's
+entries by index, the diagnostics in one mapped call per ``problem.DIAGNOSTICS_BATCH`` rows. The values are
+those of computing each row at once, bit for bit.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from elastocap.dynamics.contact import reaction
+
+
+class PendingRow:
+    """A row as recorded: the problem and state it belongs to, its time, gdot (None: the rigid start),
+    dZm/dT, Newton residual, source, and its (regime, zc) label when known; ``overrides`` set columns
+    afterwards (a regime switch relabels the row it happens at, a failed run's status its last row)."""
+
+    __slots__ = ("problem", "y", "T", "gdot", "zmdot", "residual", "label", "source", "overrides")
+
+    def __init__(self, problem, y, T, gdot, zmdot, residual, label, source):
+        self.problem, self.y, self.T, self.gdot, self.zmdot = problem, y, T, gdot, zmdot
+        self.residual, self.label, self.source, self.overrides = residual, label, source, None
+
+    def set(self, column, value):
+        self.overrides = {**(self.overrides or {}), column: value}
+
+
+def complete(rows, label_of, film: bool):
+    """``rows`` with every ``PendingRow`` replaced by its dict; ``label_of(problem, y)`` labels the rows recorded
+    without one."""
+    out, group = [], []
+    for row in rows:
+        if isinstance(row, PendingRow) and (not group or row.problem is group[0].problem):
+            group.append(row)
+            continue
+        out.extend(_complete_group(group, label_of, film))
+        group = [row] if isinstance(row, PendingRow) else []
+        if not group:
+            out.append(row)
+    out.extend(_complete_group(group, label_of, film))
+    return out
+
+
+def _complete_group(group, label_of, film):
+    if not group:
+        return []
+    problem = group[0].problem
+    lay = problem.layout
+    Y = np.array([r.y for r in group])
+    gdots = np.array([np.zeros(problem.m) if r.gdot is None else r.gdot for r in group])
+    diagnostics = problem.diagnostics_many(Y, gdots)
+    H = Y[:, lay.field("H")]
+    zm, h_tip, h_min = Y[:, lay.izm].tolist(), H[:, 0].tolist(), H.min(axis=1).tolist()
+    theta_d = np.sqrt(np.maximum(Y[:, lay.itheta], 0.0)).tolist()
+    out = []
+    for j, r in enumerate(group):
+        regime, zc = r.label or label_of(problem, r.y)
+        inflow, content, volume, film_force = diagnostics[j].tolist()
+        row = dict(T=r.T, zm=zm[j], zc=zc, h_tip=h_tip[j], h_min=h_min[j], regime=regime,
+                   tip_force=film_force if film else reaction(problem, r.y), theta_d=theta_d[j], volume=volume,
+                   inflow=inflow if r.gdot is not None else r.zmdot, cell_volume=content, dzm_dT=r.zmdot,
+                   newton_residual=r.residual, status="ok", source=r.source)
+        if r.overrides:
+            row.update(r.overrides)
+        out.append(row)
+    return out
