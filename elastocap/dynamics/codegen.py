@@ -147,7 +147,8 @@ def _renamed(fn: ca.Function, prefix: str) -> ca.Function:
 
 
 NEWTON_SOURCE = Path(__file__).with_name("newton.c")
-"""The Newton iterations of one step in C (``problem.NativeNewton``), compiled with a set that has ``bdf_residual``."""
+"""The Newton iterations of one step and the factorisation of its matrix in C (``native.NativeNewton``), compiled with
+a set that has ``bdf_residual``."""
 
 
 def source(functions: list[ca.Function], prefix: str = "") -> str:
@@ -159,7 +160,8 @@ def source(functions: list[ca.Function], prefix: str = "") -> str:
     text = gen.dump()
     if any(fn.name() == prefix + "bdf_residual" for fn in functions):
         text += "".join(f"\n#define ELASTOCAP_{name} {prefix}{symbol}" for name, symbol in
-                        (("RESIDUAL", "bdf_residual"), ("RESIDUAL_WORK", "bdf_residual_work"), ("NEWTON", "newton")))
+                        (("RESIDUAL", "bdf_residual"), ("RESIDUAL_WORK", "bdf_residual_work"), ("NEWTON", "newton"),
+                         ("FACTORISE", "factorise")))
         text += "\n" + NEWTON_SOURCE.read_text()
     return text
 
@@ -201,8 +203,8 @@ def library(functions: list[ca.Function], prefix: str) -> Path | None:
 
 def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[str, ca.Function] | None:
     """``functions`` (by name) as loaded generated code, the same names, inputs and outputs, and, when they include
-    ``bdf_residual``, the compiled Newton iterations under the name ``"newton"`` (a ``ctypes`` function of
-    ``NEWTON_SOURCE``); None if they cannot be built (the notice says why)."""
+    ``bdf_residual``, the compiled Newton iterations and factorisation under the name ``"newton"`` (two ``ctypes``
+    functions of ``NEWTON_SOURCE``); None if they cannot be built (the notice says why)."""
     renamed = {name: _renamed(fn, prefix) for name, fn in functions.items()}
     path = library(list(renamed.values()), prefix)
     if path is None:
@@ -210,7 +212,8 @@ def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[st
     try:
         out = {name: ca.external(fn.name(), str(path)) for name, fn in renamed.items()}
         if "bdf_residual" in functions:
-            out["newton"] = getattr(ctypes.CDLL(str(path)), prefix + "newton")
+            native = ctypes.CDLL(str(path))
+            out["newton"] = (getattr(native, prefix + "newton"), getattr(native, prefix + "factorise"))
         return out
     except (RuntimeError, OSError, AttributeError) as exc:
         _notice(f"loading generated C failed ({exc})")

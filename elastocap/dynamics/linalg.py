@@ -104,6 +104,11 @@ class BorderedBandedLayout:
         self._bottom = np.flatnonzero(r >= nb)
         self._bottom_index = (r[self._bottom] - nb) * n + c[self._bottom]
 
+    def entry_maps(self):
+        """(entries, positions) of the banded block, the right border and the bottom rows, as ``blocks`` sums
+        them: value ``entries[i]`` of the pattern goes to flat position ``positions[i]`` of its block."""
+        return (self._inner, self._inner_index, self._right, self._right_index, self._bottom, self._bottom_index)
+
     def blocks(self, values):
         ab = np.bincount(self._inner_index, weights=values[self._inner],
                          minlength=self.ldab * self.nb).reshape(self.ldab, self.nb)

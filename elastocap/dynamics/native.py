@@ -13,6 +13,7 @@ import ctypes
 import numpy as np
 
 from elastocap.dynamics.layout import N_FIELDS
+from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix
 
 _SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "film", "max_newton")
 _REALS = ("a0", "damping", "tol", "slow_factor")
@@ -26,14 +27,51 @@ class NewtonData(ctypes.Structure):
                 + [(name, ctypes.c_void_p) for name in _ARRAYS])
 
 
-class NativeNewton:
-    """``problem.iterations`` (the stepper's contract) through the compiled function ``newton.c`` exports."""
+class NativeLU(BorderedBandedLU):
+    """``linalg.BorderedBandedLU`` computed by ``newton.c`` (its factorise): the same factors and solves to
+    rounding; ``solve`` by LAPACK on them (the compiled iterations solve in C)."""
 
-    def __init__(self, function, problem):
+    def __init__(self, layout: BorderedBandedLayout, values, factorise, indices):
+        self.layout = layout
+        self._matrix = None
+        n, nb, k = layout.n, layout.nb, layout.k
+        self._lu = np.zeros((layout.ldab, nb), order="F")
+        self._piv = np.zeros(nb, dtype=np.int32)
+        self._X, self._A21 = np.empty((nb, k)), np.empty((k, nb))
+        self._schur_inverse = np.empty((k, k))
+        work = np.empty(nb * k + k * n + k * k + nb)
+        values = np.ascontiguousarray(values, dtype=float)
+        info = factorise(nb, k, layout.kl, layout.ku, layout.ldab, *indices, values.ctypes.data,
+                         self._lu.ctypes.data, self._piv.ctypes.data, self._X.ctypes.data, self._A21.ctypes.data,
+                         self._schur_inverse.ctypes.data, work.ctypes.data)
+        if info > 0:
+            raise SingularMatrix(f"banded block singular (zero pivot in column {info})")
+        if info < 0:
+            raise SingularMatrix("Schur complement singular")
+        self._native = (self._lu, self._piv, self._X, self._A21, self._schur_inverse)
+
+
+class NativeNewton:
+    """``problem.iterations`` (the stepper's contract) and ``problem.factorise`` through the compiled functions
+    ``newton.c`` exports."""
+
+    def __init__(self, functions, problem):
+        function, factorise = functions
         function.argtypes = [ctypes.POINTER(NewtonData)] + [ctypes.c_void_p] * 4
         function.restype = ctypes.c_int
-        self._function = function
+        factorise.argtypes = ([ctypes.c_longlong] * 5 + [ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p] * 3
+                              + [ctypes.c_void_p] * 7)
+        factorise.restype = ctypes.c_int
+        self._function, self._factorise = function, factorise
         lay, banded = problem.layout, problem.banded
+        self._banded = banded
+        maps = list(banded.entry_maps())
+        row, col = np.divmod(maps[1], banded.nb)
+        maps[1] = row + col * banded.ldab
+        self._index_arrays = [np.ascontiguousarray(a, dtype=np.int64) for a in maps]
+        self._indices = []
+        for entries, positions in zip(self._index_arrays[::2], self._index_arrays[1::2]):
+            self._indices += [entries.size, entries.ctypes.data, positions.ctypes.data]
         self._p = np.ascontiguousarray(problem.p, dtype=float)
         self._data = NewtonData(n=lay.size, nb=banded.nb, k=banded.k, kl=banded.kl, ku=banded.ku, ldab=banded.ldab,
                                 m=problem.m, izm=lay.izm, izc=-1 if lay.izc is None else lay.izc,
@@ -42,6 +80,9 @@ class NativeNewton:
         self._pointer = ctypes.byref(self._data)
         self._factors = None
         self._out = np.zeros(3)
+
+    def factorise(self, values):
+        return NativeLU(self._banded, values, self._factorise, self._indices)
 
     def __call__(self, factorisation, y, R, g, rel, a0, ghist, scale, damping, tol, max_newton, slow_factor):
         arrays = factorisation.native_arrays()

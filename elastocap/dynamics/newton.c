@@ -11,7 +11,7 @@
    and unit lower band, then the upper band of width kl + ku), the border by the Schur complement's inverse.
 
    This file is appended to the generated source by elastocap/dynamics/codegen.py, which defines
-   ELASTOCAP_RESIDUAL, ELASTOCAP_RESIDUAL_WORK and ELASTOCAP_NEWTON (the exported name). */
+   ELASTOCAP_RESIDUAL, ELASTOCAP_RESIDUAL_WORK and the exported names ELASTOCAP_NEWTON and ELASTOCAP_FACTORISE. */
 
 #include <math.h>
 #include <stdlib.h>
@@ -52,6 +52,102 @@ static void banded_solve(const elastocap_newton_data *d, double *b) {
             for (long long i = j - 1; i >= i0; --i) b[i] -= t * ab[kd + i - j + j * ldab];
         }
     }
+}
+
+/* The LU of the Newton matrix given by its values on the pattern (linalg.BorderedBandedLU): the banded block
+   and the border assembled as BorderedBandedLayout.blocks does (entries summed in order), the banded block
+   factored by LAPACK dgbtf2's algorithm (partial pivoting, unit lower band of width kl, upper of kl + ku),
+   X = A11^-1 A12 column by column, and the k x k Schur complement A22 - A21 X inverted by Gauss-Jordan with
+   partial pivoting. The outputs lu (column-major, zeroed by the caller), piv, X, A21 and schur_inverse are
+   those of elastocap_newton_data. Returns 0, or 1 + the column of a zero pivot, or -1 for a singular or
+   non-finite Schur complement. */
+int ELASTOCAP_FACTORISE(long long nb, long long k, long long kl, long long ku, long long ldab,
+                        long long n_inner, const long long *inner, const long long *inner_index,
+                        long long n_right, const long long *right, const long long *right_index,
+                        long long n_bottom, const long long *bottom, const long long *bottom_index,
+                        const double *values, double *lu, int *piv, double *X, double *A21,
+                        double *schur_inverse, double *work) {
+    const long long n = nb + k, kv = kl + ku;
+    double *A12 = work, *bottom_rows = A12 + nb * k, *schur = bottom_rows + k * n, *x = schur + k * k;
+    memset(A12, 0, sizeof(double) * (size_t)(nb * k + k * n));
+    for (long long e = 0; e < n_inner; ++e) lu[inner_index[e]] += values[inner[e]];
+    for (long long e = 0; e < n_right; ++e) A12[right_index[e]] += values[right[e]];
+    for (long long e = 0; e < n_bottom; ++e) bottom_rows[bottom_index[e]] += values[bottom[e]];
+#define AB(i, j) lu[(kv + (i) - (j)) + (j) * ldab]
+    long long ju = 0;
+    for (long long j = 0; j < nb; ++j) {
+        long long km = kl < nb - 1 - j ? kl : nb - 1 - j;
+        long long jp = 0;
+        double largest = fabs(AB(j, j));
+        for (long long r = 1; r <= km; ++r) {
+            if (fabs(AB(j + r, j)) > largest) {
+                largest = fabs(AB(j + r, j));
+                jp = r;
+            }
+        }
+        piv[j] = (int)(j + jp);
+        if (AB(j + jp, j) == 0.0) return (int)(j + 1);
+        long long reach = j + ku + jp < nb - 1 ? j + ku + jp : nb - 1;
+        ju = ju > reach ? ju : reach;
+        if (jp != 0) {
+            for (long long c = j; c <= ju; ++c) {
+                double t = AB(j + jp, c);
+                AB(j + jp, c) = AB(j, c);
+                AB(j, c) = t;
+            }
+        }
+        if (km > 0) {
+            double inverse = 1.0 / AB(j, j);
+            for (long long i = 1; i <= km; ++i) AB(j + i, j) *= inverse;
+            for (long long c = j + 1; c <= ju; ++c) {
+                double a = AB(j, c);
+                if (a != 0.0)
+                    for (long long i = 1; i <= km; ++i) AB(j + i, c) -= AB(j + i, j) * a;
+            }
+        }
+    }
+#undef AB
+    elastocap_newton_data d;
+    d.nb = nb; d.kl = kl; d.ku = ku; d.ldab = ldab; d.lu = lu; d.piv = piv;
+    for (long long c = 0; c < k; ++c) {
+        for (long long r = 0; r < nb; ++r) x[r] = A12[r * k + c];
+        banded_solve(&d, x);
+        for (long long r = 0; r < nb; ++r) X[r * k + c] = x[r];
+    }
+    for (long long r = 0; r < k; ++r)
+        for (long long c = 0; c < nb; ++c) A21[r * nb + c] = bottom_rows[r * n + c];
+    for (long long r = 0; r < k; ++r) {
+        for (long long c = 0; c < k; ++c) {
+            double s = 0.0;
+            for (long long t = 0; t < nb; ++t) s += A21[r * nb + t] * X[t * k + c];
+            schur[r * k + c] = bottom_rows[r * n + nb + c] - s;
+            schur_inverse[r * k + c] = r == c ? 1.0 : 0.0;
+        }
+    }
+    for (long long c = 0; c < k; ++c) {
+        long long p = c;
+        for (long long r = c + 1; r < k; ++r)
+            if (fabs(schur[r * k + c]) > fabs(schur[p * k + c])) p = r;
+        if (!(schur[p * k + c] != 0.0)) return -1;
+        for (long long t = 0; t < k; ++t) {
+            double a = schur[c * k + t], b = schur_inverse[c * k + t];
+            schur[c * k + t] = schur[p * k + t]; schur_inverse[c * k + t] = schur_inverse[p * k + t];
+            schur[p * k + t] = a; schur_inverse[p * k + t] = b;
+        }
+        double inverse = 1.0 / schur[c * k + c];
+        for (long long t = 0; t < k; ++t) { schur[c * k + t] *= inverse; schur_inverse[c * k + t] *= inverse; }
+        for (long long r = 0; r < k; ++r) {
+            if (r == c) continue;
+            double f = schur[r * k + c];
+            for (long long t = 0; t < k; ++t) {
+                schur[r * k + t] -= f * schur[c * k + t];
+                schur_inverse[r * k + t] -= f * schur_inverse[c * k + t];
+            }
+        }
+    }
+    for (long long e = 0; e < k * k; ++e)
+        if (!isfinite(schur_inverse[e])) return -1;
+    return 0;
 }
 
 static void solve(const elastocap_newton_data *d, const double *rhs, double *x, double *work) {

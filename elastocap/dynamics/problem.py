@@ -325,7 +325,11 @@ class ElastocapillaryProblem:
 
     def factorise(self, values):
         """LU of the Newton matrix with ``values`` on ``self.pattern`` (banded with a border of globals)."""
-        return BorderedBandedLU(self.banded, values, refine_with=self.pattern if self.regime == "III" else None)
+        if self.regime == "III":
+            return BorderedBandedLU(self.banded, values, refine_with=self.pattern)
+        if self.iterations is not None:
+            return self.iterations.factorise(values)
+        return BorderedBandedLU(self.banded, values)
 
     def admissible(self, t, y) -> bool:
         """False rejects a Newton iterate: non-finite, Zm outside (Zc, 1), or a gap the mobility cannot take."""
