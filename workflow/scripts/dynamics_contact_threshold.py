@@ -1,12 +1,14 @@
 import pandas as pd
 
 from _common import setup_log
+from elastocap.dynamics import codegen
 from elastocap.grids import grid_axis
 from elastocap.io import write_table
 from elastocap.studies.contact_threshold import RUN_COLUMNS, THRESHOLD_COLUMNS, contact_threshold_curve
 from elastocap.studies.options import ContactThresholdOptions
 
 log = setup_log(snakemake)
+codegen.enable(codegen.HOT)  # the residual and Newton in C: one cached library per set, shared by every job
 threshold = ContactThresholdOptions.from_section(snakemake.params.threshold)
 rows = getattr(snakemake.params, "rows", None)
 if rows is not None:

@@ -1,9 +1,11 @@
 from _common import setup_log
 from elastocap import simulate
+from elastocap.dynamics import codegen
 from elastocap.dynamics.options import SolverOptions
 from elastocap.io import write_json, write_table
 
 log = setup_log(snakemake)
+codegen.enable(codegen.HOT)  # the residual and Newton in C: one cached library per set, shared by every job
 case = snakemake.params.run["case"]
 options = SolverOptions(**snakemake.params.run["solver"])
 result = simulate(case["E"], case["B"], k=case["k"], contact=case["contact"], delta=case["delta"],

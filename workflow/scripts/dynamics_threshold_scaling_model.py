@@ -1,9 +1,11 @@
 from _common import setup_log
+from elastocap.dynamics import codegen
 from elastocap.dynamics.options import SolverOptions
 from elastocap.io import write_table
 from elastocap.studies.threshold_scaling import threshold_scaling
 
 log = setup_log(snakemake)
+codegen.enable(codegen.HOT)  # the residual and Newton in C: one cached library per set, shared by every job
 cfg = snakemake.params.scaling
 options = SolverOptions.from_section(snakemake.params.solver, rtol=cfg["rtol"])
 if cfg["enabled"]:
