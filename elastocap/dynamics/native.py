@@ -2,8 +2,9 @@
 
 ``codegen.compile_functions`` builds them beside the generated residual; ``NativeNewton`` passes the problem's
 sizes, layout and parameters, the stepper's kept factorisation (``linalg.BorderedBandedLU``, its arrays as
-``native_arrays`` gives them) and one step's BDF terms through one ``ctypes`` call per Newton solve. It takes
-over ``stepper.BDF2._iterate`` after the first iterate, with the same iteration, tests and results to rounding.
+``native_arrays`` gives them), the magnitudes of the last linearisation (for the row scale) and one step's BDF
+terms through one ``ctypes`` call per Newton solve. It is ``stepper.BDF2._iterate`` with the same iteration and
+tests, and results equal to rounding.
 """
 
 from __future__ import annotations
@@ -15,9 +16,10 @@ import numpy as np
 from elastocap.dynamics.layout import N_FIELDS
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix
 
-_SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "film", "max_newton")
+_SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "film", "max_newton",
+          "n_groups", "n_rg")
 _REALS = ("a0", "damping", "tol", "slow_factor")
-_ARRAYS = ("lu", "piv", "X", "A21", "schur_inverse", "ghist", "p", "scale")
+_ARRAYS = ("lu", "piv", "X", "A21", "schur_inverse", "ghist", "p", "abs_A_by_group", "rg_rows", "rg_cols", "abs_Rg")
 
 
 class NewtonData(ctypes.Structure):
@@ -72,19 +74,25 @@ class NativeNewton:
         self._indices = []
         for entries, positions in zip(self._index_arrays[::2], self._index_arrays[1::2]):
             self._indices += [entries.size, entries.ctypes.data, positions.ctypes.data]
+        self._problem = problem
         self._p = np.ascontiguousarray(problem.p, dtype=float)
+        self._rg = [np.ascontiguousarray(a, dtype=np.int64) for a in problem.gdot_pattern_entries()]
         self._data = NewtonData(n=lay.size, nb=banded.nb, k=banded.k, kl=banded.kl, ku=banded.ku, ldab=banded.ldab,
                                 m=problem.m, izm=lay.izm, izc=-1 if lay.izc is None else lay.izc,
                                 n_nodes=lay.n_nodes, n_fields=N_FIELDS, film=problem.film is not None,
-                                p=self._p.ctypes.data)
+                                n_groups=problem.n_groups, n_rg=self._rg[0].size, p=self._p.ctypes.data,
+                                rg_rows=self._rg[0].ctypes.data, rg_cols=self._rg[1].ctypes.data)
         self._pointer = ctypes.byref(self._data)
         self._factors = None
-        self._out = np.zeros(3)
+        self._magnitudes = None
+        self._out = np.zeros(4)
 
     def factorise(self, values):
         return NativeLU(self._banded, values, self._factorise, self._indices)
 
-    def __call__(self, factorisation, y, R, g, rel, a0, ghist, scale, damping, tol, max_newton, slow_factor):
+    def __call__(self, factorisation, y, a0, ghist, damping, tol, max_newton, slow_factor):
+        """``BDF2._iterate`` from y: (converged, y, g, relative residual, iterations, solves, first relative
+        residual), or None where the factorisation is not one the compiled solve takes (refined)."""
         arrays = factorisation.native_arrays()
         if arrays is None:
             return None
@@ -93,14 +101,17 @@ class NativeNewton:
             self._factors = factorisation
             for name, array in zip(("lu", "piv", "X", "A21", "schur_inverse"), arrays):
                 setattr(d, name, array.ctypes.data)
+        magnitudes = self._problem.linearisation_magnitudes()
+        if self._magnitudes is not magnitudes:
+            self._magnitudes = magnitudes
+            d.abs_A_by_group, d.abs_Rg = magnitudes[0].ctypes.data, magnitudes[1].ctypes.data
         ghist = np.ascontiguousarray(ghist, dtype=float)
-        scale = np.ascontiguousarray(scale, dtype=float)
-        d.ghist, d.scale = ghist.ctypes.data, scale.ctypes.data
+        d.ghist = ghist.ctypes.data
         d.a0, d.damping, d.tol, d.slow_factor, d.max_newton = a0, damping, tol, slow_factor, max_newton
-        y, R, g = np.array(y, dtype=float), np.array(R, dtype=float), np.array(g, dtype=float)
+        y = np.array(y, dtype=float)
+        R, g = np.empty(y.size), np.empty(self._problem.m)
         out = self._out
-        out[0] = rel
         status = self._function(self._pointer, y.ctypes.data, R.ctypes.data, g.ctypes.data, out.ctypes.data)
         if status < 0:
             return None
-        return status == 1, y, g, float(out[0]), int(out[1]), int(out[2])
+        return status == 1, y, g, float(out[0]), int(out[1]), int(out[2]), float(out[3])

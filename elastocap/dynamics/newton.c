@@ -1,13 +1,14 @@
 /* The simplified Newton iterations of one BDF step, compiled beside the generated residual.
 
-   The same iteration as elastocap/dynamics/stepper.py (BDF2._iterate) from its second iterate on, for problems
+   The same iteration as elastocap/dynamics/stepper.py (BDF2._iterate), for problems
    whose Newton matrix is factored by elastocap/dynamics/linalg.py (BorderedBandedLU, without refinement):
    correction dy = damping A^-1 R with the kept factors, y <- y - dy, the iterate rejected when dy is not finite
    or the state is not admissible (ElastocapillaryProblem.admissible), the residual of
    docs/model.md section 3 evaluated by the generated function ELASTOCAP_RESIDUAL (bdf_residual:
    (y, ghist, a0, p) -> (R, g)) and judged by its largest |R_i| / scale_i. It stops converged below tol, or
    on a stall (the residual above slow_factor times the previous one) or after max_newton iterations with the
-   best iterate so far. The banded solve is LAPACK dgbtrs's algorithm on dgbtrf's factors (row interchanges
+   best iterate so far; residuals are judged against ElastocapillaryProblem.row_scale at the first iterate. The
+   banded solve is LAPACK dgbtrs's algorithm on dgbtrf's factors (row interchanges
    and unit lower band, then the upper band of width kl + ku), the border by the Schur complement's inverse.
 
    This file is appended to the generated source by elastocap/dynamics/codegen.py, which defines
@@ -20,15 +21,56 @@
 typedef struct {
     long long n, nb, k, kl, ku, ldab, m;
     long long izm, izc, n_nodes, n_fields, film;
-    long long max_newton;
+    long long max_newton, n_groups, n_rg;
     double a0, damping, tol, slow_factor;
     const double *lu;             /* dgbtrf factors, column-major ldab x nb */
     const int *piv;               /* dgbtrf pivots, 0-based */
     const double *X;              /* A11^-1 A12, row-major nb x k */
     const double *A21;            /* row-major k x nb */
     const double *schur_inverse;  /* row-major k x k */
-    const double *ghist, *p, *scale;
+    const double *ghist, *p;
+    const double *abs_A_by_group;  /* row-major n x n_groups: sum of |dR_i/dy_j| over the unknowns j of a group */
+    const long long *rg_rows, *rg_cols;
+    const double *abs_Rg;          /* |dR/dgdot| on its pattern (rg_rows, rg_cols), n_rg entries */
 } elastocap_newton_data;
+
+/* ElastocapillaryProblem.row_scale: per row, sum_groups |A| size(group) + sum |dR/dgdot| (|a0 g| + |ghist|),
+   at least 1e-300 (BDF2._row_scale); the sizes of the groups as ElastocapillaryProblem._group_scale. */
+static void row_scale(const elastocap_newton_data *d, const double *y, const double *g, double *scale,
+                      double *sizes) {
+    const long long f = d->n_fields, ng = d->n_groups;
+    for (long long c = 0; c < f; ++c) {
+        double largest = 0.0;
+        for (long long i = 0; i < d->n_nodes; ++i) {
+            double a = fabs(y[i * f + c]);
+            largest = a > largest || a != a ? a : largest;
+        }
+        sizes[c] = largest;
+    }
+    sizes[f] = sizes[f + 2] = fabs(y[d->izm]);
+    sizes[f + 1] = 1.0;
+    for (long long r = 0; r < d->n; ++r) {
+        double s = 0.0;
+        for (long long c = 0; c < ng; ++c) s += d->abs_A_by_group[r * ng + c] * sizes[c];
+        scale[r] = s;
+    }
+    for (long long e = 0; e < d->n_rg; ++e) {
+        long long c = d->rg_cols[e];
+        scale[d->rg_rows[e]] += d->abs_Rg[e] * (fabs(d->a0 * g[c]) + fabs(d->ghist[c]));
+    }
+    for (long long r = 0; r < d->n; ++r) scale[r] = scale[r] > 1e-300 ? scale[r] : 1e-300;
+}
+
+static int relative_residual(const elastocap_newton_data *d, const double *R, const double *scale, double *rel) {
+    double largest = 0.0;
+    for (long long i = 0; i < d->n; ++i) {
+        double q = fabs(R[i]) / scale[i];
+        if (!(q < INFINITY)) return 0;
+        largest = q > largest ? q : largest;
+    }
+    *rel = largest;
+    return 1;
+}
 
 static void banded_solve(const elastocap_newton_data *d, double *b) {
     const long long n = d->nb, kl = d->kl, kd = d->kl + d->ku, ldab = d->ldab;
@@ -187,13 +229,14 @@ static int admissible(const elastocap_newton_data *d, const double *y) {
     return least > 0.0;
 }
 
-/* From the first iterate y (residual R, relative residual rel) on: returns 1 converged (y, R, g of the
-   converged iterate), 0 not (y, R, g of the best iterate). out: [relative residual, iteration, solves]. */
+/* BDF2._iterate from y: returns 1 converged (y, R, g of the converged iterate), 0 not (those of the best iterate,
+   or y unchanged if none had a finite residual), -1 if out of memory. out: [relative residual, iterations,
+   solves, relative residual of the first iterate]. */
 int ELASTOCAP_NEWTON(const elastocap_newton_data *d, double *y, double *R, double *g, double *out) {
     const long long n = d->n, m = d->m;
     long long sz_arg, sz_res, sz_iw, sz_w;
     ELASTOCAP_RESIDUAL_WORK(&sz_arg, &sz_res, &sz_iw, &sz_w);
-    double *buffer = malloc(sizeof(double) * (size_t)(4 * n + 3 * m + d->k + sz_w + 1));
+    double *buffer = malloc(sizeof(double) * (size_t)(5 * n + 2 * m + d->k + d->n_groups + sz_w + 1));
     long long *iw = malloc(sizeof(long long) * (size_t)(sz_iw + 1));
     const double **arg = malloc(sizeof(double *) * (size_t)(sz_arg > 4 ? sz_arg : 4));
     double **res = malloc(sizeof(double *) * (size_t)(sz_res > 2 ? sz_res : 2));
@@ -201,17 +244,33 @@ int ELASTOCAP_NEWTON(const elastocap_newton_data *d, double *y, double *R, doubl
         free(buffer); free(iw); free(arg); free(res);
         return -1;
     }
-    double *best_y = buffer, *best_R = best_y + n, *dy = best_R + n, *trial_R = dy + n;
-    double *best_g = trial_R + n, *trial_g = best_g + m, *unused = trial_g + m, *work = unused + m;
-    double *w = work + d->k;
-    double best_rel = out[0], previous = out[0], rel = out[0];
-    memcpy(best_y, y, (size_t)n * sizeof(double));
-    memcpy(best_R, R, (size_t)n * sizeof(double));
-    memcpy(best_g, g, (size_t)m * sizeof(double));
-    int converged = 0;
-    long long it = 0, solves = 0;
+    double *best_y = buffer, *best_R = best_y + n, *dy = best_R + n, *scale = dy + n, *start = scale + n;
+    double *best_g = start + n, *sizes = best_g + m, *work = sizes + d->n_groups, *w = work + d->k;
     double a0 = d->a0;
-    for (it = 1;; ++it) {
+    double best_rel = INFINITY, previous = INFINITY, rel = INFINITY, first = INFINITY;
+    memcpy(start, y, (size_t)n * sizeof(double));
+    int converged = 0, have_best = 0;
+    long long it = 0, solves = 0;
+    arg[0] = y; arg[1] = d->ghist; arg[2] = &a0; arg[3] = d->p;
+    res[0] = R; res[1] = g;
+    for (it = 0;; ++it) {
+        ELASTOCAP_RESIDUAL(arg, res, iw, w, 0);
+        if (it == 0) row_scale(d, y, g, scale, sizes);
+        if (!relative_residual(d, R, scale, &rel)) break;
+        if (rel < d->tol) {
+            converged = 1;
+            break;
+        }
+        if (it == 0) first = rel;
+        if (rel < best_rel) {
+            best_rel = rel;
+            have_best = 1;
+            memcpy(best_y, y, (size_t)n * sizeof(double));
+            memcpy(best_R, R, (size_t)n * sizeof(double));
+            memcpy(best_g, g, (size_t)m * sizeof(double));
+        }
+        if (it == d->max_newton || (it >= 1 && rel > d->slow_factor * previous)) break;
+        previous = rel;
         solve(d, R, dy, work);
         ++solves;
         double total = 0.0;
@@ -221,41 +280,21 @@ int ELASTOCAP_NEWTON(const elastocap_newton_data *d, double *y, double *R, doubl
             y[i] -= dy[i];
         }
         if (!isfinite(total) || !admissible(d, y)) break;
-        arg[0] = y; arg[1] = d->ghist; arg[2] = &a0; arg[3] = d->p;
-        res[0] = trial_R; res[1] = trial_g;
-        ELASTOCAP_RESIDUAL(arg, res, iw, w, 0);
-        memcpy(R, trial_R, (size_t)n * sizeof(double));
-        rel = 0.0;
-        int finite = 1;
-        for (long long i = 0; i < n; ++i) {
-            double q = fabs(R[i]) / d->scale[i];
-            if (!(q < INFINITY)) finite = 0;
-            if (q > rel || q != q) rel = q;
-        }
-        if (!finite) break;
-        if (rel < d->tol) {
-            memcpy(g, trial_g, (size_t)m * sizeof(double));
-            converged = 1;
-            break;
-        }
-        if (rel < best_rel) {
-            best_rel = rel;
-            memcpy(best_y, y, (size_t)n * sizeof(double));
-            memcpy(best_R, R, (size_t)n * sizeof(double));
-            memcpy(best_g, trial_g, (size_t)m * sizeof(double));
-        }
-        if (it == d->max_newton || rel > d->slow_factor * previous) break;
-        previous = rel;
     }
     if (!converged) {
-        memcpy(y, best_y, (size_t)n * sizeof(double));
-        memcpy(R, best_R, (size_t)n * sizeof(double));
-        memcpy(g, best_g, (size_t)m * sizeof(double));
+        if (have_best) {
+            memcpy(y, best_y, (size_t)n * sizeof(double));
+            memcpy(R, best_R, (size_t)n * sizeof(double));
+            memcpy(g, best_g, (size_t)m * sizeof(double));
+        } else {
+            memcpy(y, start, (size_t)n * sizeof(double));
+        }
         rel = best_rel;
     }
     out[0] = rel;
     out[1] = (double)it;
     out[2] = (double)solves;
+    out[3] = first;
     free(buffer); free(iw); free(arg); free(res);
     return converged;
 }

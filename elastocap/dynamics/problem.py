@@ -282,6 +282,7 @@ class ElastocapillaryProblem:
         self._row_group = self.pattern.rows * N_GROUPS + group
         delta, amp = film if film is not None else (0.0, 0.0)
         self.p = np.array([self.E, self.B, self.k, delta, amp])
+        self.n_groups = N_GROUPS
         self.iterations = NativeNewton(self._fn.newton, self) if self._fn.newton is not None else None
 
     def unpack(self, y):
@@ -305,7 +306,17 @@ class ElastocapillaryProblem:
         self._abs_A_by_group = np.bincount(self._row_group, weights=np.abs(A),
                                            minlength=self.n_rows * N_GROUPS).reshape(self.n_rows, N_GROUPS)
         self._abs_Rg = np.abs(Rg)
+        self._magnitudes = (np.ascontiguousarray(self._abs_A_by_group), self._abs_Rg)
         return A, Bm
+
+    def linearisation_magnitudes(self):
+        """(sum of |dR/dy| by row and unknown group, |dR/dgdot| on ``gdot_pattern_entries``) of the last
+        linearisation, as ``row_scale`` uses them (the same arrays until the next linearisation)."""
+        return self._magnitudes
+
+    def gdot_pattern_entries(self):
+        """(rows, cols) of the entries of dR/dgdot."""
+        return self._fn.gdot_pattern.rows, self._fn.gdot_pattern.cols
 
     def row_scale(self, y, gterms):
         """Per row, the sum of the magnitudes of its terms at the last linearisation: sum_j |dR/dy_j| times the

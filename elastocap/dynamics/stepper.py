@@ -18,8 +18,8 @@ Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
 ``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (R_y, R_gdot g_y)`` values on ``problem.pattern``,
 ``factorise(values) -> object with solve(rhs)``, ``row_scale(y, gterms)`` (per row, the sum of the magnitudes
 of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``;
-optionally ``iterations`` (None, or a callable that continues ``BDF2._iterate`` after its first iterate and returns
-``(converged, y, g, relative residual, iterations, solves)``, or None where it cannot; compiled code).
+optionally ``iterations`` (None, or a callable that does ``BDF2._iterate`` and returns ``(converged, y, g, relative
+residual, iterations, solves, first relative residual)``, or None where it cannot; compiled code).
 """
 
 from __future__ import annotations
@@ -300,6 +300,11 @@ class BDF2:
 
     def _iterate(self, t, y, a0, ghist, fresh, damping):
         p = self.problem
+        if getattr(p, "iterations", None) is not None:
+            native = p.iterations(self._fac, y, a0, ghist, damping, self.newton_tol, self.max_newton,
+                                  10.0 if fresh else 0.3)
+            if native is not None:
+                return self._native_result(native, a0, ghist, fresh)
         previous = math.inf
         rel = math.inf
         scale = None
@@ -325,11 +330,6 @@ class BDF2:
             if it == self.max_newton or (it >= 1 and slow):
                 break
             previous = rel
-            if it == 0 and getattr(p, "iterations", None) is not None:
-                native = p.iterations(self._fac, y, R, gy, rel, a0, ghist, scale, damping, self.newton_tol,
-                                      self.max_newton, 10.0 if fresh else 0.3)
-                if native is not None:
-                    return self._native_result(native, a0, ghist, fresh, first)
             dy = self._fac.solve(R)
             self.n_newton += 1
             y = y - damping * dy
@@ -337,9 +337,9 @@ class BDF2:
                 break
         return best
 
-    def _native_result(self, native, a0, ghist, fresh, first):
+    def _native_result(self, native, a0, ghist, fresh):
         """``_iterate``'s result from the compiled iterations (``problem.iterations``): the same bookkeeping."""
-        ok, y, gy, rel, it, solves = native
+        ok, y, gy, rel, it, solves, first = native
         self.n_newton += solves
         if ok:
             if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
