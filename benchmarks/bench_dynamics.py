@@ -19,6 +19,11 @@ BLAS thread, and every time below is the minimum over ``--repeats`` repetitions 
    are the algebraic equations in y. From the same early state to the current solver's end time, rtol 1e-6,
    atol 1e-9, error control on c only (``suppress_algebraic``); CPU of the integrator call (one output, no
    recording, no rest test). Its ratio to the current kernel and its final Zm.
+Generated C (``--codegen``, default ``workflow``): the current solver's processes compile what the workflow's jobs
+compile (the kernel and the commands ``codegen.HOT``, the residual and the Newton iterations, as every dynamics
+job; the map as its jobs choose, ``codegen.for_runs``), in a cache compiled before any timing (its wall time is
+printed, not counted); ``0`` times the interpreter.
+
 4. The map: ``dynamics.map`` of config/config.yaml (film, 41 nodes, rtol 1e-5; each solver with the map's
    options as its own code reads them: the baseline caps steps at 0.05 T, the current map at ``h_max_rel``),
    ``--map-points`` points spread over the grid (every j-th point), ``dynamic_map.run_point`` as the workflow
@@ -85,6 +90,11 @@ except ImportError:   # the baseline: the section as a mapping, the map's n_node
     solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULTS.names()}
     options = DEFAULTS.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
 points = map_points(m)
+try:   # as the map jobs choose (workflow/scripts/dynamics_map_chunk.py); the baseline has no generated C
+    from elastocap.dynamics import codegen
+    codegen.enable(codegen.for_runs(len(points)))
+except ImportError:
+    pass
 every = max(1, len(points) // int(sys.argv[2]))
 rows = [run_point(p, options) for p in points.iloc[::every].to_dict("records")]
 print(json.dumps([dict(point=int(r["point"]), cpu_s=r["cpu_s"], status=r["run_status"],
@@ -92,21 +102,34 @@ print(json.dumps([dict(point=int(r["point"]), cpu_s=r["cpu_s"], status=r["run_st
 '''
 
 
-def _env(path: Path):
+WARM = r'''
+import sys, time
+from elastocap.dynamics import codegen
+from elastocap.dynamics.problem import _Compiled
+t0 = time.perf_counter()
+for nodes, functions in ((81, codegen.HOT), (41, codegen.ALL)):
+    _Compiled("I", nodes, True, generated=functions)
+print(time.perf_counter() - t0)
+'''
+CODEGEN = {}
+"""Extra environment of the current solver's processes (``--codegen``; the cache a temporary directory)."""
+
+
+def _env(path: Path, extra=None):
     return dict(os.environ, PYTHONPATH=str(path), OMP_NUM_THREADS="1", OPENBLAS_NUM_THREADS="1",
-                MKL_NUM_THREADS="1")
+                MKL_NUM_THREADS="1", **(extra or {}))
 
 
-def _python(path: Path, code: str, *args):
-    proc = subprocess.run([sys.executable, "-c", code, *args], env=_env(path), capture_output=True, text=True,
-                          check=True, cwd=path)
+def _python(path: Path, code: str, *args, extra=None):
+    proc = subprocess.run([sys.executable, "-c", code, *args], env=_env(path, extra), capture_output=True,
+                          text=True, check=True, cwd=path)
     return json.loads(proc.stdout.strip().splitlines()[-1])
 
 
-def kernel(path: Path, cases, repeats):
+def kernel(path: Path, cases, repeats, extra=None):
     best = None
     for _ in range(repeats):
-        out = _python(path, KERNEL, json.dumps({"cases": cases, "n_nodes": 81}))
+        out = _python(path, KERNEL, json.dumps({"cases": cases, "n_nodes": 81}), extra=extra)
         if best is None:
             best = out
         else:
@@ -115,7 +138,7 @@ def kernel(path: Path, cases, repeats):
     return best
 
 
-def command(path: Path, case, repeats, tmp: Path):
+def command(path: Path, case, repeats, tmp: Path, extra=None):
     """Wall and child CPU seconds of one ``python -m elastocap simulate`` (minimum over repeats)."""
     args = [sys.executable, "-m", "elastocap", "simulate", "--E", repr(case["E"]), "--B", repr(case["B"]),
             "--k", repr(case["k"]), "--contact", "film", "--delta", repr(case["delta"]),
@@ -124,7 +147,7 @@ def command(path: Path, case, repeats, tmp: Path):
     for _ in range(repeats):
         before = os.times()
         t0 = time.perf_counter()
-        subprocess.run(args, env=_env(path), cwd=path, check=True, capture_output=True)
+        subprocess.run(args, env=_env(path, extra), cwd=path, check=True, capture_output=True)
         wall.append(time.perf_counter() - t0)
         after = os.times()
         cpu.append((after.children_user - before.children_user) + (after.children_system - before.children_system))
@@ -175,6 +198,9 @@ def main():
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--no-idas", action="store_true")
     parser.add_argument("--map-points", type=int, default=48, help="map points sampled (0: skip the map)")
+    parser.add_argument("--codegen", choices=("workflow", "0", "1", "all"), default="workflow",
+                        help="generated C for the current solver: as the workflow's jobs (kernel and commands "
+                             "HOT, the map as its jobs choose), or ELASTOCAP_CODEGEN for every process")
     args = parser.parse_args()
     config = str(ROOT / "config" / "config.yaml")
     cases = _python(ROOT, SETUP, config, ",".join(CASES))
@@ -186,22 +212,30 @@ def main():
         base_dir = tmp / "baseline"
         with tarfile.open(archive) as tar:
             tar.extractall(base_dir, filter="data")
+        cache = {"ELASTOCAP_CACHE": str(tmp / "casadi")}
+        runs = {**cache, "ELASTOCAP_CODEGEN": "1" if args.codegen == "workflow" else args.codegen}
+        maps_env = cache if args.codegen == "workflow" else runs
+        warm = _python(ROOT, WARM, extra=cache) if args.codegen != "0" else 0.0
         ours, base = {}, {}
         for _ in range(args.repeats):   # interleaved, so that both see the same load
-            for path, store in ((base_dir, base), (ROOT, ours)):
-                out = kernel(path, cases, 1)
+            for path, store, extra in ((base_dir, base, None), (ROOT, ours, runs)):
+                out = kernel(path, cases, 1, extra)
                 for name, row in out.items():
                     if name not in store or row["cpu"] < store[name]["cpu"]:
                         store[name] = row
-        cmd = {name: {"base": command(base_dir, c, args.repeats, tmp), "ours": command(ROOT, c, args.repeats, tmp)}
+        cmd = {name: {"base": command(base_dir, c, args.repeats, tmp),
+                      "ours": command(ROOT, c, args.repeats, tmp, runs)}
                for name, c in cases.items()}
         maps = {}
         if args.map_points:
             maps = {"base": _python(base_dir, MAP, config, str(args.map_points)),
-                    "ours": _python(ROOT, MAP, config, str(args.map_points))}
+                    "ours": _python(ROOT, MAP, config, str(args.map_points), extra=maps_env)}
 
     peer = {} if args.no_idas else idas(cases, {name: ours[name]["T"] for name in cases})
     print(f"baseline {args.baseline} vs {ROOT}; min over {args.repeats} repeats; one BLAS thread")
+    print(f"generated C for ours: {args.codegen} (ELASTOCAP_CODEGEN {runs['ELASTOCAP_CODEGEN']} for the kernel and "
+          f"commands, the map {'as its jobs choose' if args.codegen == 'workflow' else 'the same'}); cold "
+          f"compile of the film sets before timing: {warm:.1f} s wall (not in the times below)")
     print("1. kernel, CPU s of simulate (81 nodes, rtol 1e-6, to rest)")
     print(" | ".join(("case", "base s", "ours s", "ratio", "base steps", "ours steps", "base Newton", "ours Newton",
                       "base Zm", "ours Zm", "|dZm|")))
