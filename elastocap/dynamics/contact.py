@@ -167,11 +167,16 @@ class FilmLabels:
     def __init__(self, problem: ElastocapillaryProblem, delta, factor):
         self.layout, self.delta, self.factor = problem.layout, delta, factor
         self.gap = factor * delta
+        self._tip = problem.layout.index(0, "H")
         self._y = None
         self._values = None
 
     def _evaluate(self, y):
         if y is self._y:
+            return self._values
+        tip = float(y[self._tip])
+        if tip > self.gap:
+            self._y, self._values = y, (tip - self.gap, 1.0, ("I", 0.0))
             return self._values
         u = self.layout.unpack(y)
         label, zc, zone = film_zone(u, self.delta, self.factor)

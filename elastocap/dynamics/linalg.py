@@ -59,9 +59,8 @@ class Pattern:
         col_at[cols] = np.arange(cols.size)
         r, c = row_at[self.rows], col_at[self.cols]
         keep = (r >= 0) & (c >= 0)
-        out = np.zeros((rows.size, cols.size))
-        np.add.at(out, (r[keep], c[keep]), np.asarray(values)[keep])
-        return out
+        return np.bincount(r[keep] * cols.size + c[keep], weights=np.asarray(values, dtype=float)[keep],
+                           minlength=rows.size * cols.size).reshape(rows.size, cols.size)
 
     def matvec_abs(self, values, x) -> np.ndarray:
         """|A| @ x for x >= 0 (with repeated entries counted separately: an upper bound of |A| @ x)."""

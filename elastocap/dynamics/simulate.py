@@ -355,12 +355,11 @@ class Run:
         marks = [m for m in marks if m[0] < T]
         if not marks:
             return
-        dense = stepper.dense_output()
-        rate = stepper.dense_output(derivative=True, component=problem.layout.izm)
+        dense = stepper.dense_output_with_rate(problem.layout.izm)
         for te, kind, crossing in sorted(marks, key=lambda m: (m[0], m[1])):
-            ye = dense(te)
+            ye, rate = dense(te)
             gdot = np.zeros(problem.m)
-            gdot[problem.ig_zm] = rate(te)
+            gdot[problem.ig_zm] = rate
             if kind in (_ROW, _PROFILE):
                 last = self.rows[-1]
                 if (last.T if isinstance(last, PendingRow) else last["T"]) != te:

@@ -187,6 +187,17 @@ def lagrange_derivative(ts, ys, t):
     return np.dot(lagrange_derivative_weights(ts, t), np.asarray(ys))
 
 
+def _as_slice(indices):
+    """(the indices as a slice where they are evenly spaced and increasing, else as an index array; their count):
+    a slice reads a view, an index array a copy, with the same values."""
+    indices = np.asarray(indices, dtype=np.int64)
+    steps = np.diff(indices)
+    if indices.size and (indices.size == 1 or (steps[0] > 0 and np.all(steps == steps[0]))):
+        step = int(steps[0]) if indices.size > 1 else 1
+        return slice(int(indices[0]), int(indices[-1]) + 1, step), indices.size
+    return indices, indices.size
+
+
 def _error_factor(h, hp, hpp):
     """C/(K+C) of the Milne estimate for BDF1 (hpp None) or variable-step BDF2."""
     if hpp is None:
@@ -217,8 +228,7 @@ class BDF2:
         n = y0.size
         self.mask = np.ones(n, bool) if error_mask is None else np.asarray(error_mask, bool)
         self._masked = np.flatnonzero(self.mask)
-        self._groups = ([np.asarray(g, dtype=np.int64) for g in error_groups] if error_groups is not None
-                        else [self._masked])
+        self._groups = [_as_slice(g) for g in (error_groups if error_groups is not None else [self._masked])]
         self.atol = np.broadcast_to(np.asarray(atol, dtype=float), (n,))
         self.rtol, self.h_min, self.h_max, self.h_max_rel = rtol, h_min, h_max, h_max_rel
         self.newton_tol, self.max_newton, self.max_ratio = newton_tol, max_newton, max_ratio
@@ -351,9 +361,9 @@ class BDF2:
     def _err_norm(self, e, y):
         """The largest over the error groups of the RMS of e / (atol + rtol |y|) within the group."""
         out = 0.0
-        for i in self._groups:
+        for i, size in self._groups:
             r = e[i] / (self.atol[i] + self.rtol * np.abs(y[i]))
-            out = max(out, math.sqrt(float(np.dot(r, r)) / i.size))
+            out = max(out, math.sqrt(float(np.dot(r, r)) / size))
         return out
 
     def _step_order(self):
@@ -487,6 +497,26 @@ class BDF2:
             ys = ys[:, component]
         weights = lagrange_derivative_weights if derivative else lagrange_weights
         return lambda t: np.dot(weights(ts, t), ys)
+
+    def dense_output_with_rate(self, component):
+        """t -> (the interpolant of the last step at t, the derivative of its ``component`` at t): ``dense_output``
+        and ``dense_output(derivative=True, component=component)`` in one, the weights computed once."""
+        pts = self._pts[-(self.order + 1):]
+        ts = [q[0] for q in pts]
+        ys = np.array([q[1] for q in pts])
+        yc = ys[:, component]
+
+        def evaluate(t):
+            w = lagrange_weights(ts, t)
+            d = [t - ti for ti in ts]
+            if 0.0 in d:
+                dw = lagrange_derivative_weights(ts, t)
+            else:
+                inverse = sum(1.0 / dm for dm in d)
+                dw = [wj * (inverse - 1.0 / dj) for wj, dj in zip(w, d)]
+            return np.dot(w, ys), np.dot(dw, yc)
+
+        return evaluate
 
     def redo_last_step(self, t_target):
         """Replace the last accepted step by one from its start to ``t_target`` (not later); (ok, y)."""
