@@ -23,8 +23,8 @@ def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, opti
 
     The numerical settings are ``options`` (a complete ``SolverOptions``, used whole) or, without it, keyword
     ``settings`` by name (``n_nodes``, ``rtol``, ``t_end``, ``zm0``, ``steady_tol``, ``max_steps``, ...; the
-    rest ``elastocap.dynamics.options.DEFAULTS``'), and ``profile_times`` asks for the sheet profiles at given
-    times. Raises ``TypeError`` for an unknown setting or for both ``options`` and ``settings``.
+    rest ``elastocap.dynamics.options.DEFAULTS``'), ``profile_times`` asks for the sheet profiles at given
+    times, and ``analytic_rows=False`` leaves out the rows of the rigid rise before the start. Raises ``TypeError`` for an unknown setting or for both ``options`` and ``settings``.
 
     The result: ``status`` (a ``RunStatus``), ``success``, ``message``, ``trajectory`` (one row per accepted
     step: T, zm, zc, h_tip, regime, tip_force, theta_d, volume, ...), ``profiles`` (T, Z, H, wet) and

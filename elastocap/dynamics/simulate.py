@@ -130,7 +130,8 @@ def rigid_speed(zm, E, B, k):
 class Run:
     """One dynamic run from the early-time state to rest, a terminal event, or ``t_end`` (module docstring)."""
 
-    def __init__(self, E, B, k, contact, delta, film_amplitude, options: SolverOptions, profile_times=None):
+    def __init__(self, E, B, k, contact, delta, film_amplitude, options: SolverOptions, profile_times=None,
+                 analytic_rows=True):
         self.E, self.B, self.k = float(E), float(B), float(k)
         self.options = options
         self.contact = contact
@@ -143,6 +144,7 @@ class Run:
                            "delta": self.film[0] if self.film else None,
                            "film_amplitude": self.film[1] if self.film else None}
         self.profile_times = profile_times
+        self.analytic_rows = analytic_rows
         self.rows, self.profiles, self.events = [], [], []
         self.counters = dict(n_steps=0, n_rejected=0, n_newton=0, n_jacobians=0, n_factorisations=0)
         self.quiet_since = None
@@ -218,7 +220,8 @@ class Run:
             return self._result(RunStatus.INITIALISATION_FAILED,
                                 f"zm0 = {o.zm0!r} is not below the rigid height 1/B = {1.0 / B!r}")
         T0 = time_to_reach(o.zm0, E, B, k)
-        self._analytic_rows(o.zm0, T0)
+        if self.analytic_rows:
+            self._analytic_rows(o.zm0, T0)
         problem = ElastocapillaryProblem(E, B, k=k, n_nodes=o.n_nodes, regime="I", film=self.film)
         if self.film:
             self.film_labels = FilmLabels(problem, self.film[0], self.film_contact_factor)
@@ -392,7 +395,7 @@ class Run:
 
 
 def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, options: SolverOptions | None = None,
-             profile_times=None, **settings) -> SimulationResult:
+             profile_times=None, analytic_rows=True, **settings) -> SimulationResult:
     """Dynamic rise at (E, B, k) from Zm = zm0 to rest, a terminal event or ``t_end``; never raises on a failure
     of the run (the result says why it stopped).
 
@@ -401,7 +404,8 @@ def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, opti
     ``max_switches``, ``h_max_rel``, ``profiles_per_decade``, ``film_contact_factor``; None or not given:
     ``options.DEFAULTS``'). Giving both raises ``TypeError`` (``options.updated(...)`` combines them). ``contact``
     is ``"sharp"`` or ``"film"`` and ``delta`` the film thickness, physics not options (defaults
-    ``contact_model.DEFAULT_CONTACT``, ``DEFAULT_DELTA``).
+    ``contact_model.DEFAULT_CONTACT``, ``DEFAULT_DELTA``). ``analytic_rows=False`` leaves out the rows before T0
+    (the rigid rise to zm0), for callers that read no measure there (the map's runs).
     """
     unknown = set(settings) - set(SolverOptions.names())
     if unknown:
@@ -413,5 +417,5 @@ def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, opti
     contact = contact or DEFAULT_CONTACT
     if contact == "film" and delta is None:
         delta = DEFAULT_DELTA
-    run = Run(E, B, k, contact, delta, film_amplitude, opts, profile_times=profile_times)
+    run = Run(E, B, k, contact, delta, film_amplitude, opts, profile_times=profile_times, analytic_rows=analytic_rows)
     return run.execute()

@@ -113,7 +113,7 @@ def run_point(point: dict, options: SolverOptions) -> dict:
     try:
         result = simulate(point["E"], point["B"], k=point["k"], contact=point["contact"],
                           delta=None if point["contact"] != "film" else point["delta"], options=options,
-                          profile_times=[])
+                          profile_times=[], analytic_rows=False)
     except (ValueError, ArithmeticError, RuntimeError) as exc:
         row.update(run_status=RunStatus.INITIALISATION_FAILED, reason=f"simulate raised {type(exc).__name__}: {exc}",
                    touched=False, coalesced=False, cpu_s=time.process_time() - start)
