@@ -146,10 +146,9 @@ def film_zone(state: State, delta: float, factor: float):
     H, Z, slope = state.H, state.Z, state.slope
     if H[0] > gap:
         return "I", 0.0, 1.0
-    above = np.flatnonzero(H > gap)
-    if above.size == 0:
+    i = int(np.argmax(H > gap))
+    if not H[i] > gap:
         return "III", float(Z[-1]), -1.0
-    i = int(above[0])
     zc = float(Z[i - 1] + (gap - H[i - 1]) * (Z[i] - Z[i - 1]) / (H[i] - H[i - 1]))
     edge_slope = float(np.interp(zc, Z, slope))
     mean_slope = (gap - H[0]) / max(zc - float(Z[0]), 1e-300)

@@ -230,7 +230,7 @@ class BDF2:
         self.mask = np.ones(n, bool) if error_mask is None else np.asarray(error_mask, bool)
         self._masked = np.flatnonzero(self.mask)
         self._groups = [_as_slice(g) for g in (error_groups if error_groups is not None else [self._masked])]
-        self.atol = np.broadcast_to(np.asarray(atol, dtype=float), (n,))
+        self.atol = np.array(np.broadcast_to(np.asarray(atol, dtype=float), (n,)))
         self.rtol, self.h_min, self.h_max, self.h_max_rel = rtol, h_min, h_max, h_max_rel
         self.newton_tol, self.max_newton, self.max_ratio = newton_tol, max_newton, max_ratio
         if not 2 <= max_order <= MAX_ORDER:
