@@ -161,7 +161,7 @@ def source(functions: list[ca.Function], prefix: str = "") -> str:
     if any(fn.name() == prefix + "bdf_residual" for fn in functions):
         text += "".join(f"\n#define ELASTOCAP_{name} {prefix}{symbol}" for name, symbol in
                         (("RESIDUAL", "bdf_residual"), ("RESIDUAL_WORK", "bdf_residual_work"), ("NEWTON", "newton"),
-                         ("FACTORISE", "factorise")))
+                         ("FACTORISE", "factorise"), ("GBSV", "gbsv")))
         text += "\n" + NEWTON_SOURCE.read_text()
     return text
 
@@ -203,8 +203,8 @@ def library(functions: list[ca.Function], prefix: str) -> Path | None:
 
 def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[str, ca.Function] | None:
     """``functions`` (by name) as loaded generated code, the same names, inputs and outputs, and, when they include
-    ``bdf_residual``, the compiled Newton iterations and factorisation under the name ``"newton"`` (two ``ctypes``
-    functions of ``NEWTON_SOURCE``); None if they cannot be built (the notice says why)."""
+    ``bdf_residual``, the compiled Newton iterations, factorisation and band solve under the name ``"newton"``
+    (three ``ctypes`` functions of ``NEWTON_SOURCE``); None if they cannot be built (the notice says why)."""
     renamed = {name: _renamed(fn, prefix) for name, fn in functions.items()}
     path = library(list(renamed.values()), prefix)
     if path is None:
@@ -213,7 +213,7 @@ def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[st
         out = {name: ca.external(fn.name(), str(path)) for name, fn in renamed.items()}
         if "bdf_residual" in functions:
             native = ctypes.CDLL(str(path))
-            out["newton"] = (getattr(native, prefix + "newton"), getattr(native, prefix + "factorise"))
+            out["newton"] = tuple(getattr(native, prefix + name) for name in ("newton", "factorise", "gbsv"))
         return out
     except (RuntimeError, OSError, AttributeError) as exc:
         _notice(f"loading generated C failed ({exc})")

@@ -14,7 +14,14 @@ few vector operations. Two factorisations:
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg.lapack import dgbtrf, dgbtrs
+
+
+def _lapack():
+    """scipy's LAPACK wrappers (dgbtrf, dgbtrs), imported on first use: scipy.linalg costs a process 0.3-0.45 s
+    to import, and runs whose factorisations are compiled (``native.NativeLU``) never need it."""
+    from scipy.linalg.lapack import dgbtrf, dgbtrs
+
+    return dgbtrf, dgbtrs
 
 
 class SingularMatrix(RuntimeError):
@@ -126,7 +133,7 @@ class BorderedBandedLU:
         self._matrix = (refine_with, np.array(values, dtype=float)) if refine_with is not None else None
         self._native = None
         ab, right, bottom = layout.blocks(values)
-        self._lu, self._piv, info = dgbtrf(ab, layout.kl, layout.ku, overwrite_ab=1)
+        self._lu, self._piv, info = _lapack()[0](ab, layout.kl, layout.ku, overwrite_ab=1)
         if info != 0:
             raise SingularMatrix(f"banded block singular (dgbtrf info {info})")
         nb = layout.nb
@@ -153,7 +160,7 @@ class BorderedBandedLU:
         return self._native
 
     def _banded_solve(self, b):
-        x, info = dgbtrs(self._lu, self.layout.kl, self.layout.ku, b, self._piv)
+        x, info = _lapack()[1](self._lu, self.layout.kl, self.layout.ku, b, self._piv)
         if info != 0:
             raise SingularMatrix(f"dgbtrs info {info}")
         return x

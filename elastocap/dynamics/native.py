@@ -58,13 +58,15 @@ class NativeNewton:
     ``newton.c`` exports."""
 
     def __init__(self, functions, problem):
-        function, factorise = functions
+        function, factorise, gbsv = functions
         function.argtypes = [ctypes.POINTER(NewtonData)] + [ctypes.c_void_p] * 4
         function.restype = ctypes.c_int
         factorise.argtypes = ([ctypes.c_longlong] * 5 + [ctypes.c_longlong, ctypes.c_void_p, ctypes.c_void_p] * 3
                               + [ctypes.c_void_p] * 7)
         factorise.restype = ctypes.c_int
-        self._function, self._factorise = function, factorise
+        gbsv.argtypes = [ctypes.c_longlong] * 4 + [ctypes.c_void_p] * 3
+        gbsv.restype = ctypes.c_int
+        self._function, self._factorise, self._gbsv = function, factorise, gbsv
         lay, banded = problem.layout, problem.banded
         self._banded = banded
         maps = list(banded.entry_maps())
@@ -86,6 +88,22 @@ class NativeNewton:
         self._factors = None
         self._magnitudes = None
         self._out = np.zeros(4)
+
+    def solve_banded(self, J, rhs):
+        """x with J x = rhs for a square J whose nonzeros lie in a band (``problem.solve_banded_dense`` in C:
+        LAPACK dgbsv's algorithm)."""
+        r, c = np.nonzero(J)
+        kl, ku = int(max(0, (r - c).max())), int(max(0, (c - r).max()))
+        n = J.shape[0]
+        ldab = 2 * kl + ku + 1
+        ab = np.zeros((ldab, n), order="F")
+        ab[kl + ku + r - c, c] = J[r, c]
+        piv = np.zeros(n, dtype=np.int32)
+        x = np.array(rhs, dtype=float)
+        info = self._gbsv(n, kl, ku, ldab, ab.ctypes.data, piv.ctypes.data, x.ctypes.data)
+        if info != 0:
+            raise SingularMatrix(f"plate block singular (zero pivot in column {info})")
+        return x
 
     def factorise(self, values):
         return NativeLU(self._banded, values, self._factorise, self._indices)

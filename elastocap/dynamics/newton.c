@@ -12,7 +12,8 @@
    and unit lower band, then the upper band of width kl + ku), the border by the Schur complement's inverse.
 
    This file is appended to the generated source by elastocap/dynamics/codegen.py, which defines
-   ELASTOCAP_RESIDUAL, ELASTOCAP_RESIDUAL_WORK and the exported names ELASTOCAP_NEWTON and ELASTOCAP_FACTORISE. */
+   ELASTOCAP_RESIDUAL, ELASTOCAP_RESIDUAL_WORK and the exported names ELASTOCAP_NEWTON, ELASTOCAP_FACTORISE and
+   ELASTOCAP_GBSV. */
 
 #include <math.h>
 #include <stdlib.h>
@@ -96,25 +97,11 @@ static void banded_solve(const elastocap_newton_data *d, double *b) {
     }
 }
 
-/* The LU of the Newton matrix given by its values on the pattern (linalg.BorderedBandedLU): the banded block
-   and the border assembled as BorderedBandedLayout.blocks does (entries summed in order), the banded block
-   factored by LAPACK dgbtf2's algorithm (partial pivoting, unit lower band of width kl, upper of kl + ku),
-   X = A11^-1 A12 column by column, and the k x k Schur complement A22 - A21 X inverted by Gauss-Jordan with
-   partial pivoting. The outputs lu (column-major, zeroed by the caller), piv, X, A21 and schur_inverse are
-   those of elastocap_newton_data. Returns 0, or 1 + the column of a zero pivot, or -1 for a singular or
-   non-finite Schur complement. */
-int ELASTOCAP_FACTORISE(long long nb, long long k, long long kl, long long ku, long long ldab,
-                        long long n_inner, const long long *inner, const long long *inner_index,
-                        long long n_right, const long long *right, const long long *right_index,
-                        long long n_bottom, const long long *bottom, const long long *bottom_index,
-                        const double *values, double *lu, int *piv, double *X, double *A21,
-                        double *schur_inverse, double *work) {
-    const long long n = nb + k, kv = kl + ku;
-    double *A12 = work, *bottom_rows = A12 + nb * k, *schur = bottom_rows + k * n, *x = schur + k * k;
-    memset(A12, 0, sizeof(double) * (size_t)(nb * k + k * n));
-    for (long long e = 0; e < n_inner; ++e) lu[inner_index[e]] += values[inner[e]];
-    for (long long e = 0; e < n_right; ++e) A12[right_index[e]] += values[right[e]];
-    for (long long e = 0; e < n_bottom; ++e) bottom_rows[bottom_index[e]] += values[bottom[e]];
+/* LAPACK dgbtf2: the LU with partial pivoting of the n x n band matrix in lu (column-major, ldab = 2 kl + ku + 1,
+   element (i, j) at row kl + ku + i - j of column j; the kl top rows hold the fill-in and must be zero on entry);
+   piv 0-based. Returns 0, or 1 + the column of a zero pivot. */
+static int gbtf2(long long nb, long long kl, long long ku, long long ldab, double *lu, int *piv) {
+    const long long kv = kl + ku;
 #define AB(i, j) lu[(kv + (i) - (j)) + (j) * ldab]
     long long ju = 0;
     for (long long j = 0; j < nb; ++j) {
@@ -149,6 +136,41 @@ int ELASTOCAP_FACTORISE(long long nb, long long k, long long kl, long long ku, l
         }
     }
 #undef AB
+    return 0;
+}
+
+/* The solution of the n x n band system A x = b (A in lu as gbtf2 takes it, overwritten by its factors; b
+   overwritten by x): LAPACK dgbsv. Returns gbtf2's code. */
+int ELASTOCAP_GBSV(long long n, long long kl, long long ku, long long ldab, double *lu, int *piv, double *b) {
+    int info = gbtf2(n, kl, ku, ldab, lu, piv);
+    if (info != 0) return info;
+    elastocap_newton_data d;
+    d.nb = n; d.kl = kl; d.ku = ku; d.ldab = ldab; d.lu = lu; d.piv = piv;
+    banded_solve(&d, b);
+    return 0;
+}
+
+/* The LU of the Newton matrix given by its values on the pattern (linalg.BorderedBandedLU): the banded block
+   and the border assembled as BorderedBandedLayout.blocks does (entries summed in order), the banded block
+   factored by LAPACK dgbtf2's algorithm (partial pivoting, unit lower band of width kl, upper of kl + ku),
+   X = A11^-1 A12 column by column, and the k x k Schur complement A22 - A21 X inverted by Gauss-Jordan with
+   partial pivoting. The outputs lu (column-major, zeroed by the caller), piv, X, A21 and schur_inverse are
+   those of elastocap_newton_data. Returns 0, or 1 + the column of a zero pivot, or -1 for a singular or
+   non-finite Schur complement. */
+int ELASTOCAP_FACTORISE(long long nb, long long k, long long kl, long long ku, long long ldab,
+                        long long n_inner, const long long *inner, const long long *inner_index,
+                        long long n_right, const long long *right, const long long *right_index,
+                        long long n_bottom, const long long *bottom, const long long *bottom_index,
+                        const double *values, double *lu, int *piv, double *X, double *A21,
+                        double *schur_inverse, double *work) {
+    const long long n = nb + k;
+    double *A12 = work, *bottom_rows = A12 + nb * k, *schur = bottom_rows + k * n, *x = schur + k * k;
+    memset(A12, 0, sizeof(double) * (size_t)(nb * k + k * n));
+    for (long long e = 0; e < n_inner; ++e) lu[inner_index[e]] += values[inner[e]];
+    for (long long e = 0; e < n_right; ++e) A12[right_index[e]] += values[right[e]];
+    for (long long e = 0; e < n_bottom; ++e) bottom_rows[bottom_index[e]] += values[bottom[e]];
+    int info = gbtf2(nb, kl, ku, ldab, lu, piv);
+    if (info != 0) return info;
     elastocap_newton_data d;
     d.nb = nb; d.kl = kl; d.ku = ku; d.ldab = ldab; d.lu = lu; d.piv = piv;
     for (long long c = 0; c < k; ++c) {

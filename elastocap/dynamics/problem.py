@@ -404,7 +404,8 @@ class ElastocapillaryProblem:
         for _ in range(1 if self.film is None else 50):
             R = self.residual(0.0, y, gdot)[plate_rows]
             A, _ = self.linearise(0.0, y, gdot)
-            x = solve_banded_dense(self.pattern.dense(A, plate_rows, plate_cols), -R)
+            J = self.pattern.dense(A, plate_rows, plate_cols)
+            x = self.iterations.solve_banded(J, -R) if self.iterations is not None else solve_banded_dense(J, -R)
             y[plate_cols] += x
             if np.max(np.abs(x)) < 1e-14:
                 break
