@@ -433,3 +433,15 @@ def test_run_status_vocabulary():
     assert {s.value for s in RunStatus if s.is_success} == {"equilibrium", "filled", "t_end", "stalled_sealed"}
     assert all(s.description for s in RunStatus)
     assert RunStatus("chattering") == "chattering"
+
+
+def test_newton_failures_at_high_order_do_not_trap_the_step():
+    """A sharp run just below the contact threshold (B = 2, eps = -5.5e-3 of the 81-node E_c, the near-threshold
+    study's row) whose Newton iteration fails at order 5 for steps above ~3e-10 near T = 1.09: retried at the same
+    order, its step stayed there (111,596 steps to rest); a Newton failure now lowers the order, and the run comes
+    to rest in a few hundred steps, as it did when every rejection lowered it (425)."""
+    E = 11.788174866839556
+    run = simulate(E, 2.0, k=params.tanner_constant(E, 0.0072, 60.0), contact="sharp", n_nodes=81, rtol=1e-6,
+                   profile_times=[], max_steps=2000)
+    assert run.status == RunStatus.EQUILIBRIUM, run.message
+    assert run.n_steps < 1000

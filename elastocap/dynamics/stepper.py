@@ -212,8 +212,9 @@ def _error_factor(h, hp, hpp):
 class BDF2:
     """One integration of a DAE problem, advanced by ``step()``.
 
-    ``step(t_bound)`` tries steps (shrinking on rejection, at the same order: a lower order is chosen only by
-    ``_select_order`` after accepted steps, as scipy's BDF does) until one is accepted or the step falls below
+    ``step(t_bound)`` tries steps (shrinking on rejection; a step that fails the error test is retried at its
+    own order, as scipy's BDF does, one whose Newton iteration fails at the order below) until one is accepted or
+    the step falls below
     ``h_min``; it returns ``(True, "")`` or ``(False, message)`` and then ``status`` is ``"newton_failed"`` or
     ``"step_too_small"``. After an accepted step: ``t``, ``y``, ``gdot``, ``newton_residual``, ``h_last``,
     ``order``; ``dense_output()`` interpolates the last step; ``redo_last_step(t)`` replaces it by a step to an
@@ -464,6 +465,8 @@ class BDF2:
                 self.h = h * fac
                 return True, ""
             self.n_rejected += 1
+            if not ok and order > 2:
+                self._order, self._at_order = order - 1, 0
             self.h = h * (0.25 if not ok else max(0.2, 0.9 * err ** (-1.0 / (order + 1))))
             if self.h < self.h_min * max(1.0, abs(t)):
                 self.status = "newton_failed" if not ok else "step_too_small"
