@@ -1,4 +1,5 @@
-"""Trajectory rows recorded as states during a run and completed in batches when it ends (``simulate.Run``).
+"""Trajectory rows recorded as states during a run and completed in batches (``simulate.Run``: every
+``simulate.ROWS_PENDING`` rows and when the run ends).
 
 A row is taken at every accepted step, at the row grid's times and profiles inside a step, and at label
 changes. During the run only what the run itself reads is computed (the time, dZm/dT, and the label of a

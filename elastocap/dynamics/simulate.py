@@ -48,6 +48,10 @@ def rapid_switching(switch_times, T):
     recent = list(switch_times)[-CHATTER_SWITCHES:]
     return len(recent) == CHATTER_SWITCHES and recent[-1] - recent[0] <= CHATTER_SPAN * T
 
+ROWS_PENDING = 512
+"""Rows kept as states before they are completed (``rows.complete``): a run's memory stays bounded however many
+steps it takes (a state is 3-7 KB at 41-81 nodes)."""
+
 _LABEL, _ROW, _PROFILE = 0, 1, 2
 """What falls inside a step (``Run._inside_step``), in the order handled at equal times."""
 
@@ -146,6 +150,7 @@ class Run:
         self.profile_times = profile_times
         self.analytic_rows = analytic_rows
         self.rows, self.profiles, self.events = [], [], []
+        self._completed = 0
         self.counters = dict(n_steps=0, n_rejected=0, n_newton=0, n_jacobians=0, n_factorisations=0)
         self.quiet_since = None
         self.switches = 0
@@ -158,11 +163,18 @@ class Run:
         return self.film_labels.label(y)
 
     def _record(self, problem, y, T, gdot, residual, label=None, source="numeric"):
-        """A row of the state y at T (``rows.PendingRow``, completed when the run ends); dZm/dT."""
+        """A row of the state y at T (``rows.PendingRow``, completed in batches); dZm/dT."""
         zm = float(y[problem.layout.izm])
         zmdot = float(gdot[problem.ig_zm]) if gdot is not None else rigid_speed(zm, self.E, self.B, self.k)[0]
         self.rows.append(PendingRow(problem, y, T, gdot, zmdot, residual, label, source))
+        if len(self.rows) - self._completed >= ROWS_PENDING:
+            self._complete_rows()
         return zmdot
+
+    def _complete_rows(self):
+        """Complete the rows recorded since the last completion (``rows.complete``)."""
+        self.rows[self._completed:] = complete(self.rows[self._completed:], self._labels, self.film is not None)
+        self._completed = len(self.rows)
 
     def _set_last(self, column, value):
         """Set a column of the last row (recorded or completed)."""
@@ -388,9 +400,9 @@ class Run:
 
     def _result(self, status, message) -> SimulationResult:
         status = RunStatus(status)
+        self._complete_rows()
         return SimulationResult(status=status, success=status.is_success, message=message,
-                                records=RunTables(complete(self.rows, self._labels, self.film is not None),
-                                                  self.profiles, self.events),
+                                records=RunTables(self.rows, self.profiles, self.events),
                                 parameters=dict(self.parameters), **self.counters)
 
 
