@@ -177,9 +177,8 @@ class FilmLabels:
         if tip > self.gap:
             self._y, self._values = y, (tip - self.gap, 1.0, ("I", 0.0))
             return self._values
-        u = self.layout.unpack(y)
-        label, zc, zone = film_zone(u, self.delta, self.factor)
-        self._y, self._values = y, (float(u.H[0]) - self.gap, zone, (label, zc))
+        label, zc, zone = film_zone(self.layout.unpack(y), self.delta, self.factor)
+        self._y, self._values = y, (tip - self.gap, zone, (label, zc))
         return self._values
 
     def label(self, y):

@@ -36,16 +36,20 @@ class NativeLU(BorderedBandedLU):
     def __init__(self, layout: BorderedBandedLayout, values, factorise, indices):
         self.layout = layout
         self._matrix = None
-        n, nb, k = layout.n, layout.nb, layout.k
-        self._lu = np.zeros((layout.ldab, nb), order="F")
+        n, nb, k, ldab = layout.n, layout.nb, layout.k, layout.ldab
+        sizes = (ldab * nb, nb * k, k * nb, k * k, nb * k + k * n + k * k + nb)
+        ends = np.cumsum(sizes)
+        memory = np.zeros(int(ends[-1]))
+        address = memory.ctypes.data
+        self._lu = memory[:ends[0]].reshape(nb, ldab).T
+        self._X = memory[ends[0]:ends[1]].reshape(nb, k)
+        self._A21 = memory[ends[1]:ends[2]].reshape(k, nb)
+        self._schur_inverse = memory[ends[2]:ends[3]].reshape(k, k)
         self._piv = np.zeros(nb, dtype=np.int32)
-        self._X, self._A21 = np.empty((nb, k)), np.empty((k, nb))
-        self._schur_inverse = np.empty((k, k))
-        work = np.empty(nb * k + k * n + k * k + nb)
         values = np.ascontiguousarray(values, dtype=float)
-        info = factorise(nb, k, layout.kl, layout.ku, layout.ldab, *indices, values.ctypes.data,
-                         self._lu.ctypes.data, self._piv.ctypes.data, self._X.ctypes.data, self._A21.ctypes.data,
-                         self._schur_inverse.ctypes.data, work.ctypes.data)
+        self.addresses = (address, self._piv.ctypes.data, *(address + 8 * int(e) for e in ends[:3]))
+        info = factorise(nb, k, layout.kl, layout.ku, ldab, *indices, values.ctypes.data, *self.addresses,
+                         address + 8 * int(ends[3]))
         if info > 0:
             raise SingularMatrix(f"banded block singular (zero pivot in column {info})")
         if info < 0:
@@ -87,7 +91,10 @@ class NativeNewton:
         self._pointer = ctypes.byref(self._data)
         self._factors = None
         self._magnitudes = None
-        self._out = np.zeros(4)
+        self._y, self._R, self._g = np.empty(lay.size), np.empty(lay.size), np.empty(problem.m)
+        self._ghist, self._out = np.empty(problem.m), np.zeros(4)
+        self._pointers = [a.ctypes.data for a in (self._y, self._R, self._g, self._out)]
+        self._data.ghist = self._ghist.ctypes.data
 
     def solve_banded(self, J, rhs):
         """x with J x = rhs for a square J whose nonzeros lie in a band (``problem.solve_banded_dense`` in C:
@@ -117,19 +124,17 @@ class NativeNewton:
         d = self._data
         if self._factors is not factorisation:
             self._factors = factorisation
-            for name, array in zip(("lu", "piv", "X", "A21", "schur_inverse"), arrays):
-                setattr(d, name, array.ctypes.data)
+            addresses = getattr(factorisation, "addresses", None) or [a.ctypes.data for a in arrays]
+            d.lu, d.piv, d.X, d.A21, d.schur_inverse = addresses
         magnitudes = self._problem.linearisation_magnitudes()
         if self._magnitudes is not magnitudes:
             self._magnitudes = magnitudes
             d.abs_A_by_group, d.abs_Rg = magnitudes[0].ctypes.data, magnitudes[1].ctypes.data
-        ghist = np.ascontiguousarray(ghist, dtype=float)
-        d.ghist = ghist.ctypes.data
+        self._ghist[:] = ghist
         d.a0, d.damping, d.tol, d.slow_factor, d.max_newton = a0, damping, tol, slow_factor, max_newton
-        y = np.array(y, dtype=float)
-        R, g = np.empty(y.size), np.empty(self._problem.m)
+        self._y[:] = y
         out = self._out
-        status = self._function(self._pointer, y.ctypes.data, R.ctypes.data, g.ctypes.data, out.ctypes.data)
+        status = self._function(self._pointer, *self._pointers)
         if status < 0:
             return None
-        return status == 1, y, g, float(out[0]), int(out[1]), int(out[2]), float(out[3])
+        return status == 1, self._y.copy(), self._g.copy(), float(out[0]), int(out[1]), int(out[2]), float(out[3])
