@@ -37,9 +37,10 @@ class NativeLU(BorderedBandedLU):
         self.layout = layout
         self._matrix = None
         n, nb, k, ldab = layout.n, layout.nb, layout.k, layout.ldab
-        sizes = (ldab * nb, nb * k, k * nb, k * k, nb * k + k * n + k * k + nb)
-        ends = np.cumsum(sizes)
-        memory = np.zeros(int(ends[-1]))
+        ends = [ldab * nb]
+        for size in (nb * k, k * nb, k * k, nb * k + k * n + k * k + nb):
+            ends.append(ends[-1] + size)
+        memory = np.zeros(ends[-1])
         address = memory.ctypes.data
         self._lu = memory[:ends[0]].reshape(nb, ldab).T
         self._X = memory[ends[0]:ends[1]].reshape(nb, k)
@@ -47,9 +48,9 @@ class NativeLU(BorderedBandedLU):
         self._schur_inverse = memory[ends[2]:ends[3]].reshape(k, k)
         self._piv = np.zeros(nb, dtype=np.int32)
         values = np.ascontiguousarray(values, dtype=float)
-        self.addresses = (address, self._piv.ctypes.data, *(address + 8 * int(e) for e in ends[:3]))
+        self.addresses = (address, self._piv.ctypes.data, *(address + 8 * e for e in ends[:3]))
         info = factorise(nb, k, layout.kl, layout.ku, ldab, *indices, values.ctypes.data, *self.addresses,
-                         address + 8 * int(ends[3]))
+                         address + 8 * ends[3])
         if info > 0:
             raise SingularMatrix(f"banded block singular (zero pivot in column {info})")
         if info < 0:

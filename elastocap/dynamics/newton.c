@@ -19,6 +19,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* These loops are compiled at -O3, the generated residual above them at the flags of codegen.CFLAGS: with
+   floating-point contraction off and no reassociation the doubles are the same at every level. */
+#pragma GCC optimize ("O3")
+
 typedef struct {
     long long n, nb, k, kl, ku, ldab, m;
     long long izm, izc, n_nodes, n_fields, film;
