@@ -24,6 +24,18 @@ def _lapack():
     return dgbtrf, dgbtrs
 
 
+def band_storage(J, fill=False):
+    """(ab, kl, ku): the square matrix J, whose nonzeros lie in a band, in LAPACK's column-major band storage:
+    element (i, j) at row ku + i - j of ab, or kl + ku + i - j with ``fill`` (the kl rows above that dgbtrf
+    needs for its fill-in)."""
+    r, c = np.nonzero(J)
+    kl, ku = int(max(0, (r - c).max())), int(max(0, (c - r).max()))
+    top = kl if fill else 0
+    ab = np.zeros((top + kl + ku + 1, J.shape[0]), order="F")
+    ab[top + ku + r - c, c] = J[r, c]
+    return ab, kl, ku
+
+
 class SingularMatrix(RuntimeError):
     """The Newton matrix could not be factored."""
 
@@ -131,7 +143,6 @@ class BorderedBandedLU:
     def __init__(self, layout: BorderedBandedLayout, values, refine_with: Pattern | None = None):
         self.layout = layout
         self._matrix = (refine_with, np.array(values, dtype=float)) if refine_with is not None else None
-        self._native = None
         ab, right, bottom = layout.blocks(values)
         self._lu, self._piv, info = _lapack()[0](ab, layout.kl, layout.ku, overwrite_ab=1)
         if info != 0:
@@ -146,18 +157,6 @@ class BorderedBandedLU:
             raise SingularMatrix(f"Schur complement: {exc}") from exc
         if not np.all(np.isfinite(self._schur_inverse)):
             raise SingularMatrix("Schur complement singular")
-
-    def native_arrays(self):
-        """(lu, pivots, X, A21, inverse Schur complement) as contiguous arrays for compiled solves (``newton.c``:
-        lu column-major as dgbtrf leaves it, the others row-major), made once; None with refinement (not done
-        there)."""
-        if self._matrix is not None:
-            return None
-        if self._native is None:
-            self._native = (np.asfortranarray(self._lu), np.ascontiguousarray(self._piv, dtype=np.int32),
-                            np.ascontiguousarray(self._X), np.ascontiguousarray(self._A21),
-                            np.ascontiguousarray(self._schur_inverse))
-        return self._native
 
     def _banded_solve(self, b):
         x, info = _lapack()[1](self._lu, self.layout.kl, self.layout.ku, b, self._piv)

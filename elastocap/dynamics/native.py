@@ -1,8 +1,8 @@
 """The compiled Newton iterations of ``newton.c`` bound to one dynamic problem (``ElastocapillaryProblem``).
 
 ``codegen.compile_functions`` builds them beside the generated residual; ``NativeNewton`` passes the problem's
-sizes, layout and parameters, the stepper's kept factorisation (``linalg.BorderedBandedLU``, its arrays as
-``native_arrays`` gives them), the magnitudes of the last linearisation (for the row scale) and one step's BDF
+sizes, layout and parameters, the stepper's kept factorisation (a ``NativeLU``, made by ``newton.c`` too), the
+magnitudes of the last linearisation (for the row scale) and one step's BDF
 terms through one ``ctypes`` call per Newton solve. It is ``stepper.BDF2._iterate`` with the same iteration and
 tests, and results equal to rounding.
 """
@@ -14,7 +14,7 @@ import ctypes
 import numpy as np
 
 from elastocap.dynamics.layout import N_FIELDS
-from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix
+from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix, band_storage
 
 _SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "film", "max_newton",
           "n_groups", "n_rg")
@@ -55,7 +55,6 @@ class NativeLU(BorderedBandedLU):
             raise SingularMatrix(f"banded block singular (zero pivot in column {info})")
         if info < 0:
             raise SingularMatrix("Schur complement singular")
-        self._native = (self._lu, self._piv, self._X, self._A21, self._schur_inverse)
 
 
 class NativeNewton:
@@ -100,15 +99,11 @@ class NativeNewton:
     def solve_banded(self, J, rhs):
         """x with J x = rhs for a square J whose nonzeros lie in a band (``problem.solve_banded_dense`` in C:
         LAPACK dgbsv's algorithm)."""
-        r, c = np.nonzero(J)
-        kl, ku = int(max(0, (r - c).max())), int(max(0, (c - r).max()))
+        ab, kl, ku = band_storage(J, fill=True)
         n = J.shape[0]
-        ldab = 2 * kl + ku + 1
-        ab = np.zeros((ldab, n), order="F")
-        ab[kl + ku + r - c, c] = J[r, c]
         piv = np.zeros(n, dtype=np.int32)
         x = np.array(rhs, dtype=float)
-        info = self._gbsv(n, kl, ku, ldab, ab.ctypes.data, piv.ctypes.data, x.ctypes.data)
+        info = self._gbsv(n, kl, ku, ab.shape[0], ab.ctypes.data, piv.ctypes.data, x.ctypes.data)
         if info != 0:
             raise SingularMatrix(f"plate block singular (zero pivot in column {info})")
         return x
@@ -118,15 +113,13 @@ class NativeNewton:
 
     def __call__(self, factorisation, y, a0, ghist, damping, tol, max_newton, slow_factor):
         """``BDF2._iterate`` from y: (converged, y, g, relative residual, iterations, solves, first relative
-        residual), or None where the factorisation is not one the compiled solve takes (refined)."""
-        arrays = factorisation.native_arrays()
-        if arrays is None:
+        residual), or None where the factorisation is not a ``NativeLU`` (regime III's refined one)."""
+        if not isinstance(factorisation, NativeLU):
             return None
         d = self._data
         if self._factors is not factorisation:
             self._factors = factorisation
-            addresses = getattr(factorisation, "addresses", None) or [a.ctypes.data for a in arrays]
-            d.lu, d.piv, d.X, d.A21, d.schur_inverse = addresses
+            d.lu, d.piv, d.X, d.A21, d.schur_inverse = factorisation.addresses
         magnitudes = self._problem.linearisation_magnitudes()
         if self._magnitudes is not magnitudes:
             self._magnitudes = magnitudes

@@ -52,7 +52,7 @@ import numpy as np
 
 from elastocap.dynamics import codegen
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
-from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern
+from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern, band_storage
 from elastocap.dynamics.native import NativeNewton
 from elastocap.model import disjoining_pressure
 from elastocap.roots import bracketed_root
@@ -424,11 +424,7 @@ def solve_banded_dense(J, rhs):
     contend (a dense solve of this size took 100 ms with two busy cores against 1.5 ms on one thread)."""
     from scipy.linalg import solve_banded
 
-    r, c = np.nonzero(J)
-    kl, ku = int(max(0, (r - c).max())), int(max(0, (c - r).max()))
-    n = J.shape[0]
-    ab = np.zeros((kl + ku + 1, n))
-    ab[ku + r - c, c] = J[r, c]
+    ab, kl, ku = band_storage(J)
     return solve_banded((kl, ku), ab, rhs)
 
 

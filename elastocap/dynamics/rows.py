@@ -36,12 +36,12 @@ def complete(rows, label_of, film: bool):
     without one."""
     out, group = [], []
     for row in rows:
-        if isinstance(row, PendingRow) and (not group or row.problem is group[0].problem):
+        if not (isinstance(row, PendingRow) and (not group or row.problem is group[0].problem)):
+            out.extend(_complete_group(group, label_of, film))
+            group = []
+        if isinstance(row, PendingRow):
             group.append(row)
-            continue
-        out.extend(_complete_group(group, label_of, film))
-        group = [row] if isinstance(row, PendingRow) else []
-        if not group:
+        else:
             out.append(row)
     out.extend(_complete_group(group, label_of, film))
     return out

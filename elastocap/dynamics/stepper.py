@@ -153,14 +153,15 @@ def lagrange_weights(ts, t):
     return out
 
 
-def lagrange_derivative_weights(ts, t):
+def lagrange_derivative_weights(ts, t, w=None):
     """Weights of the derivative at t of the polynomial through the points at times ``ts``:
-    w_j'(t) = w_j(t) sum_{i != j} 1 / (t - t_i) away from the nodes; at a node t = t_m the limits
+    w_j'(t) = w_j(t) sum_{i != j} 1 / (t - t_i) away from the nodes (``w``: the ``lagrange_weights`` at t, if
+    already computed); at a node t = t_m the limits
     w_m' = sum_{i != m} 1 / (t_m - t_i) and w_j' = (1 / (t_j - t_m)) prod_{i != j, m} (t_m - t_i) / (t_j - t_i)."""
     d = [t - ti for ti in ts]
     at = [m for m, dm in enumerate(d) if dm == 0.0]
     if not at:
-        w = lagrange_weights(ts, t)
+        w = lagrange_weights(ts, t) if w is None else w
         inverse = sum(1.0 / dm for dm in d)
         return [wj * (inverse - 1.0 / dj) for wj, dj in zip(w, d)]
     m = at[0]
@@ -180,11 +181,6 @@ def lagrange_derivative_weights(ts, t):
 def lagrange(ts, ys, t):
     """The polynomial through the points (ts, ys) evaluated at t."""
     return np.dot(lagrange_weights(ts, t), np.asarray(ys))
-
-
-def lagrange_derivative(ts, ys, t):
-    """The derivative at t of the polynomial through the points (ts, ys)."""
-    return np.dot(lagrange_derivative_weights(ts, t), np.asarray(ys))
 
 
 def _as_slice(indices):
@@ -489,34 +485,24 @@ class BDF2:
         self._order, self._at_order = best, 0
         return best_fac
 
-    def dense_output(self, derivative=False, component=None):
-        """The interpolant of the last step (through its order + 1 points), or its derivative; of the unknown
-        ``component`` only (a scalar) when given."""
+    def _last_points(self):
         pts = self._pts[-(self.order + 1):]
-        ts = [q[0] for q in pts]
-        ys = np.array([q[1] for q in pts])
-        if component is not None:
-            ys = ys[:, component]
-        weights = lagrange_derivative_weights if derivative else lagrange_weights
-        return lambda t: np.dot(weights(ts, t), ys)
+        return [q[0] for q in pts], np.array([q[1] for q in pts])
+
+    def dense_output(self):
+        """The interpolant of the last step (through its order + 1 points)."""
+        ts, ys = self._last_points()
+        return lambda t: np.dot(lagrange_weights(ts, t), ys)
 
     def dense_output_with_rate(self, component):
-        """t -> (the interpolant of the last step at t, the derivative of its ``component`` at t): ``dense_output``
-        and ``dense_output(derivative=True, component=component)`` in one, the weights computed once."""
-        pts = self._pts[-(self.order + 1):]
-        ts = [q[0] for q in pts]
-        ys = np.array([q[1] for q in pts])
+        """t -> (the interpolant of the last step at t, the derivative of its ``component`` at t), from one set of
+        weights."""
+        ts, ys = self._last_points()
         yc = ys[:, component]
 
         def evaluate(t):
             w = lagrange_weights(ts, t)
-            d = [t - ti for ti in ts]
-            if 0.0 in d:
-                dw = lagrange_derivative_weights(ts, t)
-            else:
-                inverse = sum(1.0 / dm for dm in d)
-                dw = [wj * (inverse - 1.0 / dj) for wj, dj in zip(w, d)]
-            return np.dot(w, ys), np.dot(dw, yc)
+            return np.dot(w, ys), np.dot(lagrange_derivative_weights(ts, t, w), yc)
 
         return evaluate
 
