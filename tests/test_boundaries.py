@@ -143,7 +143,7 @@ def test_the_contact_crossing_is_the_same_at_41_and_81_nodes(lo):
 # The workflow: a killed map chunk, the 10,000-point plan
 
 TINY = yaml.safe_load((ROOT / "tests/data/reliability.yaml").read_text())
-KILL_MAP = {"grid": {"E": {"min": 3.0, "max": 30.0, "n": 4, "spacing": "log"},
+KILL_MAP = {"grid": {"E": {"min": 3.0, "max": 30.0, "n": 24, "spacing": "log"},
                      "B": {"min": 2.0, "max": 2.0, "n": 1, "spacing": "log"}},
             "n_nodes": 21, "chunks": 1, "boundaries": {"extra_B": [], "chunks": 1}}
 CHUNK = "results/dynamics/map/chunk_0.parquet"
@@ -157,18 +157,18 @@ def _snakemake(workdir, *args, **kw):
 
 @pytest.mark.workflow
 def test_a_map_chunk_killed_mid_run_reruns_to_the_same_table(tmp_path):
-    """SIGKILL to the whole Snakemake process group while the chunk's runs are under way (its log open, no
-    output yet), then unlock and rerun: the table equals an uninterrupted computation of the same points,
-    cpu_s aside."""
+    """SIGKILL to the whole Snakemake process group while the chunk's runs are under way (its log shows the
+    first of its 24 points done, no output yet), then unlock and rerun: the table equals an uninterrupted
+    computation of the same points, cpu_s aside."""
     workdir = copy_workflow(tmp_path)
     config = TINY | {"dynamics": TINY["dynamics"] | {"map": KILL_MAP}}
     (workdir / "tiny.yaml").write_text(yaml.safe_dump(config))
     proc = _snakemake(workdir, "-j1", CHUNK, "--configfile", "tiny.yaml")
     log = workdir / "logs/dynamics/map/chunk_0.log"
     start = time.monotonic()
-    while proc.poll() is None and not log.exists() and time.monotonic() - start < 300:
-        time.sleep(0.05)
-    time.sleep(1.0)
+    while (proc.poll() is None and not (log.exists() and "point 1/24 " in log.read_text())
+           and time.monotonic() - start < 300):
+        time.sleep(0.01)
     assert proc.poll() is None, proc.communicate()[0][-3000:]
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
@@ -183,7 +183,7 @@ def test_a_map_chunk_killed_mid_run_reruns_to_the_same_table(tmp_path):
     write_table(run_chunk(map_points(options), options.solver_options(config["dynamics"]["solver"])),
                 tmp_path / "results" / "clean.parquet")
     clean = read_table(tmp_path / "results" / "clean.parquet")
-    assert len(rerun) == 4 and rerun["run_status"].isin(["equilibrium", "filled"]).all()
+    assert len(rerun) == 24 and rerun["run_status"].isin(["equilibrium", "filled"]).all()
     pd.testing.assert_frame_equal(rerun.drop(columns="cpu_s"), clean.drop(columns="cpu_s"))
 
 

@@ -21,6 +21,7 @@ A point whose run fails is a row with its ``RunStatus`` and reason, never a gap;
 
 from __future__ import annotations
 
+import logging
 import math
 import time
 
@@ -34,6 +35,8 @@ from elastocap.dynamics.status import RunStatus
 from elastocap.params import tanner_constant
 from elastocap.statics.grid import solve_points
 from elastocap.studies.options import MapOptions
+
+_log = logging.getLogger(__name__)
 
 MATCH_TOL = 0.02
 """Largest |Zm_end - Zm_static| for a run to count as ending on a static branch (film states sit O(delta) from
@@ -144,9 +147,14 @@ def as_table(rows: list[dict]) -> pd.DataFrame:
 
 
 def run_chunk(points: pd.DataFrame, options: SolverOptions, allow_tensile=False) -> pd.DataFrame:
-    """Every point of ``points`` (one row each, in order), related to the statics at its (E, B)."""
+    """Every point of ``points`` (one row each, in order), related to the statics at its (E, B); one INFO log
+    line a point (its status and CPU), so a chunk's log shows how far it got."""
     statics = statics_at(points["E"], points["B"], allow_tensile)
-    rows = [relate(run_point(p, options), s) for p, s in zip(points.to_dict("records"), statics)]
+    rows = []
+    for k, (p, s) in enumerate(zip(points.to_dict("records"), statics), start=1):
+        rows.append(relate(run_point(p, options), s))
+        _log.info("point %d/%d E=%.6g B=%.6g: %s, %.3f s CPU", k, len(points), p["E"], p["B"],
+                  rows[-1]["run_status"], rows[-1]["cpu_s"])
     return as_table(rows)
 
 
