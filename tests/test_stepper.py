@@ -3,7 +3,8 @@
 import numpy as np
 import scipy.sparse as sp
 
-from elastocap.dynamics.stepper import DAEProblem, Event, integrate
+from elastocap.dynamics.stepper import DAEProblem, Event, integrate, lagrange_derivative_weights, lagrange_weights, \
+    lagrange_weights_many
 
 
 class Linear(DAEProblem):
@@ -131,3 +132,17 @@ def test_callback_stops_the_integration():
     res = integrate(Linear([[-1.0]], lambda t: 0.0), 0.0, np.array([1.0]), 5.0, rtol=1e-6, h0=1e-4, callback=cb)
     assert res.status == "stop" and res.t == seen[-1] and seen[-2] <= 1.0 < seen[-1]
     assert abs(res.y[0] - np.exp(-res.t)) < 1e-4
+
+
+def test_weights_of_many_polynomials_are_the_scalar_weights_bit_for_bit():
+    """The rows completed in batches take their weights from ``lagrange_weights_many``: the doubles of
+    ``lagrange_weights`` and ``lagrange_derivative_weights`` at each row, for every order the stepper uses."""
+    rng = np.random.default_rng(7)
+    for size in range(2, 7):
+        nodes = np.sort(rng.uniform(0.0, 1.0, (50, size)), axis=1)[:, ::-1] * 10.0 ** rng.uniform(-6, 3, (50, 1))
+        t = nodes[:, 1] + rng.uniform(0.0, 1.0, 50) * (nodes[:, 0] - nodes[:, 1])
+        W, D = lagrange_weights_many(nodes, t)
+        for r in range(50):
+            w = lagrange_weights(list(nodes[r]), float(t[r]))
+            assert W[r].tolist() == w
+            assert D[r].tolist() == lagrange_derivative_weights(list(nodes[r]), float(t[r]), w)

@@ -5,15 +5,19 @@ A row is taken at every accepted step, at the row grid's times and profiles insi
 changes. During the run only what the run itself reads is computed (the time, dZm/dT, and the label of a
 step row, which decides the film's label events); the other columns (``simulate.TRAJECTORY_COLUMNS``) depend on
 the state alone and are computed by ``complete`` for consecutive rows of one problem at once: the state's
-entries by index, the diagnostics in one mapped call per ``problem.DIAGNOSTICS_BATCH`` rows. The values are
-those of computing each row at once, bit for bit.
+entries by index, the diagnostics in one mapped call per ``problem.DIAGNOSTICS_BATCH`` rows. A row on the row
+grid inside a step (``InterpolatedRow``) keeps the step's interpolant until then, and its state is evaluated
+with the other rows' (``interpolate``). The values are those of computing each row at once, bit for bit.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from elastocap.dynamics.contact import reaction
+from elastocap.dynamics.stepper import lagrange_derivative_weights, lagrange_weights, lagrange_weights_many
 
 
 class PendingRow:
@@ -31,9 +35,46 @@ class PendingRow:
         self.overrides = {**(self.overrides or {}), column: value}
 
 
+class InterpolatedRow(PendingRow):
+    """A row on the row grid inside a step: the points of the stepper's interpolant (``BDF2.interpolant``,
+    shared by the step's rows) and its time. Its state, gdot (dZm/dT at the meniscus entry, zero elsewhere) and
+    dZm/dT are evaluated by ``interpolate`` when the rows are completed."""
+
+    __slots__ = ("nodes", "states")
+
+    def __init__(self, problem, nodes, states, T):
+        super().__init__(problem, None, T, None, None, math.nan, None, "interpolated")
+        self.nodes, self.states = nodes, states
+
+
+def interpolate(rows):
+    """The state, gdot and dZm/dT of every ``InterpolatedRow`` of ``rows`` not yet evaluated: the weights of the
+    rows of a problem and order at once (``stepper.lagrange_weights_many``), then each row's state and rate as
+    ``BDF2.dense_output_with_rate`` gives them (the same doubles)."""
+    groups = {}
+    for r in rows:
+        if isinstance(r, InterpolatedRow) and r.y is None:
+            groups.setdefault((id(r.problem), len(r.nodes)), []).append(r)
+    for group in groups.values():
+        problem = group[0].problem
+        izm, ig_zm = problem.layout.izm, problem.ig_zm
+        W, D = lagrange_weights_many([r.nodes for r in group], [r.T for r in group])
+        gdots = np.zeros((len(group), problem.m))
+        for j, r in enumerate(group):
+            if r.T in r.nodes:
+                w = lagrange_weights(r.nodes, r.T)
+                r.y, rate = np.dot(w, r.states), np.dot(lagrange_derivative_weights(r.nodes, r.T, w), r.states[:, izm])
+            else:
+                r.y, rate = np.dot(W[j], r.states), np.dot(D[j], r.states[:, izm])
+            gdots[j, ig_zm] = rate
+            r.gdot, r.zmdot = gdots[j], float(gdots[j, ig_zm])
+            r.nodes = r.states = None
+
+
 def complete(rows, label_of, film: bool):
-    """``rows`` with every ``PendingRow`` replaced by its dict; ``label_of(problem, y)`` labels the rows recorded
-    without one."""
+    """``rows`` with every ``PendingRow`` replaced by its dict (``InterpolatedRow`` states evaluated first);
+    ``label_of(problem, y)`` labels the rows recorded without one."""
+    interpolate(rows)
     out, group = [], []
     for row in rows:
         if not (isinstance(row, PendingRow) and (not group or row.problem is group[0].problem)):

@@ -31,7 +31,7 @@ from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, re
 from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
-from elastocap.dynamics.rows import PendingRow, complete
+from elastocap.dynamics.rows import InterpolatedRow, PendingRow, complete
 from elastocap.dynamics.status import RunStatus
 from elastocap.dynamics.stepper import BDF2, EventSet, interpolate_event
 from elastocap.model import early_profile, tanner_angle
@@ -166,10 +166,17 @@ class Run:
         """A row of the state y at T (``rows.PendingRow``, completed in batches); dZm/dT."""
         zm = float(y[problem.layout.izm])
         zmdot = float(gdot[problem.ig_zm]) if gdot is not None else rigid_speed(zm, self.E, self.B, self.k)[0]
-        self.rows.append(PendingRow(problem, y, T, gdot, zmdot, residual, label, source))
+        self._append(PendingRow(problem, y, T, gdot, zmdot, residual, label, source))
+        return zmdot
+
+    def _append(self, row):
+        self.rows.append(row)
         if len(self.rows) - self._completed >= ROWS_PENDING:
             self._complete_rows()
-        return zmdot
+
+    def _last_T(self):
+        last = self.rows[-1]
+        return last.T if isinstance(last, PendingRow) else last["T"]
 
     def _complete_rows(self):
         """Complete the rows recorded since the last completion (``rows.complete``)."""
@@ -370,17 +377,21 @@ class Run:
         marks = [m for m in marks if m[0] < T]
         if not marks:
             return
-        dense = stepper.dense_output_with_rate(problem.layout.izm)
+        nodes, states = stepper.interpolant()
+        dense = None
         for te, kind, crossing in sorted(marks, key=lambda m: (m[0], m[1])):
+            if kind == _ROW:
+                if self._last_T() != te:
+                    self._append(InterpolatedRow(problem, nodes, states, te))
+                continue
+            dense = dense or stepper.dense_output_with_rate(problem.layout.izm)
             ye, rate = dense(te)
             gdot = np.zeros(problem.m)
             gdot[problem.ig_zm] = rate
-            if kind in (_ROW, _PROFILE):
-                last = self.rows[-1]
-                if (last.T if isinstance(last, PendingRow) else last["T"]) != te:
+            if kind == _PROFILE:
+                if self._last_T() != te:
                     self._record(problem, ye, te, gdot, np.nan, source="interpolated")
-                if kind == _PROFILE:
-                    self._profile(problem, ye, te)
+                self._profile(problem, ye, te)
                 continue
             label = self.film_labels.across(crossing[0], crossing[1], problem.unpack(ye))
             if label[0] == self.label:

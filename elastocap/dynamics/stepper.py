@@ -43,7 +43,7 @@ REFRESH_RATE = 0.1
 factor per iteration."""
 
 __all__ = ["DAEProblem", "BDF2", "Event", "EventSet", "IntegrationResult", "integrate", "bdf_coefficients",
-           "locate_event", "interpolate_event", "crossed"]
+           "locate_event", "interpolate_event", "crossed", "lagrange_weights_many"]
 
 
 class DAEProblem:
@@ -176,6 +176,23 @@ def lagrange_derivative_weights(ts, t, w=None):
                 wj *= (ts[m] - ti) / (tj - ti)
         out.append(wj)
     return out
+
+
+def lagrange_weights_many(nodes, t):
+    """``lagrange_weights`` and ``lagrange_derivative_weights`` of many polynomials at once: row r of ``nodes``
+    (R x (q + 1)) holds the times of polynomial r, ``t[r]`` where it is evaluated (never on one of its nodes).
+    (W, D), each R x (q + 1). The products and sums are taken in the scalar functions' order, so the doubles
+    are theirs."""
+    nodes = np.asarray(nodes, dtype=float)
+    t = np.asarray(t, dtype=float)
+    d = t[:, None] - nodes
+    gaps = nodes[:, :, None] - nodes[:, None, :]
+    diagonal = np.arange(nodes.shape[1])
+    gaps[:, diagonal, diagonal] = 1.0
+    factors = d[:, None, :] / gaps
+    factors[:, diagonal, diagonal] = 1.0
+    W = np.multiply.reduce(factors, axis=2)
+    return W, W * (np.add.reduce(1.0 / d, axis=1)[:, None] - 1.0 / d)
 
 
 def lagrange(ts, ys, t):
@@ -360,6 +377,10 @@ class BDF2:
         """The largest over the error groups of the RMS of e / (atol + rtol |y|) within the group."""
         out = 0.0
         for i, size in self._groups:
+            if size == 1:
+                r = float(e[i.start]) / (float(self.atol[i.start]) + self.rtol * abs(float(y[i.start])))
+                out = max(out, math.sqrt(r * r))
+                continue
             r = e[i] / (self.atol[i] + self.rtol * np.abs(y[i]))
             out = max(out, math.sqrt(float(np.dot(r, r)) / size))
         return out
@@ -485,19 +506,21 @@ class BDF2:
         self._order, self._at_order = best, 0
         return best_fac
 
-    def _last_points(self):
+    def interpolant(self):
+        """The points of the last step's interpolant: (their times, their states as rows of an array), the
+        order + 1 last accepted points."""
         pts = self._pts[-(self.order + 1):]
         return [q[0] for q in pts], np.array([q[1] for q in pts])
 
     def dense_output(self):
         """The interpolant of the last step (through its order + 1 points)."""
-        ts, ys = self._last_points()
+        ts, ys = self.interpolant()
         return lambda t: np.dot(lagrange_weights(ts, t), ys)
 
     def dense_output_with_rate(self, component):
         """t -> (the interpolant of the last step at t, the derivative of its ``component`` at t), from one set of
         weights."""
-        ts, ys = self._last_points()
+        ts, ys = self.interpolant()
         yc = ys[:, component]
 
         def evaluate(t):
