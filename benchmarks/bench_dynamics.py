@@ -27,7 +27,8 @@ printed, not counted); ``0`` times the interpreter.
 4. The map: ``dynamics.map`` of config/config.yaml (film, 41 nodes, rtol 1e-5; each solver with the map's
    options as its own code reads them: the baseline caps steps at 0.05 T, the current map at ``h_max_rel``),
    ``--map-points`` points spread over the grid (every j-th point), ``dynamic_map.run_point`` as the workflow
-   calls it; mean ``cpu_s`` per point of both (target <= 0.09 s for the current solver).
+   calls it; mean ``cpu_s`` per point of both (target <= 0.09 s for the current solver), each point's least over
+   the repeats (interleaved, as the kernel's; the outcomes must be the same at every repeat).
 """
 
 from __future__ import annotations
@@ -226,10 +227,16 @@ def main():
         cmd = {name: {"base": command(base_dir, c, args.repeats, tmp),
                       "ours": command(ROOT, c, args.repeats, tmp, runs)}
                for name, c in cases.items()}
-        maps = {}
-        if args.map_points:
-            maps = {"base": _python(base_dir, MAP, config, str(args.map_points)),
-                    "ours": _python(ROOT, MAP, config, str(args.map_points), extra=maps_env)}
+        maps, map_means = {}, {"base": [], "ours": []}
+        for _ in range(args.repeats if args.map_points else 0):   # interleaved; each point's least cpu_s
+            for key, path, extra in (("base", base_dir, None), ("ours", ROOT, maps_env)):
+                rows = _python(path, MAP, config, str(args.map_points), extra=extra)
+                map_means[key].append(sum(r["cpu_s"] for r in rows) / len(rows))
+                if key in maps:
+                    assert [(r["status"], r["regime"], r["zm"]) for r in rows] == \
+                        [(r["status"], r["regime"], r["zm"]) for r in maps[key]], f"{key}: the map changed between repeats"
+                    rows = [dict(r, cpu_s=min(r["cpu_s"], q["cpu_s"])) for r, q in zip(rows, maps[key])]
+                maps[key] = rows
 
     peer = {} if args.no_idas else idas(cases, {name: ours[name]["T"] for name in cases})
     print(f"baseline {args.baseline} vs {ROOT}; min over {args.repeats} repeats; one BLAS thread")
@@ -269,6 +276,8 @@ def main():
         print(f"4. map ({len(maps['ours'])} points of dynamics.map, 41 nodes, rtol 1e-5): mean cpu_s baseline "
               f"{mb:.3f} s, ours {mo:.3f} s (target <= 0.09), ratio {mb / mo:.2f}; status and final regime "
               f"equal at {same}/{len(maps['ours'])} points, max |dZm| {dzm:.1e}")
+        print("   mean cpu_s of each repeat: baseline " + ", ".join(f"{v:.3f}" for v in map_means["base"])
+              + "; ours " + ", ".join(f"{v:.3f}" for v in map_means["ours"]))
 
 
 if __name__ == "__main__":
