@@ -50,6 +50,7 @@ Root finding, vectorised over the points (no Python loop over points):
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -312,15 +313,26 @@ def _newton_III(G, B, zc, zm, iterations=30):
     return c, s, res
 
 
+@functools.lru_cache(maxsize=4)
+def _mapped_mesh(d_min, nd, nc):
+    """The ``_mesh`` nodes (zc, zm) and its triangles whose ``_image`` is finite, with their images (triangle x
+    vertex x (log G, log B)); read-only, kept for the next call: every set of points with G <= 8100 has the same
+    d_min, so a single point (a bisection run's statics) pays for the mesh once per process."""
+    zc, zm, tris = _mesh(d_min, nd, nc)
+    x, y = _image(zc, zm)
+    tri_xy = np.stack([x[tris], y[tris]], axis=-1)
+    good = np.all(np.isfinite(tri_xy), axis=(1, 2))
+    out = (zc, zm, tris[good], tri_xy[good])
+    for a in out:
+        a.setflags(write=False)
+    return out
+
+
 def _regime_III_candidates(E, B, mesh_size=(200, 200)):
     """(point, zc, zm) of every solution of P1 = P2 = 0 with 0 < zc < zm < 1 (before the sign tests)."""
     G = B * E
     d_min = min(0.05, 0.5 * np.sqrt(81.0 / max(G.max(), 1.0)))
-    nc, ns, tris = _mesh(d_min, *mesh_size)
-    x, y = _image(nc, ns)
-    tri_xy = np.stack([x[tris], y[tris]], axis=-1)
-    good = np.all(np.isfinite(tri_xy), axis=(1, 2))
-    tris, tri_xy = tris[good], tri_xy[good]
+    nc, ns, tris, tri_xy = _mapped_mesh(float(d_min), *mesh_size)
     t, point = points_in_triangles(tri_xy, np.log(G), np.log(B))
     zc0 = nc[tris[t]].mean(1)
     zm0 = ns[tris[t]].mean(1)
