@@ -24,11 +24,17 @@ def _lapack():
     return dgbtrf, dgbtrs
 
 
-def band_storage(J, fill=False):
+def band_storage(J, fill=False, entries=None):
     """(ab, kl, ku): the square matrix J, whose nonzeros lie in a band, in LAPACK's column-major band storage:
     element (i, j) at row ku + i - j of ab, or kl + ku + i - j with ``fill`` (the kl rows above that dgbtrf
-    needs for its fill-in)."""
-    r, c = np.nonzero(J)
+    needs for its fill-in). ``entries``: (rows, cols) of every place J can be nonzero (its pattern), so that only
+    those are searched; the band is that of J's nonzeros either way."""
+    if entries is None:
+        r, c = np.nonzero(J)
+    else:
+        r, c = entries
+        nonzero = J[r, c] != 0
+        r, c = r[nonzero], c[nonzero]
     kl, ku = int(max(0, (r - c).max())), int(max(0, (c - r).max()))
     top = kl if fill else 0
     ab = np.zeros((top + kl + ku + 1, J.shape[0]), order="F")

@@ -96,10 +96,10 @@ class NativeNewton:
         self._pointers = [a.ctypes.data for a in (self._y, self._R, self._g, self._out)]
         self._data.ghist = self._ghist.ctypes.data
 
-    def solve_banded(self, J, rhs):
+    def solve_banded(self, J, rhs, entries=None):
         """x with J x = rhs for a square J whose nonzeros lie in a band (``problem.solve_banded_dense`` in C:
-        LAPACK dgbsv's algorithm)."""
-        ab, kl, ku = band_storage(J, fill=True)
+        LAPACK dgbsv's algorithm; ``entries`` as ``linalg.band_storage``'s)."""
+        ab, kl, ku = band_storage(J, fill=True, entries=entries)
         n = J.shape[0]
         piv = np.zeros(n, dtype=np.int32)
         x = np.array(rhs, dtype=float)

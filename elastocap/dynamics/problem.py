@@ -401,11 +401,13 @@ class ElastocapillaryProblem:
         plate_cols = np.sort(np.concatenate([np.arange(lay.izm)[lay.field(n)]
                                              for n in ("H", "slope", "moment", "shear")]))
         gdot = np.zeros(self.m)
+        entries = np.nonzero(self.pattern.dense(np.ones(self.pattern.size), plate_rows, plate_cols))
         for _ in range(1 if self.film is None else 50):
             R = self.residual(0.0, y, gdot)[plate_rows]
             A, _ = self.linearise(0.0, y, gdot)
             J = self.pattern.dense(A, plate_rows, plate_cols)
-            x = self.iterations.solve_banded(J, -R) if self.iterations is not None else solve_banded_dense(J, -R)
+            x = (self.iterations.solve_banded(J, -R, entries) if self.iterations is not None
+                 else solve_banded_dense(J, -R, entries))
             y[plate_cols] += x
             if np.max(np.abs(x)) < 1e-14:
                 break
@@ -418,13 +420,14 @@ class ElastocapillaryProblem:
         return u.H[-1] + u.slope[-1] * d + u.moment[-1] * d**2 / 2 + u.shear[-1] * d**3 / 6
 
 
-def solve_banded_dense(J, rhs):
+def solve_banded_dense(J, rhs, entries=None):
     """x with J x = rhs for a square J whose nonzeros lie in a narrow band (the plate block in the rows' banded
     order): LAPACK's banded LU (``scipy.linalg.solve_banded``), unblocked at this bandwidth, so no BLAS threads
-    contend (a dense solve of this size took 100 ms with two busy cores against 1.5 ms on one thread)."""
+    contend (a dense solve of this size took 100 ms with two busy cores against 1.5 ms on one thread);
+    ``entries`` as ``linalg.band_storage``'s."""
     from scipy.linalg import solve_banded
 
-    ab, kl, ku = band_storage(J)
+    ab, kl, ku = band_storage(J, entries=entries)
     return solve_banded((kl, ku), ab, rhs)
 
 
