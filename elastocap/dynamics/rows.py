@@ -17,7 +17,7 @@ import math
 import numpy as np
 
 from elastocap.dynamics.contact import reaction
-from elastocap.dynamics.stepper import lagrange_derivative_weights, lagrange_weights, lagrange_weights_many
+from elastocap.dynamics.stepper import lagrange_weights_many
 
 
 class PendingRow:
@@ -37,8 +37,9 @@ class PendingRow:
 
 class InterpolatedRow(PendingRow):
     """A row on the row grid inside a step: the points of the stepper's interpolant (``BDF2.interpolant``,
-    shared by the step's rows) and its time. Its state, gdot (dZm/dT at the meniscus entry, zero elsewhere) and
-    dZm/dT are evaluated by ``interpolate`` when the rows are completed."""
+    shared by the step's rows) and its time, strictly between the step's ends (``simulate.Run._row_times``), so
+    never on a node. Its state, gdot (dZm/dT at the meniscus entry, zero elsewhere) and dZm/dT are evaluated by
+    ``interpolate`` when the rows are completed."""
 
     __slots__ = ("nodes", "states")
 
@@ -61,13 +62,9 @@ def interpolate(rows):
         W, D = lagrange_weights_many([r.nodes for r in group], [r.T for r in group])
         gdots = np.zeros((len(group), problem.m))
         for j, r in enumerate(group):
-            if r.T in r.nodes:
-                w = lagrange_weights(r.nodes, r.T)
-                r.y, rate = np.dot(w, r.states), np.dot(lagrange_derivative_weights(r.nodes, r.T, w), r.states[:, izm])
-            else:
-                r.y, rate = np.dot(W[j], r.states), np.dot(D[j], r.states[:, izm])
+            r.y, rate = np.dot(W[j], r.states), np.dot(D[j], r.states[:, izm])
             gdots[j, ig_zm] = rate
-            r.gdot, r.zmdot = gdots[j], float(gdots[j, ig_zm])
+            r.gdot, r.zmdot = gdots[j], float(rate)
             r.nodes = r.states = None
 
 
