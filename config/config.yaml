@@ -12,8 +12,8 @@ dynamics:
   solver:
     n_nodes: 81
     rtol: 1.0e-6
-    t_end: 1.0e+9           # a safety bound: every run stops at rest (steady_tol) long before
-    zm0: 1.0e-3
+    t_end: 1.0e+15          # a safety bound: every run stops at a verified rest long before
+    zm0: null               # 1e-3 where the early-time profile fits (every default case), lower for large E
     contact: film           # the paper's experiments keep a liquid film between touching sheets
     delta: 1.0e-2           # film thickness in units of h0 (1.8 um for h0 = 0.18 mm)
   map:                      # the dynamic regime map: 48 x 32 runs to rest, film model, Tanner with h0/l = 0.0072
@@ -101,3 +101,10 @@ figures:
   fig6_touching_case: fig6_touching
   dpi: 150
   formats: [png, pdf]
+
+robustness:                 # `snakemake -j2 robustness`: 512 Sobol points over the input space (model.md section 3.8)
+  n_points: 512
+  seed: 2011
+  chunks: 8
+  max_cpu_s: 60.0           # each run's CPU budget (status max_cpu)
+  in_default_target: false

@@ -7,7 +7,6 @@ density in kg/m^3, surface tension in N/m.
 
 from __future__ import annotations
 
-import math
 from dataclasses import asdict, dataclass
 
 GRAVITY = 9.81
@@ -126,12 +125,12 @@ class Dimensionless:
 def dimensionless(length, h0, stiffness, viscosity, density, surface_tension,
                   tanner_gamma=TANNER_GAMMA, g=GRAVITY) -> Dimensionless:
     """All dimensionless numbers and scales of model.md section 1 for one dimensional set-up."""
-    values = dict(length=length, h0=h0, stiffness=stiffness, viscosity=viscosity,
-                  density=density, surface_tension=surface_tension, tanner_gamma=tanner_gamma)
-    for name, value in values.items():
-        if not (isinstance(value, (int, float)) and math.isfinite(value)) or value < 0 or (
-                value == 0 and name != "tanner_gamma"):
-            raise ValueError(f"{name} must be a positive finite number, got {value!r}")
+    from elastocap.inputs import SETUP
+
+    length, h0, stiffness, viscosity, density, surface_tension, tanner_gamma = (
+        SETUP[name].check(value) for name, value in (
+            ("length", length), ("h0", h0), ("stiffness", stiffness), ("viscosity", viscosity),
+            ("density", density), ("surface_tension", surface_tension), ("tanner_gamma", tanner_gamma)))
     E = elastocapillary_number(length, h0, stiffness, surface_tension)
     B = bond_number(length, h0, density, surface_tension, g)
     return Dimensionless(
@@ -163,8 +162,9 @@ def parameters(length, h0, *, stiffness=None, fluid=None, viscosity=None, densit
     Gamma (default ``TANNER_GAMMA`` = 60; 0 for no dynamic contact angle).
 
     Returns the frozen ``Dimensionless`` record (fields E, B, G, k, l_cg, l_ec, l_eg, tau_r, tau_ve, length,
-    h0; ``.as_dict()`` is what ``elastocap params --json`` prints). Raises ``ValueError`` for a non-positive
-    or non-finite input, an unknown fluid, or a liquid given both ways or incompletely.
+    h0; ``.as_dict()`` is what ``elastocap params --json`` prints). The inputs are checked as on the command line
+    (``elastocap.inputs.SETUP``): ``ValueError`` names one outside its range, an unknown fluid, or a liquid given
+    both ways or incompletely; ``TypeError`` one of the wrong type.
     """
     liquid = resolve_fluid(fluid, viscosity, density, surface_tension)
     return dimensionless(

@@ -90,7 +90,7 @@ def test_equilibria_is_the_cli_json_as_a_frame():
     assert frame["zm"].dtype == np.float64
 
 
-@pytest.mark.parametrize("E, B, message", [(1e9, 2.0, "largest supported E"), (0.0, 2.0, "E must be"),
+@pytest.mark.parametrize("E, B, message", [(1e9, 2.0, r"E must be in \(0, 1e\+08\]"), (0.0, 2.0, "E must be"),
                                            (10.0, float("nan"), "B must be")])
 def test_equilibria_refuses_numbers_out_of_range(E, B, message):
     with pytest.raises(ValueError, match=message):
@@ -103,13 +103,13 @@ def test_equilibria_refuses_numbers_out_of_range(E, B, message):
 def test_simulate_returns_the_solver_result_with_the_default_settings():
     result = elastocap.simulate(11.4, 2.0, k=0.0126, n_nodes=21, t_end=0.01)
     assert isinstance(result, elastocap.SimulationResult)
-    assert result.status is elastocap.RunStatus.T_END and result.success
+    assert result.status is elastocap.RunStatus.T_END and not result.success
     assert result.message
     for table in (result.trajectory, result.profiles, result.events):
         assert isinstance(table, pd.DataFrame)
     assert result.trajectory["T"].iloc[-1] == pytest.approx(0.01, rel=1e-12)
     # Settings not given are the one set of defaults; those given are used.
-    given = {"n_nodes": 21, "t_end": 0.01}
+    given = {"n_nodes": 21, "t_end": 0.01, "zm0": 1e-3}  # zm0 None: the paper's 1e-3 where it fits (E < 300)
     for name, value in DEFAULTS.as_dict().items():
         assert result.parameters[name] == given.get(name, value), name
     assert result.parameters["contact"] == DEFAULT_CONTACT and result.parameters["delta"] == DEFAULT_DELTA

@@ -68,7 +68,8 @@ def test_simulate_contract(tmp_path):
     out = tmp_path / "run.csv"
     proc = cli("simulate", "--E", "11.4", "--B", "2", "--gamma", "60", "--aspect", "0.0072", "--t-end", "0.01",
                "--n-nodes", "21", "--out", str(out))
-    assert proc.returncode == 0, proc.stderr
+    # t_end is a safety bound: a run stopped by it is not at rest, so it is not a success (exit 1)
+    assert proc.returncode == 1 and proc.stdout.startswith("t_end: reached t_end = 0.01"), proc.stdout + proc.stderr
     import pandas as pd
 
     table = pd.read_csv(out)
@@ -102,7 +103,7 @@ def test_simulate_csv_is_the_api_table_and_loads_no_pandas(tmp_path):
     proc = subprocess.run([sys.executable, "-c", code, "simulate", "--E", "20", "--B", "2", "--k", "0.01",
                            "--contact", "sharp", "--t-end", "0.05", "--n-nodes", "21", "--out", str(out)],
                           capture_output=True, text=True, env=subprocess_env(), timeout=120)
-    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.splitlines()[-2].startswith("t_end: "), proc.stdout + proc.stderr
     assert proc.stdout.splitlines()[-1] == "False False"
     run = simulate(20.0, 2.0, k=0.01, contact="sharp", t_end=0.05, n_nodes=21)
     assert len(run.events) >= 1

@@ -60,12 +60,12 @@ def _accepts(parse, value):
     return True
 
 
-@pytest.mark.parametrize("parse, section", [("node_count", ("statics", "collocation")),
-                                            ("dynamic_node_count", ("dynamics", "solver"))])
-def test_cli_node_ranges_are_the_schema_ranges(parse, section):
-    from elastocap import cli
+@pytest.mark.parametrize("domains, section", [("STATICS", ("statics", "collocation")),
+                                              ("DYNAMICS", ("dynamics", "solver"))])
+def test_cli_node_ranges_are_the_schema_ranges(domains, section):
+    from elastocap import cli, inputs
 
-    parse = getattr(cli, parse)
+    parse = cli.checked(getattr(inputs, domains)["n_nodes"])
     spec = SCHEMA[section[0]]["properties"][section[1]]["properties"]["n_nodes"]
     lo, hi = spec["minimum"], spec["maximum"]
     assert [_accepts(parse, v) for v in (lo - 1, lo, hi, hi + 1)] == [False, True, True, False]

@@ -228,7 +228,7 @@ def test_film_model_approaches_sharp_before_contact_like_delta_cubed():
     rounding boundary of the 81-node 9.4e-9), and the ratio against delta^3 (1000; measured 1006 at 41 and 81
     nodes)."""
     sharp = simulate(**FIG4C, contact="sharp", t_end=6e-3, n_nodes=41)
-    assert sharp.success and list(sharp.events["kind"]) == ["I->II"]
+    assert sharp.status == "t_end" and list(sharp.events["kind"]) == ["I->II"]
     half = 0.5 * float(sharp.events["T"].iloc[0])
 
     def zm_at_half(**model):
@@ -336,7 +336,7 @@ def test_a_dynamic_run_is_bit_identical_across_processes(tmp_path):
         proc = subprocess.run([sys.executable, "-m", "elastocap", "simulate", *args, "--out", str(out)],
                               capture_output=True, text=True, env={**subprocess_env(), "PYTHONHASHSEED": seed},
                               timeout=300)
-        assert proc.returncode == 0, proc.stderr
+        assert proc.returncode == 1 and proc.stdout.startswith("t_end: "), proc.stdout + proc.stderr
         frames.append(pd.read_parquet(out))
     pd.testing.assert_frame_equal(frames[0], frames[1], check_exact=True)
     here = simulate(11.4, 2.0, k=0.0126, t_end=1e-3, n_nodes=21).trajectory
@@ -430,7 +430,7 @@ def test_edge_released_is_the_zero_of_the_regime_III_edge_force():
 
 
 def test_run_status_vocabulary():
-    assert {s.value for s in RunStatus if s.is_success} == {"equilibrium", "filled", "t_end", "stalled_sealed"}
+    assert {s.value for s in RunStatus if s.is_success} == {"equilibrium", "filled", "stalled_sealed"}
     assert all(s.description for s in RunStatus)
     assert RunStatus("chattering") == "chattering"
 

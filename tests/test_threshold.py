@@ -20,7 +20,7 @@ def fake(E_c, undecided=()):
         return Outcome(B=2.0, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
                        touched=decided and E > E_c, decided=decided, t_contact=math.nan, h_tip_min=0.1,
                        T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps", T_end=10.0,
-                       zm_end=0.5, n_steps=1)
+                       zm_end=0.5, static_residual=0.0, static_distance=0.0, verified=decided, n_steps=1)
 
     probe.calls = calls
     return probe

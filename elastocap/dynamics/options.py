@@ -18,10 +18,12 @@ class SolverOptions:
     * ``rtol``: local error tolerance of the BDF2 stepper on the gap and the meniscus position
       (``atol = 1e-3 rtol``);
     * ``t_end``: a safety bound; a run normally stops at rest (``steady_tol``);
-    * ``zm0``: initial meniscus height (the paper's 0.001);
+    * ``zm0``: initial meniscus height; None: ``simulate.start_height`` (the paper's 0.001 where the early-time
+      profile fits, lower for large E);
     * ``steady_tol``: at rest when T |dZm/dT| < steady_tol at every step while T doubles (Zm would move less
       than steady_tol per e-fold of time; a slow plateau does not stop the run);
     * ``max_steps``: step budget over the whole run;
+    * ``max_cpu_s``: CPU budget of the whole run in seconds (status ``max_cpu``);
     * ``max_switches``: regime switches after which the run stops as ``chattering``;
     * ``h_max_rel``: largest step as a fraction of T;
     * ``row_spacing_rel``: largest gap between trajectory rows as a fraction of T: inside a longer step rows
@@ -34,10 +36,11 @@ class SolverOptions:
 
     n_nodes: int = 81
     rtol: float = 1e-6
-    t_end: float = 1e9
-    zm0: float = 1e-3
+    t_end: float = 1e15
+    zm0: float | None = None
     steady_tol: float = 1e-6
     max_steps: int = 200000
+    max_cpu_s: float = 600.0
     max_switches: int = 40
     h_max_rel: float = 0.05
     row_spacing_rel: float = 0.05
@@ -64,6 +67,8 @@ class SolverOptions:
 
 DEFAULTS = SolverOptions()
 
-NODE_COUNTS = (8, 4000)
+from elastocap.inputs import DYNAMICS as _DYNAMICS  # noqa: E402
+
+NODE_COUNTS = (int(_DYNAMICS["n_nodes"].lo), int(_DYNAMICS["n_nodes"].hi))
 """The node counts on the wet region that every dynamic run accepts: the CLI's ``simulate --n-nodes`` and each
 ``n_nodes`` of the configuration's dynamic sections (tested against the schema)."""

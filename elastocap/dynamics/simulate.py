@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import functools
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -31,8 +32,10 @@ from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, re
 from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
+from elastocap.dynamics.rest import UNCHECKED, RestCheck, check_rest
 from elastocap.dynamics.rows import InterpolatedRow, PendingRow, complete
 from elastocap.dynamics.status import RunStatus
+from elastocap.inputs import check_run
 from elastocap.dynamics.stepper import BDF2, EventSet, interpolate_event
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
@@ -91,6 +94,8 @@ class SimulationResult:
     n_newton: int = 0
     n_jacobians: int = 0
     n_factorisations: int = 0
+    rest: RestCheck = UNCHECKED
+    cpu_s: float = 0.0
 
     @functools.cached_property
     def trajectory(self):
@@ -125,6 +130,19 @@ class SimulationResult:
         raise ValueError(f"no table {name!r}")
 
 
+START_HEIGHT = 1e-3
+"""The paper's start, Zm = 0.001 (section 4), where the early-time state of eq. (4.1) fits."""
+START_DEFLECTION = 0.05
+"""Largest deflection 1 - H(0) ~ E Zm / 6 of the early-time profile (eq. 4.1 at small Zm) that the start allows."""
+
+
+def start_height(E, B):
+    """The default start ``zm0``: the paper's ``START_HEIGHT``, lowered where the early-time profile (eq. 4.1,
+    ``1 - H(0) = E Zm / 6`` to leading order) would deflect the tips by more than ``START_DEFLECTION``, and kept
+    below a tenth of the rigid height ``1/B`` (model.md section 3.5)."""
+    return min(START_HEIGHT, 6.0 * START_DEFLECTION / E, 0.1 / B)
+
+
 def rigid_speed(zm, E, B, k):
     """Rigid-sheet meniscus speed and contact angle at height Zm (``elastocap.rigid``, paper eq. 4.2)."""
     speed = meniscus_speed(zm, E, B, k)
@@ -135,7 +153,7 @@ class Run:
     """One dynamic run from the early-time state to rest, a terminal event, or ``t_end`` (module docstring)."""
 
     def __init__(self, E, B, k, contact, delta, film_amplitude, options: SolverOptions, profile_times=None,
-                 analytic_rows=True):
+                 analytic_rows=True, monitor=None):
         self.E, self.B, self.k = float(E), float(B), float(k)
         self.options = options
         self.contact = contact
@@ -155,6 +173,10 @@ class Run:
         self.quiet_since = None
         self.switches = 0
         self.label = "I"
+        self.rest = UNCHECKED
+        self.monitor = monitor
+        self.last_state = None
+        self.cpu_start = time.process_time()
 
     # ---- recording -----------------------------------------------------------------------------------
     def _labels(self, problem, y):
@@ -235,25 +257,37 @@ class Run:
     def execute(self) -> SimulationResult:
         o = self.options
         E, B, k = self.E, self.B, self.k
-        if not 0.0 < o.zm0 or o.zm0 * B >= 1.0:
+        zm0 = start_height(E, B) if o.zm0 is None else o.zm0
+        self.parameters["zm0"] = zm0
+        if not 0.0 < zm0 or zm0 * B >= 1.0:
             return self._result(RunStatus.INITIALISATION_FAILED,
-                                f"zm0 = {o.zm0!r} is not below the rigid height 1/B = {1.0 / B!r}")
-        T0 = time_to_reach(o.zm0, E, B, k)
+                                f"zm0 = {zm0!r} is not below the rigid height 1/B = {1.0 / B!r}")
+        T0 = time_to_reach(zm0, E, B, k)
         if self.analytic_rows:
-            self._analytic_rows(o.zm0, T0)
+            self._analytic_rows(zm0, T0)
         problem = ElastocapillaryProblem(E, B, k=k, n_nodes=o.n_nodes, regime="I", film=self.film)
         if self.film:
             self.film_labels = FilmLabels(problem, self.film[0], self.film_contact_factor)
         try:
-            y = early_state(problem, o.zm0)
+            y = early_state(problem, zm0)
         except (ValueError, RuntimeError, ArithmeticError) as exc:
             return self._result(RunStatus.INITIALISATION_FAILED, f"early state: {exc}")
         self._record(problem, y, T0, None, np.nan)
         self._profile(problem, y, T0)
+        self.last_state = (problem, y, T0)
         status, message = self._integrate(problem, y, T0, self._profile_schedule(T0))
+        if self.rest is UNCHECKED and status not in (RunStatus.FILLED, RunStatus.INITIALISATION_FAILED,
+                                                     RunStatus.INTERRUPTED):
+            self.rest = check_rest(*self.last_state)
+            message = f"{message}; end state: {self._rest_summary()}"
         if status not in (RunStatus.T_END, RunStatus.EQUILIBRIUM):
             self._set_last("status", str(status))
         return self._result(status, message)
+
+    def _rest_summary(self):
+        r = self.rest
+        verdict = "static equilibrium" if r.verified else f"not static ({r.reason})"
+        return f"hydrostatic residual {r.residual:.2g}, distance to the static branch {r.distance:.2g}: {verdict}"
 
     def _profile_schedule(self, T0):
         """Times after T0 at which a profile is due: the given ones, or ``profiles_per_decade`` up to t_end."""
@@ -295,6 +329,8 @@ class Run:
         while True:
             if self.counters["n_steps"] + stepper.n_steps >= o.max_steps:
                 return RunStatus.MAX_STEPS, f"max_steps={o.max_steps} reached at T={stepper.t:.6g}"
+            if time.process_time() - self.cpu_start > o.max_cpu_s:
+                return RunStatus.MAX_CPU, f"max_cpu_s={o.max_cpu_s:g} reached at T={stepper.t:.6g}"
             t_old = stepper.t
             ok, message = stepper.step(o.t_end)
             if not ok:
@@ -307,6 +343,10 @@ class Run:
             self._inside_step(problem, stepper, t_old, crossings, pending)
             events.disarm(fired if crossings else [])
             zmdot = self._record_step(problem, stepper, pending)
+            self.last_state = (problem, stepper.y, stepper.t)
+            if self.monitor is not None and self.monitor(stepper.t, self.counters["n_steps"] + stepper.n_steps,
+                                                         self.label if self.film else problem.regime):
+                return RunStatus.INTERRUPTED, f"interrupted at T={stepper.t:.6g}"
             if ended:
                 return self._regime_end(problem, stepper, events.events[ended[0]], outcomes[ended[0]])
             stop = self._stop(problem, stepper.t, stepper.y, zmdot)
@@ -348,20 +388,27 @@ class Run:
         return new, switch_state(problem, new, y)
 
     def _stop(self, problem, T, y, zmdot):
-        """The rest test (module docstring) and t_end after an accepted step: (status, message), or None."""
+        """The rest test (module docstring) and t_end after an accepted step: (status, message), or None. A run
+        quiet while T doubled is checked against the statics of its model (``rest.check_rest``); one that is
+        not static there goes on (a slow plateau is integrated through)."""
         o = self.options
         if not T * abs(zmdot) < o.steady_tol:
             self.quiet_since = None
         elif self.quiet_since is None:
             self.quiet_since = T
         elif T >= 2.0 * self.quiet_since:
-            self._profile(problem, y, T)
-            if problem.sealed:
-                return RunStatus.STALLED_SEALED, f"at rest in the sealed regime {problem.regime} at T={T:.6g}"
-            return RunStatus.EQUILIBRIUM, f"at rest at T={T:.6g}"
+            self.rest = check_rest(problem, y, T)
+            if self.rest.verified:
+                self._profile(problem, y, T)
+                if problem.sealed:
+                    return RunStatus.STALLED_SEALED, (f"at rest in the sealed regime {problem.regime} at T={T:.6g}; "
+                                                      + self._rest_summary())
+                return RunStatus.EQUILIBRIUM, f"at rest at T={T:.6g}; {self._rest_summary()}"
+            self.quiet_since = None
         if T >= o.t_end * (1 - 1e-12):
             self._profile(problem, y, T)
-            return RunStatus.T_END, f"reached t_end = {o.t_end:g}"
+            self.rest = check_rest(problem, y, T)
+            return RunStatus.T_END, f"reached t_end = {o.t_end:g} before a verified equilibrium; {self._rest_summary()}"
         return None
 
     def _inside_step(self, problem, stepper, t_old, crossings, pending):
@@ -414,21 +461,16 @@ class Run:
         self._complete_rows()
         return SimulationResult(status=status, success=status.is_success, message=message,
                                 records=RunTables(self.rows, self.profiles, self.events),
-                                parameters=dict(self.parameters), **self.counters)
+                                parameters=dict(self.parameters), rest=self.rest,
+                                cpu_s=time.process_time() - self.cpu_start, **self.counters)
 
 
-def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, options: SolverOptions | None = None,
-             profile_times=None, analytic_rows=True, **settings) -> SimulationResult:
-    """Dynamic rise at (E, B, k) from Zm = zm0 to rest, a terminal event or ``t_end``; never raises on a failure
-    of the run (the result says why it stopped).
+def simulate(E, B, *, k=None, contact=None, delta=None, film_amplitude=None, options: SolverOptions | None = None,
+             profile_times=None, analytic_rows=True, monitor=None, **settings) -> SimulationResult:
+    """The implementation of ``elastocap.simulate`` (``dynamics.api.simulate``, whose docstring is the contract).
 
-    ``options`` (a complete ``SolverOptions``) is used whole; without it the options are built from
-    ``settings`` by name (``n_nodes``, ``rtol``, ``t_end``, ``zm0``, ``steady_tol``, ``max_steps``,
-    ``max_switches``, ``h_max_rel``, ``profiles_per_decade``, ``film_contact_factor``; None or not given:
-    ``options.DEFAULTS``'). Giving both raises ``TypeError`` (``options.updated(...)`` combines them). ``contact``
-    is ``"sharp"`` or ``"film"`` and ``delta`` the film thickness, physics not options (defaults
-    ``contact_model.DEFAULT_CONTACT``, ``DEFAULT_DELTA``). ``analytic_rows=False`` leaves out the rows before T0
-    (the rigid rise to zm0), for callers that read no measure there (the map's runs).
+    Every argument is checked first by ``inputs.check_run`` (the CLI's checks), so a bad one raises before any
+    solve; a failure of the run itself never raises (the result says why it stopped).
     """
     unknown = set(settings) - set(SolverOptions.names())
     if unknown:
@@ -436,9 +478,13 @@ def simulate(E, B, *, k=0.0, contact=None, delta=None, film_amplitude=None, opti
     given = {key: value for key, value in settings.items() if value is not None}
     if options is not None and given:
         raise TypeError(f"give options or settings ({', '.join(sorted(given))}), not both")
-    opts = options if options is not None else SolverOptions(**given)
-    contact = contact or DEFAULT_CONTACT
+    if options is not None and not isinstance(options, SolverOptions):
+        raise TypeError(f"options must be a SolverOptions, got {type(options).__name__}")
+    contact = DEFAULT_CONTACT if contact is None else contact
+    checked = check_run(E, B, k, contact, delta, film_amplitude, options.as_dict() if options is not None else given)
+    opts = options if options is not None else SolverOptions(**{key: checked[key] for key in given})
     if contact == "film" and delta is None:
         delta = DEFAULT_DELTA
-    run = Run(E, B, k, contact, delta, film_amplitude, opts, profile_times=profile_times, analytic_rows=analytic_rows)
+    run = Run(checked["E"], checked["B"], checked["k"], contact, delta, film_amplitude, opts,
+              profile_times=profile_times, analytic_rows=analytic_rows, monitor=monitor)
     return run.execute()

@@ -17,10 +17,12 @@ class RunStatus(str, Enum):
     EDGE_RELEASED = "edge_released"
     CHATTERING = "chattering"
     MAX_STEPS = "max_steps"
+    MAX_CPU = "max_cpu"
     NEWTON_FAILED = "newton_failed"
     STEP_TOO_SMALL = "step_too_small"
     EVENT_LOCATION_FAILED = "event_location_failed"
     INITIALISATION_FAILED = "initialisation_failed"
+    INTERRUPTED = "interrupted"
 
     @property
     def is_success(self) -> bool:
@@ -34,14 +36,15 @@ class RunStatus(str, Enum):
         return self.value
 
 
-_SUCCESS = {RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.T_END, RunStatus.STALLED_SEALED}
+_SUCCESS = {RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.STALLED_SEALED}
 
 _DESCRIPTIONS = {
-    RunStatus.EQUILIBRIUM: "at rest with liquid free to enter (regime I or the film model)",
+    RunStatus.EQUILIBRIUM: "a static equilibrium of the run's model, verified (rest.check_rest), with liquid "
+                           "free to enter (regime I or the film model)",
     RunStatus.FILLED: "the liquid reached the clamp",
-    RunStatus.T_END: "reached the end time asked for (not at rest)",
-    RunStatus.STALLED_SEALED: "at rest while the sharp model is sealed (II or III): no liquid can enter, so this "
-                              "is not the static equilibrium, whose volume differs",
+    RunStatus.T_END: "reached t_end (a safety bound) before a verified equilibrium",
+    RunStatus.STALLED_SEALED: "a verified static state of the sealed sharp model (II or III): no liquid can enter, "
+                              "so this is the trapped liquid's equilibrium, not the bath-connected statics",
     RunStatus.INTERIOR_CONTACT: "the sheets closed to the contact gap above open tips: a contact topology "
                                 "outside I/II/III (the film model covers it)",
     RunStatus.EDGE_RELEASED: "the edge force of the coalesced zone (III) reached zero with Zc > 0: the sharp "
@@ -49,10 +52,12 @@ _DESCRIPTIONS = {
     RunStatus.CHATTERING: "regime switches accumulated (close, reopen, close, ...): the sharp model is "
                           "ill-posed here",
     RunStatus.MAX_STEPS: "the step budget ran out",
+    RunStatus.MAX_CPU: "the CPU budget ran out",
     RunStatus.NEWTON_FAILED: "Newton's method did not converge down to the smallest step",
     RunStatus.STEP_TOO_SMALL: "the error test failed down to the smallest step",
     RunStatus.EVENT_LOCATION_FAILED: "an event could not be located in time",
     RunStatus.INITIALISATION_FAILED: "no consistent initial state",
+    RunStatus.INTERRUPTED: "stopped on request (Ctrl-C or SIGTERM on the command line, or the caller's monitor)",
 }
 
 SUCCESS = tuple(s.value for s in RunStatus if s.is_success)

@@ -4,7 +4,9 @@
 
 from __future__ import annotations
 
-COLLOCATION_NODES = (4, 200)
+from elastocap.inputs import STATICS as _STATICS
+
+COLLOCATION_NODES = (int(_STATICS["n_nodes"].lo), int(_STATICS["n_nodes"].hi))
 """The collocation node counts per region that the statics accept: the CLI's ``equilibria --n-nodes`` and the
 configuration's ``statics.collocation.n_nodes`` (tested against the schema)."""
 
@@ -25,22 +27,19 @@ def equilibria(E, B, *, allow_tensile=False, collocation_only=False, n_nodes=Non
 
     Columns, in order, as ``elastocap equilibria --json`` prints them: regime, zm, zc, h_tip, tip_force,
     slope_tip, stable (R(s) = 1 - B s H(s) changes sign from + to -), residual, method, status. No
-    admissible branch: an empty frame with these columns. Raises ``ValueError`` for E or B not positive and
-    finite, or E above the largest supported (``statics.exact.MAX_STATICS_E``).
+    admissible branch: an empty frame with these columns. The arguments are checked as on the command line
+    (``elastocap.inputs.STATICS``): ``ValueError`` names one outside its range (E above
+    ``inputs.MAX_STATICS_E`` among them), ``TypeError`` one of the wrong type.
     """
-    import math
-    from numbers import Real
-
     import pandas as pd
 
+    from elastocap.inputs import STATICS
+
     from .branch import JSON_FIELDS
-    from .exact import MAX_STATICS_E
     from .search import equilibria_at
 
-    for name, value in (("E", E), ("B", B)):
-        if not (isinstance(value, Real) and math.isfinite(value) and value > 0):
-            raise ValueError(f"{name} must be a positive finite number, got {value!r}")
-    if E > MAX_STATICS_E:
-        raise ValueError(f"E = {E:g} is above the largest supported E ({MAX_STATICS_E:g})")
+    E, B = STATICS["E"].check(E), STATICS["B"].check(B)
+    if n_nodes is not None:
+        n_nodes = STATICS["n_nodes"].check(n_nodes)
     rows = equilibria_at(E, B, allow_tensile=allow_tensile, collocation_only=collocation_only, n_nodes=n_nodes)
     return pd.DataFrame(rows, columns=list(JSON_FIELDS))

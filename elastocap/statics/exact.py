@@ -110,9 +110,7 @@ _U = _float("III_P2")[:, :, 1, 1]         # u(zc, zm) = 360 zm W: P2 = B G u - 3
 _P_C, _P_S = npoly.polyder(_P, axis=0), npoly.polyder(_P, axis=1)
 _U_C, _U_S = npoly.polyder(_U, axis=0), npoly.polyder(_U, axis=1)
 
-MAX_STATICS_E = 1.0e8
-"""The largest E the statics accept (API, CLI, statics.grid): beyond it the exact polynomial roots lose their
-accuracy in double precision (E ~ 1e11 and up)."""
+from elastocap.inputs import MAX_STATICS_E  # noqa: E402  (the statics' domain, ``inputs.STATICS``)
 
 _ZM_MAX = 1.0 - 1e-9   # an equilibrium needs zm < 1; a root closer to the clamp is the filled state
 

@@ -40,7 +40,8 @@ AT_REST = (RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.STALLED_SEALED)
 """End states of a run at rest (or filled): a run ending so without contact never touches."""
 
 RUN_COLUMNS = ["B", "E", "k", "contact", "delta", "n_nodes", "rtol", "touched", "decided", "t_contact",
-               "h_tip_min", "T_h_tip_min", "h_tip_end", "run_status", "T_end", "zm_end", "n_steps", "role"]
+               "h_tip_min", "T_h_tip_min", "h_tip_end", "run_status", "T_end", "zm_end", "static_residual",
+               "static_distance", "verified", "n_steps", "role"]
 
 THRESHOLD_COLUMNS = ["B", "source", "aspect", "tanner_gamma", "contact", "n_nodes", "rtol", "E_below", "E_above",
                      "E_threshold", "bracket", "n_runs", "t_contact_above", "h_tip_min_below", "h_tip_end_below",
@@ -66,7 +67,7 @@ class Bracket:
 class Outcome:
     """How one run at (E, B) relates to contact: ``touched``; ``decided`` when it touched or came to rest
     without touching; the first contact time (NaN without contact), the closest approach min H(0) and its time,
-    the end status and time."""
+    the end status and time, and the end state's check against the statics (``dynamics.rest``)."""
 
     B: float
     E: float
@@ -84,6 +85,9 @@ class Outcome:
     run_status: str
     T_end: float
     zm_end: float
+    static_residual: float
+    static_distance: float
+    verified: bool
     n_steps: int
 
 
@@ -112,7 +116,8 @@ def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="
                    n_nodes=options.n_nodes, rtol=options.rtol, **contact_outcome(run),
                    h_tip_end=float(tr["h_tip"].iloc[-1]) if len(tr) else math.nan,
                    run_status=str(run.status), T_end=float(tr["T"].iloc[-1]) if len(tr) else math.nan,
-                   zm_end=float(tr["zm"].iloc[-1]) if len(tr) else math.nan, n_steps=int(run.n_steps))
+                   zm_end=float(tr["zm"].iloc[-1]) if len(tr) else math.nan, static_residual=run.rest.residual,
+                   static_distance=run.rest.distance, verified=bool(run.rest.verified), n_steps=int(run.n_steps))
 
 
 class _Undecided(Exception):

@@ -47,7 +47,7 @@ AT_REST = (RunStatus.EQUILIBRIUM, RunStatus.FILLED)
 COLUMNS = ["point", "E", "B", "k", "contact", "delta", "run_status", "reason", "final_regime", "zm_end", "zc_end",
            "h_tip_end", "static_regime", "static_zm", "static_regimes", "n_static", "dzm_static", "relation",
            "touched", "coalesced", "t_contact", "tau_wait", "t_star", "t_star_over_tau_ve", "t_star_over_tau_r",
-           "n_steps", "n_rejected", "cpu_s"]
+           "static_residual", "static_distance", "rest_zm", "verified", "n_steps", "n_rejected", "cpu_s"]
 
 STATIC_COLUMNS = ["static_regime", "static_zm", "static_regimes", "n_static", "dzm_static", "relation"]
 
@@ -119,7 +119,7 @@ def run_point(point: dict, options: SolverOptions) -> dict:
                           profile_times=[], analytic_rows=False)
     except (ValueError, ArithmeticError, RuntimeError) as exc:
         row.update(run_status=RunStatus.INITIALISATION_FAILED, reason=f"simulate raised {type(exc).__name__}: {exc}",
-                   touched=False, coalesced=False, cpu_s=time.process_time() - start)
+                   touched=False, coalesced=False, verified=False, cpu_s=time.process_time() - start)
         return row
     cpu = time.process_time() - start
     tr = result.trajectory
@@ -129,7 +129,8 @@ def run_point(point: dict, options: SolverOptions) -> dict:
     row.update(run_status=status, reason="" if status.is_success else result.message,
                final_regime=str(last["regime"]), zm_end=float(last["zm"]), zc_end=float(last["zc"]),
                h_tip_end=float(last["h_tip"]), touched=bool(labels & set(CONTACT_REGIMES)),
-               coalesced="III" in labels, n_steps=result.n_steps, n_rejected=result.n_rejected, cpu_s=cpu)
+               coalesced="III" in labels, n_steps=result.n_steps, n_rejected=result.n_rejected, cpu_s=cpu,
+               **result.rest.as_dict())
     row["t_contact"] = t_contact(tr).value
     row["tau_wait"] = tau_wait(tr, run_status=str(status)).value
     ts = t_star(tr) if status == RunStatus.EQUILIBRIUM else None

@@ -27,7 +27,8 @@ from elastocap.studies.contact_threshold import bisect_threshold, contact_outcom
 
 SCALING_COLUMNS = ["model", "contact", "delta", "n_nodes", "B", "E_c", "E_c_below", "E_c_above", "side", "eps", "E",
                    "touched", "t_star", "t_star_reason", "tau_wait", "tau_wait_reason", "h_tip_min", "T_h_tip_min",
-                   "t_contact", "zm_end", "run_status", "T_end", "n_steps"]
+                   "t_contact", "zm_end", "run_status", "T_end", "static_residual", "static_distance", "verified",
+                   "n_steps"]
 LAW_COLUMNS = ["model", "n_nodes", "side", "quantity", "n_values", "eps_min", "eps_max", "exponent_min",
                "exponent_max", "verdict", "law", "exponent", "prefactor", "slope", "offset", "eps_from", "eps_to",
                "plateau_points", "reason"]
@@ -51,7 +52,8 @@ def measure_run(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact, 
     return dict(E=float(E), touched=out["touched"], t_star=ts.value, t_star_reason=ts.reason, tau_wait=tw.value,
                 tau_wait_reason=tw.reason, h_tip_min=closest_approach(tr).value, T_h_tip_min=out["T_h_tip_min"],
                 t_contact=first.value if first.ok else out["t_contact"], zm_end=float(tr["zm"].iloc[-1]),
-                run_status=str(run.status), T_end=float(tr["T"].iloc[-1]), n_steps=int(run.n_steps))
+                run_status=str(run.status), T_end=float(tr["T"].iloc[-1]), static_residual=run.rest.residual,
+                static_distance=run.rest.distance, verified=bool(run.rest.verified), n_steps=int(run.n_steps))
 
 
 def scaling_runs(model, B, *, aspect, tanner_gamma, options: SolverOptions, eps, E_guess, bracket_width=0.05,

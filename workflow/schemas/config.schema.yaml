@@ -161,11 +161,14 @@ properties:
         properties:
           n_nodes: {type: integer, minimum: 8, maximum: 4000, default: 81}
           rtol: {type: number, exclusiveMinimum: 0, maximum: 0.1, default: 1.0e-6}
-          t_end: {$ref: "#/$defs/positive", default: 1.0e+9, description: safety bound in units of tau_ve; runs stop at rest}
-          zm0: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 1.0e-3}
+          t_end: {type: number, exclusiveMinimum: 0, maximum: 1.0e+20, default: 1.0e+15, description: safety bound in units of tau_ve; runs stop at a verified rest}
+          zm0: {type: [number, "null"], exclusiveMinimum: 0, maximum: 0.05, default: null,
+                description: "start height; null: 1e-3 where the early-time profile fits, lower for large E (model.md section 3.5)"}
           steady_tol: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 1.0e-6,
                        description: "at rest when T |dZm/dT| stays below this while T doubles"}
           max_steps: {type: integer, minimum: 1, maximum: 100000000, default: 200000}
+          max_cpu_s: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6, default: 600.0,
+                      description: CPU budget of one run in seconds (status max_cpu)}
           max_switches: {type: integer, minimum: 1, maximum: 100000, default: 40}
           h_max_rel: {type: number, exclusiveMinimum: 0, maximum: 1.0, default: 0.05,
                       description: largest step as a fraction of T}
@@ -422,4 +425,20 @@ properties:
       fig6_touching_case: {type: [string, "null"], default: null,
                            description: a case of dynamics.cases drawn beside fig6_case in Fig. 6 (one that touches)}
       family_h0: {$ref: "#/$defs/positive", default: 0.00018, description: "h0 (m) of the sheet-length family of Figs. 3a and 5"}
+  robustness:
+    type: object
+    additionalProperties: false
+    default: {}
+    description: >
+      the robustness sweep (elastocap.studies.robustness.RobustnessOptions; target `robustness`):
+      n_points scrambled Sobol points over the documented input space (model.md section 3.8), each run at the
+      default numerics with a CPU budget, its end state checked against the statics
+    properties:
+      n_points: {type: integer, minimum: 1, maximum: 1000000, default: 512}
+      seed: {type: integer, minimum: 0, default: 2011, description: seed of the Sobol scrambling}
+      chunks: {type: integer, minimum: 1, maximum: 1000, default: 8}
+      max_cpu_s: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, default: 60.0,
+                  description: CPU budget of each run in seconds (status max_cpu)}
+      in_default_target: {type: boolean, default: false,
+                          description: also build the sweep with the default target (snakemake -j2)}
 required: [statics]

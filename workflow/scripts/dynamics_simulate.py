@@ -18,6 +18,6 @@ write_table(result.profiles, snakemake.output.profiles, metadata=meta)
 write_table(result.events, snakemake.output.events)
 counters = {key: getattr(result, key) for key in ("n_steps", "n_rejected", "n_newton", "n_jacobians",
                                                    "n_factorisations")}
-write_json({**meta, "success": bool(result.success), "run": run, "solver": options.as_dict(), **counters},
-           snakemake.output.result)
+write_json({**meta, "success": bool(result.success), **result.rest.as_dict(), "run": run,
+            "solver": options.as_dict(), **counters}, snakemake.output.result)
 log.info("%s: %s (%s)", snakemake.wildcards.case, result.status, result.message)
