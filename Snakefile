@@ -33,6 +33,7 @@ include: "workflow/rules/dynamics.smk"
 include: "workflow/rules/analysis.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/docs.smk"
+include: "workflow/rules/robustness.smk"
 
 
 # Cheap bookkeeping, tables and figures run on the submit host under a cluster executor.
@@ -61,6 +62,8 @@ localrules:
     figure_threshold_scaling,
     figure_branch_diagrams,
     dynamics_boundaries_merge,
+    robustness_merge,
+    figure_robustness,
 
 
 rule all:

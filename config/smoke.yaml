@@ -42,3 +42,5 @@ figures:
   formats: [png]
   fig4_cases: [fig4a]
   fig6_case: fig4a
+
+robustness: {n_points: 8, chunks: 1, max_cpu_s: 30.0, in_default_target: true}   # 8 of the sweep's points

@@ -67,6 +67,9 @@ def all_outputs():
     for stem in ("fig3_equilibrium_time", "fig4_regimes", "fig5_collapse", "fig6_power_laws",
                  "regime_map_dynamics", "film_thickness", "threshold_scaling"):
         outputs += figure_files(stem)
+    if config["robustness"]["in_default_target"]:
+        outputs += ["results/tables/robustness.csv", "results/tables/robustness_summary.csv"]
+        outputs += figure_files("robustness")
     if config["dynamics"]["map"]["enabled"]:
         outputs += ["results/dynamics/map.parquet", "results/tables/dynamic_map_summary.csv"]
         outputs += figure_files("dynamic_regime_map")
