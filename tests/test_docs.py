@@ -79,3 +79,40 @@ def test_splice_rewrites_results_md_only(tmp_path, monkeypatch):
     assert splice.splice(text, "x", "new\n") == "a\n<!-- BEGIN x -->\nnew\n<!-- END x -->\nb\n"
     with pytest.raises(SystemExit):
         splice.splice("no block", "x", "new")
+
+
+REPORT = ROOT / "workflow" / "report"
+
+
+def docutils_messages(text: str) -> str:
+    """Every docutils system message (INFO and up) from rendering ``text`` to HTML, as Snakemake's report renders
+    each caption (``publish_parts(..., writer_name="html")``); empty when it renders clean."""
+    import io
+
+    from docutils.core import publish_parts
+
+    stream = io.StringIO()
+    publish_parts(text, writer="html", settings_overrides={"warning_stream": stream, "report_level": 1,
+                                                                "halt_level": 5})
+    return stream.getvalue()
+
+
+def test_docutils_check_catches_a_substitution():
+    """The check below can fail: `|eps|` is reST substitution syntax, the error the report printed eight times."""
+    assert "(ERROR/3) Undefined substitution referenced" in docutils_messages("against |eps| = |E - E_c|")
+    assert docutils_messages(r"against \|eps\| = \|E - E_c\|") == ""
+
+
+@pytest.mark.parametrize("caption", sorted(REPORT.glob("*.rst")), ids=lambda p: p.name)
+def test_report_caption_renders_without_a_docutils_message(caption):
+    text = caption.read_text()
+    assert "{{" not in text and "{%" not in text, "a Jinja caption: render it before parsing it here"
+    assert docutils_messages(text) == ""
+
+
+def test_every_report_caption_is_attached_and_exists():
+    """Each .rst under workflow/report is some rule's caption and each caption is a file, so the two checks of the
+    captions (above, and the smoke report's in test_workflow.py) cover every one."""
+    rules = "".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
+    named = set(re.findall(r'caption="\.\./report/([^"]+\.rst)"', rules))
+    assert named == {p.name for p in REPORT.glob("*.rst")}

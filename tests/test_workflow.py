@@ -168,10 +168,18 @@ def test_smoke_contact_threshold_brackets_the_converged_threshold(smoke):
 
 
 def test_report_builds(smoke):
-    run(smoke, "--report", "results/report.html", "--configfile", "config/smoke.yaml")
+    """The report builds with no docutils message, on the console or as error markup in the HTML: the smoke run
+    produces an output of every rule with a caption (each .rst under workflow/report, test_docs.py), so every
+    caption is rendered here (each one's opening words are looked for)."""
+    output = run(smoke, "--report", "results/report.html", "--configfile", "config/smoke.yaml")
     html = (smoke / "results/report.html").read_text(errors="replace")
-    for name in ("fig2_regime_map", "fig4_regimes", "paper_comparison"):
+    for name in ("fig2_regime_map", "fig4_regimes", "paper_comparison", "threshold_scaling"):
         assert name in html, name
+    for caption in sorted((smoke / "workflow/report").glob("*.rst")):
+        assert caption.read_text().splitlines()[0][:30] in html, f"{caption.name} is not in the smoke report"
+    for marker in ("(ERROR/", "(WARNING/", "(SEVERE/", "System Message"):
+        assert marker not in output, output[-3000:]
+        assert marker not in html, marker
 
 
 def test_smoke_traces_one_boundary(smoke):

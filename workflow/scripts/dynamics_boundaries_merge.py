@@ -9,7 +9,7 @@ from elastocap.studies.boundaries import (COLUMNS, RUN_COLUMNS, against_statics,
 log = setup_log(snakemake)
 inp, out = snakemake.input, snakemake.output
 crossings = pd.concat([read_table(p) for p in inp.crossings], ignore_index=True).reindex(columns=COLUMNS)
-crossings["reason"] = crossings["reason"].fillna("")
+crossings["reason"] = crossings["reason"].astype("str").fillna("")  # all-empty reasons read back as float NaN
 runs = pd.concat([read_table(p) for p in inp.runs], ignore_index=True).reindex(columns=RUN_COLUMNS)
 options = MapOptions.from_section({**snakemake.params.map, "boundaries": snakemake.params.boundaries})
 edges = static_edges(boundary_rows(options), allow_tensile=snakemake.params.allow_tensile)
