@@ -2,12 +2,19 @@
 
 The JSON Schema (workflow/schemas/config.schema.yaml) describes every key; `check_config` applies it and
 the checks a schema cannot express (min <= max, one form per dynamic case, a complete fluid), returning
-one message per problem, each starting with the dotted key it is about.
+one message per problem, each starting with the dotted key it is about: an unknown key with the known one it
+is closest to, and no message about a name the user never wrote when a typo explains it.
+
+Snakemake reads a config file with PyYAML, which follows YAML 1.1: there ``1e-5`` (no dot) and ``1.0e5`` (no
+sign in the exponent) are strings, not numbers. `check_config` converts such a string, in place, where the
+schema wants a number: a string that YAML 1.2 reads as a float (`coerce_numbers`).
 """
 
 from __future__ import annotations
 
+import difflib
 import math
+import re
 
 import numpy as np
 import yaml
@@ -42,20 +49,77 @@ def _nonfinite(node, path=()):
         yield f"{_key(path)}: {node!r} is not a finite number"
 
 
-def _schema_errors(config, schema):
+YAML12_FLOAT = re.compile(r"[-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?")
+"""A float in the YAML 1.2 core schema (``1e-5``, ``1.0e5``, ``-.5``, ``3``); YAML 1.1, which PyYAML and so
+Snakemake follow, reads the first two as strings."""
+
+
+def _as_number(text: str, types):
+    """``text`` as the number a YAML 1.2 reader would give, if the schema's ``types`` want one, else None."""
+    types = {types} if isinstance(types, str) else set(types)
+    if not YAML12_FLOAT.fullmatch(text.strip()):
+        return None
+    value = float(text)
+    if "number" in types:
+        return value
+    if "integer" in types and math.isfinite(value) and value.is_integer():
+        return int(value)
+    return None
+
+
+def coerce_numbers(config, schema) -> list[str]:
+    """Replace, in ``config`` itself, each string that YAML 1.2 reads as a number (``1e-5``) where the schema
+    wants a number (or an integer, if it is one); return the dotted keys replaced. Other strings are left for
+    the schema to refuse."""
+    import jsonschema
+
+    validator = jsonschema.Draft202012Validator(schema)
+    replaced = []
+    for error in list(validator.iter_errors(config)):
+        path = list(error.absolute_path)
+        if error.validator != "type" or not isinstance(error.instance, str) or not path:
+            continue
+        value = _as_number(error.instance, error.validator_value)
+        if value is None:
+            continue
+        parent = config
+        for part in path[:-1]:
+            parent = parent[part]
+        parent[path[-1]] = value
+        replaced.append(_key(path))
+    return replaced
+
+
+def _unknown_keys(config, schema):
+    """(path of the mapping, unknown key, the closest known key or None) for every key the schema does not know."""
+    import jsonschema
+
+    for error in jsonschema.Draft202012Validator(schema).iter_errors(config):
+        if error.validator == "additionalProperties" and isinstance(error.instance, dict) \
+                and error.validator_value is False:
+            allowed = sorted(error.schema.get("properties", {}))
+            for extra in sorted(set(error.instance) - set(allowed), key=str):
+                close = difflib.get_close_matches(str(extra), allowed, n=1)
+                yield tuple(error.absolute_path), extra, close[0] if close else None
+
+
+def _schema_errors(config, schema, unknown):
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(schema)
     for error in sorted(validator.iter_errors(config), key=lambda e: list(map(str, e.absolute_path))):
         path = list(error.absolute_path)
-        if error.validator == "additionalProperties" and isinstance(error.instance, dict):
-            allowed = set(error.schema.get("properties", {}))
-            for extra in sorted(set(error.instance) - allowed):
-                yield f"{_key([*path, extra])}: unknown key"
+        if error.validator == "additionalProperties" and isinstance(error.instance, dict) \
+                and error.validator_value is False:
+            for where, extra, close in unknown:
+                if where == tuple(path):
+                    hint = f" (did you mean {close!r}?)" if close else ""
+                    yield f"{_key([*path, extra])}: unknown key{hint}"
             continue
         if error.validator == "required":
-            yield f"{_key(path)}: {error.message}"
-            continue
+            missing = [k for k in error.validator_value if isinstance(error.instance, dict) and k not in error.instance]
+            if missing and all((tuple(path), k) in {(w, c) for w, _, c in unknown} for k in missing):
+                continue  # a misspelt key, reported above with the name it should have
         yield f"{_key(path)}: {error.message}"
 
 
@@ -138,10 +202,12 @@ def check_config(config, schema) -> list[str]:
     """Every problem with `config`, one message each, naming the offending key; [] when it is valid."""
     if not isinstance(config, dict):
         return ["<top level>: the configuration must be a mapping"]
+    coerce_numbers(config, schema)
     errors = list(_nonfinite(config))
     if errors:
         return errors
-    errors = list(_schema_errors(config, schema))
+    unknown = list(_unknown_keys(config, schema))
+    errors = list(_schema_errors(config, schema, unknown))
     grid = config.get("statics", {}).get("grid", {}) if isinstance(config.get("statics"), dict) else {}
     if isinstance(grid, dict):
         for axis in ("E", "B"):
@@ -166,15 +232,35 @@ def check_config(config, schema) -> list[str]:
         for name, case in cases.items():
             if isinstance(case, dict):
                 errors += _case_errors(name, case)
-        figures = config.get("figures", {}) if isinstance(config.get("figures"), dict) else {}
-        named = [("figures.fig4_cases", c) for c in figures.get("fig4_cases", FIGURE_CASES["fig4_cases"])
-                 if isinstance(c, str)]
-        named.append(("figures.fig6_case", figures.get("fig6_case", FIGURE_CASES["fig6_case"])))
-        if figures.get("fig6_touching_case") is not None:
-            named.append(("figures.fig6_touching_case", figures["fig6_touching_case"]))
-        for key, case in named:
-            if cases and isinstance(case, str) and case not in cases:
-                errors.append(f"{key}: {case!r} is not one of dynamics.cases ({', '.join(sorted(cases))})")
+        errors += _figure_case_errors(config, cases, unknown)
+    return errors
+
+
+def _figure_case_errors(config, cases, unknown):
+    """figures.fig4_cases, fig6_case and fig6_touching_case name dynamic cases. A name the user wrote that is not
+    a case is reported by name; a default the user never wrote gets one message for its key, and none at all
+    when an unknown key beside it (a misspelt ``figures`` or ``fig4_cases``) is the real error."""
+    if not cases:
+        return []
+    known = ", ".join(sorted(map(str, cases)))
+    written = config.get("figures") if isinstance(config.get("figures"), dict) else None
+    figures = written or {}
+    errors = []
+    for name, default in (*FIGURE_CASES.items(), ("fig6_touching_case", None)):
+        key = f"figures.{name}"
+        if name in figures:
+            value = figures[name]
+            names = value if isinstance(value, list) else [value]
+            errors += [f"{key}: {c!r} is not one of dynamics.cases ({known})" for c in names
+                       if isinstance(c, str) and c not in cases]
+            continue
+        missing = [c for c in (default if isinstance(default, list) else [default] if default else [])
+                   if c not in cases]
+        beside = ("figures",) if written is not None else ()
+        if not missing or any(where == beside for where, _, _ in unknown):
+            continue
+        errors.append(f"{key}: not set, and its default ({', '.join(default if isinstance(default, list) else [default])}) "
+                      f"names {', '.join(missing)}, not among dynamics.cases ({known}): set {key} to cases defined there")
     return errors
 
 

@@ -70,7 +70,15 @@ BAD = {
                                     "analysis.power_law_windows"),
     "one-ended window": (mutate(("analysis", "power_law_windows"), {"early": [1e-3]}),
                          "analysis.power_law_windows.early"),
+    "misspelt figures": (with_setting(mutate(("figures",), DELETE), ("figure",), SMOKE["figures"]), "figure"),
+    "misspelt grid": (with_setting(mutate(("statics", "grid"), DELETE), ("statics", "gird"),
+                                   SMOKE["statics"]["grid"]), "statics.gird"),
+    "misspelt fig6_case": (with_setting(mutate(("figures", "fig6_case"), DELETE), ("figures", "fig6_cas"),
+                                        "fig4a"), "figures.fig6_cas"),
 }
+# Typos: the one message, with the key the user meant, and nothing about what the misspelt key left at its default.
+TYPOS = {"misspelt figures": "figures", "misspelt grid": "grid", "misspelt fig6_case": "fig6_case",
+         "unknown statics key": "grid"}
 
 
 @pytest.mark.parametrize("name", sorted(BAD))
@@ -79,6 +87,55 @@ def test_check_config_names_the_key(name):
     errors = check_config(config, SCHEMA)
     assert errors, name
     assert any(e.startswith(key + ":") or e.startswith(key + " ") for e in errors), errors
+
+
+@pytest.mark.parametrize("name", sorted(TYPOS))
+def test_a_typo_is_one_message_with_the_key_meant(name):
+    config, key = BAD[name]
+    assert check_config(config, SCHEMA) == [f"{key}: unknown key (did you mean {TYPOS[name]!r}?)"]
+
+
+def test_an_unknown_key_like_no_known_one_has_no_suggestion():
+    assert check_config(mutate(("plots",), {}), SCHEMA) == ["plots: unknown key"]
+
+
+def test_an_unset_figure_case_whose_default_is_not_a_case_is_one_message():
+    """Without a figures section the defaults (fig4a, fig4b, fig4c; fig4b) apply: one message per key, saying
+    it is the default, not one per default name."""
+    errors = check_config(mutate(("figures",), DELETE), SCHEMA)
+    assert len(errors) == 2, errors
+    assert errors[0].startswith("figures.fig4_cases: not set, and its default (fig4a, fig4b, fig4c) names fig4b, fig4c")
+    assert errors[1].startswith("figures.fig6_case: not set, and its default (fig4b) names fig4b")
+
+
+@pytest.mark.parametrize("text, value", [("1e-5", 1e-5), ("1E-5", 1e-5), ("5e-2", 0.05), ("1.0e-3", 1e-3),
+                                         (".05", 0.05)])
+def test_a_number_yaml_1_1_reads_as_a_string_is_taken_as_the_number(text, value):
+    """PyYAML (and so Snakemake) reads `rtol: 1e-5` as the string '1e-5'; where the schema wants a number it is
+    converted in place, as YAML 1.2 reads it, and checked as that number."""
+    config = with_setting(SMOKE, ("dynamics", "solver", "rtol"), text)
+    assert check_config(config, SCHEMA) == []
+    rtol = config["dynamics"]["solver"]["rtol"]
+    assert type(rtol) is float and rtol == value
+
+
+def test_a_converted_number_is_checked_as_a_number():
+    config = with_setting(SMOKE, ("dynamics", "solver", "rtol"), "-1e-5")
+    (error,) = check_config(config, SCHEMA)
+    assert error.startswith("dynamics.solver.rtol: -1e-05 is less than"), error
+
+
+def test_numeric_strings_are_converted_only_where_a_number_is_wanted():
+    assert yaml.safe_load("rtol: 1e-5")["rtol"] == "1e-5"   # the YAML 1.1 reading this works around
+    config = with_setting(SMOKE, ("statics", "grid", "E", "n"), "2e1")
+    assert check_config(config, SCHEMA) == [] and config["statics"]["grid"]["E"]["n"] == 20
+    fractional = with_setting(SMOKE, ("statics", "grid", "E", "n"), "2.5e0")
+    assert check_config(fractional, SCHEMA) == ["statics.grid.E.n: '2.5e0' is not of type 'integer'"]
+    named = with_setting(SMOKE, ("figures", "fig6_case"), "1e-2")   # a string field keeps its string
+    assert check_config(named, SCHEMA) == ["figures.fig6_case: '1e-2' is not one of dynamics.cases (fig4a, rigid)"]
+    assert named["figures"]["fig6_case"] == "1e-2"
+    word = with_setting(SMOKE, ("dynamics", "solver", "rtol"), "small")
+    assert check_config(word, SCHEMA) == ["dynamics.solver.rtol: 'small' is not of type 'number'"]
 
 
 def test_shipped_configs_are_valid():
@@ -153,3 +210,29 @@ def test_solver_defaults_have_one_source():
     for name, spec in solver.items():
         assert spec["default"] == (physics[name] if name in physics else getattr(DEFAULTS, name)), name
     assert solver["contact"]["enum"] == list(contact_model.CONTACT_MODELS)
+
+
+@pytest.mark.workflow
+@pytest.mark.parametrize("name", sorted(TYPOS))
+def test_snakemake_reports_a_typo_once_with_the_key_meant(workdir, name):
+    config, key = BAD[name]
+    (workdir / "typo.yaml").write_text(yaml.safe_dump(config))
+    proc = subprocess.run(snakemake_cmd("-n", "--configfile", "typo.yaml"), cwd=workdir, capture_output=True,
+                          text=True, env=subprocess_env(), timeout=120)
+    assert_refused_by_snakemake(proc, f"{key}: unknown key (did you mean {TYPOS[name]!r}?)",
+                                (workdir / "results").exists())
+    problems = proc.stderr.split("invalid configuration:\n")[1].splitlines()
+    assert [p for p in problems if p.startswith("  ")] == [f"  {key}: unknown key (did you mean {TYPOS[name]!r}?)"]
+
+
+@pytest.mark.workflow
+def test_snakemake_takes_rtol_1e_5_as_a_number(workdir):
+    """`rtol: 1e-5` as a person writes it (a string to YAML 1.1) is accepted: the dry run plans the workflow."""
+    text = (ROOT / "config/smoke.yaml").read_text()
+    assert "    rtol: 1.0e-5\n" in text
+    (workdir / "rtol.yaml").write_text(text.replace("    rtol: 1.0e-5\n", "    rtol: 1e-5\n"))
+    assert yaml.safe_load((workdir / "rtol.yaml").read_text())["dynamics"]["solver"]["rtol"] == "1e-5"
+    proc = subprocess.run(snakemake_cmd("-n", "--configfile", "rtol.yaml"), cwd=workdir, capture_output=True,
+                          text=True, env=subprocess_env(), timeout=120)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "invalid configuration" not in proc.stderr and "Job stats" in proc.stdout + proc.stderr
