@@ -110,3 +110,35 @@ def test_simulate_csv_is_the_api_table_and_loads_no_pandas(tmp_path):
                        ("events", tmp_path / "run.events.csv")):
         write_table(getattr(run, name), tmp_path / f"api.{name}.csv")
         assert path.read_bytes() == (tmp_path / f"api.{name}.csv").read_bytes(), name
+
+
+def test_equilibria_collocation_only_is_quiet_and_tells_stability():
+    """`equilibria --E 12 --B 1.9 --collocation-only` (the README's example): no RuntimeWarning (the regime-III
+    sweep's unconverged guesses are no longer profiled) and the one branch's stability computed by collocation,
+    as the exact method gives it."""
+    from elastocap.statics.api import equilibria
+
+    proc = subprocess.run([sys.executable, "-W", "error::RuntimeWarning", "-m", "elastocap", "equilibria", "--E",
+                           "12", "--B", "1.9", "--collocation-only", "--json"], capture_output=True, text=True,
+                          env=subprocess_env(), timeout=120)
+    assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+    (row,) = json.loads(proc.stdout)
+    (exact,) = equilibria(12, 1.9).to_dict("records")
+    assert row["regime"] == exact["regime"] == "I" and row["stable"] is True and exact["stable"] is True
+    assert row["zm"] == pytest.approx(exact["zm"], abs=1e-10)
+
+
+def test_equilibria_table_fits_100_columns():
+    from elastocap.statics.api import equilibria
+    from elastocap.statics.summary import EQUILIBRIA_COLUMNS, equilibria_table
+
+    rows = equilibria(40, 50, allow_tensile=True).to_dict("records")   # five branches, exact+collocation
+    wide = dict(rows[0], zm=-1.234567891234e-05, zc=-9.876543210987e-05, h_tip=-1.111111111111e-11,
+                tip_force=-2.222222222222e+11, stable=None)
+    for table in (equilibria_table(rows), equilibria_table([*rows, wide])):
+        lines = table.splitlines()
+        assert max(map(len, lines)) <= 100, table
+        assert lines[0].split() == list(EQUILIBRIA_COLUMNS)
+    assert float(equilibria_table(rows).splitlines()[1].split()[1]) == pytest.approx(rows[0]["zm"], rel=1e-9)
+    with_unknown = equilibria_table([*rows, wide]).splitlines()
+    assert with_unknown[-2].split()[5] == "unknown" and with_unknown[-1].startswith("stable unknown:")

@@ -135,6 +135,10 @@ def test_branches_are_what_collocation_finds_alone_and_stable_where_R_falls(E, B
     # the agreement tolerances of the map (config statics.agreement), which the grid holds to
     np.testing.assert_allclose(br.zm, sweep.zm, rtol=0, atol=1e-10)
     np.testing.assert_allclose(br.zc, sweep.zc, rtol=0, atol=1e-9)
+    # collocation's own stability (two more solves at B (1 -+ 1e-4), fixed G) against the exact slope: the
+    # verdict on every branch, the slope to 1e-4 (3.6e-5 measured at (12.45, 8.38), near a fold)
+    assert [bool(s) for s in sweep.stable] == [bool(s) for s in br.stable]
+    np.testing.assert_allclose(sweep.dR_ds, br.dR_ds, rtol=1e-4, atol=0)
     h = 1e-6  # far below the spacing of the roots here (> 1e-2), far above rounding (|dR/ds| h > 1e-7)
     for k in range(len(br)):
         regime, zm, zc = str(br.regime[k]), br.zm[k], br.zc[k]

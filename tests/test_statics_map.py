@@ -267,7 +267,7 @@ def test_cli_collocation_only_on_a_regime_III_point(json_III):
     assert [list(row) for row in rows] == [JSON_KEYS]
     row, ref = rows[0], json_III[0]
     assert row["regime"] == "III" and row["method"] == "collocation" and row["status"] == "ok"
-    assert row["stable"] is None  # collocation alone does not judge stability
+    assert row["stable"] is ref["stable"] is True  # collocation judges it too, from two more solves
     # the map's agreement tolerances (config statics.agreement)
     assert abs(row["zm"] - ref["zm"]) < 1e-10 and abs(row["zc"] - ref["zc"]) < 1e-9
     assert row["tip_force"] == pytest.approx(ref["tip_force"], rel=1e-8)
