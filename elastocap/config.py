@@ -55,9 +55,11 @@ Snakemake follow, reads the first two as strings."""
 
 
 def _as_number(text: str, types):
-    """``text`` as the number a YAML 1.2 reader would give, if the schema's ``types`` want one, else None."""
+    """``text`` as the number a YAML 1.2 reader would give, if the schema's ``types`` want one and YAML 1.1 reads
+    it as a string, else None. A string that YAML 1.1 itself reads as a number ("0.1") was quoted in the file, so
+    it is left for the schema to refuse."""
     types = {types} if isinstance(types, str) else set(types)
-    if not YAML12_FLOAT.fullmatch(text.strip()):
+    if not YAML12_FLOAT.fullmatch(text.strip()) or not isinstance(yaml.safe_load(text), str):
         return None
     value = float(text)
     if "number" in types:
@@ -68,9 +70,9 @@ def _as_number(text: str, types):
 
 
 def coerce_numbers(config, schema) -> list[str]:
-    """Replace, in ``config`` itself, each string that YAML 1.2 reads as a number (``1e-5``) where the schema
-    wants a number (or an integer, if it is one); return the dotted keys replaced. Other strings are left for
-    the schema to refuse."""
+    """Replace, in ``config`` itself, each string that YAML 1.2 reads as a number and YAML 1.1 as a string
+    (``1e-5``, ``1.0e5``) where the schema wants a number (or an integer, if it is one); return the dotted keys
+    replaced. Other strings (a quoted "0.1") are left for the schema to refuse."""
     import jsonschema
 
     validator = jsonschema.Draft202012Validator(schema)

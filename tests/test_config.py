@@ -108,15 +108,22 @@ def test_an_unset_figure_case_whose_default_is_not_a_case_is_one_message():
     assert errors[1].startswith("figures.fig6_case: not set, and its default (fig4b) names fig4b")
 
 
-@pytest.mark.parametrize("text, value", [("1e-5", 1e-5), ("1E-5", 1e-5), ("5e-2", 0.05), ("1.0e-3", 1e-3),
-                                         (".05", 0.05)])
-def test_a_number_yaml_1_1_reads_as_a_string_is_taken_as_the_number(text, value):
-    """PyYAML (and so Snakemake) reads `rtol: 1e-5` as the string '1e-5'; where the schema wants a number it is
-    converted in place, as YAML 1.2 reads it, and checked as that number."""
-    config = with_setting(SMOKE, ("dynamics", "solver", "rtol"), text)
+RTOL = ("dynamics", "solver", "rtol")
+
+
+@pytest.mark.parametrize("path, text, value", [(RTOL, "1e-5", 1e-5), (RTOL, "1E-5", 1e-5), (RTOL, "5e-2", 0.05),
+                                               ((*E_AXIS, "max"), "1.0e3", 1000.0),
+                                               ((*E_AXIS, "max"), "2e+2", 200.0)])
+def test_a_number_yaml_1_1_reads_as_a_string_is_taken_as_the_number(path, text, value):
+    """PyYAML (and so Snakemake) reads `rtol: 1e-5` and `max: 1.0e3` as strings; where the schema wants a number
+    the string is converted in place, as YAML 1.2 reads it, and checked as that number."""
+    assert yaml.safe_load(f"x: {text}")["x"] == text
+    config = with_setting(SMOKE, path, text)
     assert check_config(config, SCHEMA) == []
-    rtol = config["dynamics"]["solver"]["rtol"]
-    assert type(rtol) is float and rtol == value
+    node = config
+    for key in path:
+        node = node[key]
+    assert type(node) is float and node == value
 
 
 def test_a_converted_number_is_checked_as_a_number():
@@ -136,6 +143,8 @@ def test_numeric_strings_are_converted_only_where_a_number_is_wanted():
     assert named["figures"]["fig6_case"] == "1e-2"
     word = with_setting(SMOKE, ("dynamics", "solver", "rtol"), "small")
     assert check_config(word, SCHEMA) == ["dynamics.solver.rtol: 'small' is not of type 'number'"]
+    quoted = with_setting(SMOKE, ("dynamics", "solver", "rtol"), "0.01")   # YAML 1.1 reads 0.01: it was quoted
+    assert check_config(quoted, SCHEMA) == ["dynamics.solver.rtol: '0.01' is not of type 'number'"]
 
 
 def test_shipped_configs_are_valid():
