@@ -37,7 +37,7 @@ def planned(output: str) -> Counter:
 @pytest.fixture(scope="module")
 def smoke(tmp_path_factory):
     workdir = copy_workflow(tmp_path_factory.mktemp("smoke"))
-    run(workdir, "-j2", "--configfile", "config/smoke.yaml")
+    (workdir / "smoke_run.log").write_text(run(workdir, "-j2", "--configfile", "config/smoke.yaml"))
     return workdir
 
 
@@ -69,6 +69,17 @@ def test_smoke_regime_map_has_one_row_per_point_and_no_disagreement(smoke):
     assert regime_map["point"].is_unique and regime_map["status"].notna().all()
     summary = pd.read_csv(smoke / "results/tables/statics_summary.csv").set_index("quantity")["value"]
     assert summary["n_disagreements"] == 0 and summary["n_points"] == len(regime_map)
+
+
+def test_smoke_run_and_its_logs_have_no_warning(smoke):
+    """No job warns: the Snakemake output (where a script's stderr goes) and every job log are free of Python
+    warnings (a Pandas4Warning from the boundaries merge was one) and of docutils messages."""
+    logs = [smoke / "smoke_run.log", *sorted((smoke / "logs").rglob("*.log"))]
+    assert len(logs) > 10
+    pattern = re.compile(r"\b\w*(Warning|Error)\b: |\((WARNING|ERROR|SEVERE)/\d\)")
+    found = [f"{p.relative_to(smoke)}: {line}" for p in logs for line in p.read_text(errors="replace").splitlines()
+             if pattern.search(line)]
+    assert found == [], "\n".join(found[:20])
 
 
 def test_second_dry_run_has_nothing_to_do(smoke):
