@@ -130,8 +130,9 @@ def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, boundaries=No
                 fig.colorbar(mesh, ax=ax, label=title)
             zero = np.isfinite(values) & (values == 0)
             if zero.any():
-                ax.plot(table.loc[zero, "E"], table.loc[zero, "B"], ".", color="0.6", ms=2)
-            ax.set_title(title + (" (grey dots: 0)" if zero.any() else "") + " (blank: not at rest)")
+                ax.plot(table.loc[zero, "E"], table.loc[zero, "B"], ".", color="0.6", ms=2, label=f"{title} = 0")
+                ax.legend(loc="lower left", fontsize=7)
+            ax.set_title(title + " (blank: not at rest)")
             _axes(ax, E, B)
         style.save(fig, out_stem, formats, dpi)
 

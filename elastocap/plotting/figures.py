@@ -7,6 +7,9 @@ fits: the rigid-sheet curves, profiles and measures arrive as tables.
 
 A dynamic case is passed as a pair ``(trajectory, params)``: the trajectory table (T, zm, regime, ...) and
 the case parameters (E, B, k and, when dimensional, length [m], h0 [m], tau_r [s], tau_ve [s], fluid).
+
+Every line and marker is named by a legend or, when its label starts with ``CAPTION`` (``"_caption:"``, which
+matplotlib keeps out of legends), by the phrase after it, which the returned caption contains (tested).
 """
 
 from __future__ import annotations
@@ -26,6 +29,8 @@ from elastocap.plotting.style import math as sym
 from elastocap.statics.branch import REGIME_ORDER, combination
 
 CATEGORY_ORDER = REGIME_ORDER
+CAPTION = "_caption:"
+"""Label prefix of an artist the caption explains: the rest of the label is the caption's phrase for it."""
 FLUID_MARKERS = {"V100": "D", "V50": "*", "V10": "+"}
 FLUID_ORDER = ("V10", "V50", "V100")
 
@@ -150,7 +155,8 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
         if "status" in regime_map.columns:
             bad = regime_map["status"].astype(str).isin(["unverified"]).to_numpy()
             if bad.any():
-                ax.plot(regime_map["E"][bad], regime_map["B"][bad], "x", color="k", ms=3, mew=0.6)
+                ax.plot(regime_map["E"][bad], regime_map["B"][bad], "x", color="k", ms=3, mew=0.6,
+                        label=CAPTION + "x marks points with an unverified branch")
         for E in boundaries:
             ax.axvline(E, color="k", ls="--", lw=1.0)
         for E, B, regime in examples:
@@ -220,16 +226,21 @@ def _split_wet(profile):
     return (Z[wet], H[wet]), (Z[dry_idx], H[dry_idx]), (zm, hm)
 
 
+PROFILE_PHRASES = {"dry": "dry region dashed", "meniscus": "meniscus dotted with dots",
+                   "axis": "thin grey line: the mid-plane"}
+"""The caption phrases of a profile's dry part, meniscus and mid-plane (fig2_profiles, fig4)."""
+
+
 def _draw_profile(ax, profile, colour, z_scale=1.0, label=None, fill=True):
     (Zw, Hw), (Zd, Hd), (zm, hm) = _split_wet(profile)
     for sign in (1, -1):
-        ax.plot(sign * Hw, Zw * z_scale, "-", color=colour, label=label if sign == 1 else None)
-        ax.plot(sign * Hd, Zd * z_scale, "--", color=colour, lw=1.0)
+        ax.plot(sign * Hw, Zw * z_scale, "-", color=colour, label=label if sign == 1 else "_" + (label or ""))
+        ax.plot(sign * Hd, Zd * z_scale, "--", color=colour, lw=1.0, label=CAPTION + PROFILE_PHRASES["dry"])
     if fill and Zw.size:
         ax.fill_betweenx(Zw * z_scale, -Hw, Hw, color=colour, alpha=0.15, lw=0)
     if math.isfinite(zm):
-        ax.plot([-hm, hm], [zm * z_scale] * 2, ":", color=colour, lw=1.0)
-        ax.plot([-hm, hm], [zm * z_scale] * 2, "o", color=colour, ms=3.5)
+        ax.plot([-hm, hm], [zm * z_scale] * 2, ":", color=colour, lw=1.0, label=CAPTION + PROFILE_PHRASES["meniscus"])
+        ax.plot([-hm, hm], [zm * z_scale] * 2, "o", color=colour, ms=3.5, label=CAPTION + PROFILE_PHRASES["meniscus"])
     return zm
 
 
@@ -263,15 +274,16 @@ def fig2_profiles(profiles_by_point, out_stem, *, formats=("png", "pdf"), dpi=15
             ax.set_title(_point_title(key))
             ax.set_xlabel(r"$\pm H = \pm h/h_0$")
             ax.set_xlim(-1.15, 1.15)
-            ax.axvline(0, color="0.8", lw=0.6, zorder=0)
+            ax.axvline(0, color="0.8", lw=0.6, zorder=0, label=CAPTION + PROFILE_PHRASES["axis"])
             if len(groups) > 1:
                 ax.legend(loc="lower right")
         axes[0].set_ylabel(r"$Z = z/\ell$")
         axes[0].set_ylim(0, 1.02)
         style.save(fig, out_stem, formats, dpi)
     return ("Static sheet profiles, both sheets drawn (+-H against Z, the bath at Z = 0 and the clamp at "
-            "Z = 1); wet region solid and shaded, dry region dashed, meniscus marked. " + "; ".join(notes)
-            + ".")
+            f"Z = 1; {PROFILE_PHRASES['axis']}); wet region solid and shaded, {PROFILE_PHRASES['dry']}, "
+            f"{PROFILE_PHRASES['meniscus']}; colour: the regime of the branch (legend) where several coexist. "
+            + "; ".join(notes) + ".")
 
 
 def _finite(df, *cols):
@@ -313,7 +325,8 @@ def _ladder_markers(ax, ladder, x, y, norm, cmap):
         g = film[film["fluid"].astype(str) == fluid]
         marker = FLUID_MARKERS.get(fluid, "o")
         scatter = ax.scatter(g[x], g[y], c=g["delta"].astype(float), cmap=cmap, norm=norm, marker=marker,
-                             s=22, alpha=0.55, linewidths=0.8 if marker == "+" else 0.4, zorder=1)
+                             s=22, alpha=0.55, linewidths=0.8 if marker == "+" else 0.4, zorder=1,
+                             label=f"{fluid or 'dimensionless'}, other $\\delta$ (colour bar)")
     if len(sharp):
         ax.scatter(sharp[x], sharp[y], marker="x", color="0.55", s=18, alpha=0.7, zorder=1,
                    label=r"sharp contact ($\delta \to 0$)")
@@ -372,9 +385,9 @@ def fig3(measures, out_stem, *, h0=0.18e-3, default_delta=None, default_contact=
         ax_b.set(xscale="log", yscale="log", xlabel=r"$\mathcal{B}^2\mathcal{E} = \tau_{ve}/\tau_r$",
                  ylabel=r"$t^*/\tau_r$", title="(b)")
         ax_b.legend()
-        if scatter is not None:
-            fig.colorbar(scatter, ax=[ax_a, ax_b], label=r"film thickness $\delta$ (other runs, faded)",
-                         shrink=0.9, pad=0.01)
+        if scatter is not None:   # under both panels: the faded markers of each are coloured by it
+            fig.colorbar(scatter, ax=[ax_a, ax_b], location="bottom", shrink=0.6, aspect=40, pad=0.02,
+                         label=r"film thickness $\delta$ (units of $h_0$) of the faded markers, both panels")
         style.save(fig, out_stem, formats, dpi)
     which = ("" if default_delta is None and default_contact is None else
              f" Lines and solid markers: the runs at the default {default_contact or ''} contact"
@@ -400,6 +413,9 @@ def _profile_times(profile_table, n_max=5):
         return times
     pick = np.unique(np.round(np.linspace(0, times.size - 1, n_max)).astype(int))
     return times[pick]
+
+
+FIG4_MARKS = "circles on the curves mark the times of the profiles below, in their colours"
 
 
 def fig4(trajectories, rigid_curves, profiles, out_stem, *, n_profiles=5, formats=("png", "pdf"), dpi=150):
@@ -443,7 +459,7 @@ def fig4(trajectories, rigid_curves, profiles, out_stem, *, n_profiles=5, format
                     zm_t = _draw_profile(axp, prof[prof["T"] == t], c, z_scale=z_mm,
                                          label=(f"t = {t * t_s:.3g} s" if dim else f"T = {t:.3g}"), fill=False)
                     ax.plot(t * t_s, np.interp(t, traj["T"], traj["zm"]) * z_mm, "o", color=c, ms=5,
-                            mec="k", mew=0.5, zorder=5)
+                            mec="k", mew=0.5, zorder=5, label=CAPTION + FIG4_MARKS)
                 axp.legend(loc="upper left", fontsize=7)
             axp.set_xlabel(r"$\pm H = \pm h/h_0$")
             axp.set_ylabel(r"$z$ (mm)" if dim else r"$Z$")
@@ -453,5 +469,5 @@ def fig4(trajectories, rigid_curves, profiles, out_stem, *, n_profiles=5, format
                          + (f", l = {z_mm:.3g} mm" if dim else "") + f", final regime {final}")
         style.save(fig, out_stem, formats, dpi)
     return ("Meniscus height against time (grey: elastic sheets; black: rigid sheets with the same dynamic "
-            "contact angle) and sheet profiles at the marked times (wet solid, dry dashed, meniscus dotted). "
-            + "; ".join(notes) + ".")
+            f"contact angle) and sheet profiles at the marked times ({FIG4_MARKS}; wet region solid, "
+            f"{PROFILE_PHRASES['dry']}, {PROFILE_PHRASES['meniscus']}). " + "; ".join(notes) + ".")

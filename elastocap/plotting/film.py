@@ -20,13 +20,15 @@ def film_thickness(study, thickness, out_stem, *, band=2.0, formats=("png", "pdf
         fig = style.figure("single")
         ax = fig.add_subplot()
         ax.axhspan(paper.T_STAR_VISCOELASTIC / band, paper.T_STAR_VISCOELASTIC * band, color="0.85", lw=0,
-                   label=f"paper t* ~ tau_ve (x{band:g})")
-        ax.axhline(paper.T_STAR_VISCOELASTIC, color="0.4", lw=0.8)
+                   label=f"within a factor {band:g} of it")
+        ax.axhline(paper.T_STAR_VISCOELASTIC, color="0.4", lw=0.8,
+                   label=rf"paper: $t^* \sim \tau_{{ve}}$ ($t^*/\tau_{{ve}}$ = {paper.T_STAR_VISCOELASTIC:g})")
         for _, f in fams.iterrows():
             runs = study[np.isclose(study["E"], f["E"]) & np.isclose(study["B"], f["B"]) & np.isclose(study["k"], f["k"])]
             runs = runs[np.isfinite(runs["t_star"].astype(float))].sort_values("delta")
             line, = ax.plot(runs["delta"], runs["t_star"], "o-", ms=4, label=f"E = {f['E']:.3g}, B = {f['B']:.3g}")
-            ax.plot([f["delta_eff"]], [f["target"]], "*", ms=11, color=line.get_color(), mec="k", mew=0.5)
+            ax.plot([f["delta_eff"]], [f["target"]], "*", ms=11, color=line.get_color(), mec="k", mew=0.5,
+                    label="_caption:stars: delta_eff")
             notes.append(f"E = {f['E']:.3g}, B = {f['B']:.3g}: delta_eff = {f['delta_eff']:.3g} h0")
         ax.set(xscale="log", yscale="log", xlabel=r"film thickness $\delta$ / $h_0$",
                ylabel=f"{sym('tstar')} / {sym('tau_ve')}")

@@ -81,6 +81,25 @@ def regime_colour(label):
     return tuple(sum(c) / len(rgbs) for c in zip(*rgbs))
 
 
+def plain_log_ticks(ax, which="both"):
+    """On a log axis spanning less than two decades, label the ticks as plain numbers (2, 5, 10, 20) rather than
+    2x10^0: every decade, and the minor ticks at 2 and 5 of each."""
+    import math
+
+    from matplotlib.ticker import FuncFormatter
+
+    def minor(v, _):
+        mantissa = round(v / 10 ** math.floor(math.log10(v)), 6) if v > 0 else 0
+        return f"{v:g}" if mantissa in (2, 5) else ""
+
+    for name in ("x", "y") if which == "both" else (which,):
+        axis = getattr(ax, f"{name}axis")
+        lo, hi = sorted(getattr(ax, f"get_{name}lim")())
+        if axis.get_scale() == "log" and lo > 0 and hi / lo < 100:
+            axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_minor_formatter(FuncFormatter(minor))
+
+
 @contextlib.contextmanager
 def context():
     """The project's rcParams, for building and saving a figure."""

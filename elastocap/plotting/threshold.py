@@ -42,7 +42,7 @@ def threshold_scaling(rows, laws, out_stem, *, formats=("png", "pdf"), dpi=150):
             ax_h.plot(g["a"].to_numpy(float)[ok], v[ok], **kw)
         ax_t.set(xscale="log", yscale="log", xlabel=r"$|\epsilon| = |\mathcal{E} - \mathcal{E}_c| / \mathcal{E}_c$",
                  ylabel=r"$t^* / \tau_{ve}$")
-        ax_n.axhline(0.0, color="0.6", lw=0.6)
+        ax_n.axhline(0.0, color="0.6", lw=0.6, label="_caption:grey line: exponent 0")
         ax_n.set(xscale="log", xlabel=r"$|\epsilon|$", ylabel=r"$d \ln t^* / d \ln |\epsilon|$")
         ax_h.set(xscale="log", yscale="log", xlabel=r"$|\epsilon|$",
                  ylabel=r"min $H(0)$ (o, below); $T$ of contact (s, above)")
@@ -63,6 +63,7 @@ def caption(rows, laws):
         law = f" ({r['law']} for {r['eps_from']:.2g} <= |eps| <= {r['eps_to']:.2g})" if r["law"] else ""
         verdicts.append(f"{r['model']} {r['side']} N = {int(r['n_nodes'])}: local exponent "
                         f"{r['exponent_min']:.3g} to {r['exponent_max']:.3g}, {r['verdict']}{law}")
-    return ("t*/tau_ve, its local exponent and the closest approach (below E_c) or the contact time (above) against "
-            "|eps| = |E - E_c|/E_c at fixed B, each model about its own threshold. " + "; ".join(parts) + ". "
+    return ("t*/tau_ve, its local exponent (grey line: exponent 0) and the closest approach (below E_c) or the "
+            "contact time (above) against |eps| = |E - E_c|/E_c at fixed B, each model about its own threshold; "
+            "colour: model, marker: side (open circles below, filled squares above), line style: resolution. " + "; ".join(parts) + ". "
             + "; ".join(verdicts) + ".")
