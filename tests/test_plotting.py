@@ -490,7 +490,8 @@ def test_every_figure_function_is_exercised():
     public = {name for module in (figures, power_laws, film, cases, dynamic_map, branch_diagrams, threshold)
               for name, f in vars(module).items()
               if inspect.isfunction(f) and f.__module__ == module.__name__ and not name.startswith("_")
-              and "out_stem" in inspect.signature(f).parameters or name == "cases_plane"}
+              and ("out_stem" in inspect.signature(f).parameters or "outputs" in inspect.signature(f).parameters)}
+    assert len(public) == 11, public
     assert public <= {c.split(",")[0] for c in FIGURE_CALLS}, public
 
 
