@@ -37,7 +37,7 @@ def planned(output: str) -> Counter:
 @pytest.fixture(scope="module")
 def smoke(tmp_path_factory):
     workdir = copy_workflow(tmp_path_factory.mktemp("smoke"))
-    run(workdir, "-j2", "--configfile", "config/smoke.yaml")
+    (workdir / "smoke_run.log").write_text(run(workdir, "-j2", "--configfile", "config/smoke.yaml"))
     return workdir
 
 
@@ -69,6 +69,17 @@ def test_smoke_regime_map_has_one_row_per_point_and_no_disagreement(smoke):
     assert regime_map["point"].is_unique and regime_map["status"].notna().all()
     summary = pd.read_csv(smoke / "results/tables/statics_summary.csv").set_index("quantity")["value"]
     assert summary["n_disagreements"] == 0 and summary["n_points"] == len(regime_map)
+
+
+def test_smoke_run_and_its_logs_have_no_warning(smoke):
+    """No job warns: the Snakemake output (where a script's stderr goes) and every job log are free of Python
+    warnings (a Pandas4Warning from the boundaries merge was one) and of docutils messages."""
+    logs = [smoke / "smoke_run.log", *sorted((smoke / "logs").rglob("*.log"))]
+    assert len(logs) > 10
+    pattern = re.compile(r"\b\w*(Warning|Error)\b: |\((WARNING|ERROR|SEVERE)/\d\)")
+    found = [f"{p.relative_to(smoke)}: {line}" for p in logs for line in p.read_text(errors="replace").splitlines()
+             if pattern.search(line)]
+    assert found == [], "\n".join(found[:20])
 
 
 def test_second_dry_run_has_nothing_to_do(smoke):
@@ -168,10 +179,18 @@ def test_smoke_contact_threshold_brackets_the_converged_threshold(smoke):
 
 
 def test_report_builds(smoke):
-    run(smoke, "--report", "results/report.html", "--configfile", "config/smoke.yaml")
+    """The report builds with no docutils message, on the console or as error markup in the HTML: the smoke run
+    produces an output of every rule with a caption (each .rst under workflow/report, test_docs.py), so every
+    caption is rendered here (each one's opening words are looked for)."""
+    output = run(smoke, "--report", "results/report.html", "--configfile", "config/smoke.yaml")
     html = (smoke / "results/report.html").read_text(errors="replace")
-    for name in ("fig2_regime_map", "fig4_regimes", "paper_comparison"):
+    for name in ("fig2_regime_map", "fig4_regimes", "paper_comparison", "threshold_scaling"):
         assert name in html, name
+    for caption in sorted((smoke / "workflow/report").glob("*.rst")):
+        assert caption.read_text().splitlines()[0][:30] in html, f"{caption.name} is not in the smoke report"
+    for marker in ("(ERROR/", "(WARNING/", "(SEVERE/", "System Message"):
+        assert marker not in output, output[-3000:]
+        assert marker not in html, marker
 
 
 def test_smoke_traces_one_boundary(smoke):
