@@ -113,11 +113,9 @@ def _cmd_equilibria(args) -> int:
     if not rows:
         print(f"no admissible equilibrium at E = {args.E:g}, B = {args.B:g}")
         return 0
-    columns = ["regime", "zm", "zc", "h_tip", "tip_force", "stable", "method"]
-    print("  ".join(f"{c:>18}" for c in columns))
-    for row in rows:
-        print("  ".join(f"{row[c]:>18.10g}" if isinstance(row[c], float) else f"{str(row[c]):>18}"
-                        for c in columns))
+    from .statics.summary import equilibria_table
+
+    print(equilibria_table(rows))
     return 0
 
 

@@ -21,7 +21,8 @@ def equilibria(E, B, *, allow_tensile=False, collocation_only=False, n_nodes=Non
     (``H'' = H''' = 0``), touching in II (``H = H'' = 0``), coalesced on ``0 <= Z <= Zc`` in III; "filled"
     when the liquid reaches the clamp. By default the branches are the exact polynomial roots of each regime,
     each verified by the CasADi collocation of the BVP; ``collocation_only`` finds them by collocation alone
-    from a sweep of guesses (the independent check; ``stable`` is then None). ``allow_tensile`` accepts
+    from a sweep of guesses (the independent check; ``stable`` from two more collocation solves at
+    B (1 -+ 1e-4), None only where those do not straddle the branch, as at a fold). ``allow_tensile`` accepts
     tensile tip and edge contact forces (the default admits only compressive ones, ``H'''(0) >= 0``).
     ``n_nodes``: collocation nodes per region.
 
