@@ -92,6 +92,9 @@ def regime_events(problem: ElastocapillaryProblem):
     fill = (Event(lambda t, y: FILL_LEVEL - y[lay.izm], direction=-1, name="filled"), RunStatus.FILLED)
     if problem.film is not None:
         return [fill]
+    HN = lay.index(lay.N, "H")
+    meniscus = (Event(lambda t, y: y[HN] - INTERIOR_CONTACT_GAP, direction=-1, name="meniscus_closed", tol=1e-13),
+                RunStatus.MENISCUS_CLOSED)
     interior = (Event(lambda t, y: interior_minimum(lay.unpack(y)) - INTERIOR_CONTACT_GAP, direction=-1,
                       name="interior_contact", tol=1e-13), RunStatus.INTERIOR_CONTACT)
     H0, slope0, shear0 = lay.index(0, "H"), lay.index(0, "slope"), lay.index(0, "shear")
@@ -104,7 +107,7 @@ def regime_events(problem: ElastocapillaryProblem):
         events = [(Event(lambda t, y: y[lay.izc], direction=-1, name="III->II", tol=1e-13), NextRegime("II")),
                   (Event(lambda t, y: y[shear0], direction=-1, name="edge_released", tol=1e-11),
                    RunStatus.EDGE_RELEASED)]
-    return events + [interior, fill]
+    return events + [interior, meniscus, fill]
 
 
 def switch_state(old: ElastocapillaryProblem, new: ElastocapillaryProblem, y):

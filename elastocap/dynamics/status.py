@@ -14,6 +14,7 @@ class RunStatus(str, Enum):
     T_END = "t_end"
     STALLED_SEALED = "stalled_sealed"
     INTERIOR_CONTACT = "interior_contact"
+    MENISCUS_CLOSED = "meniscus_closed"
     EDGE_RELEASED = "edge_released"
     CHATTERING = "chattering"
     MAX_STEPS = "max_steps"
@@ -47,6 +48,8 @@ _DESCRIPTIONS = {
                               "so this is the trapped liquid's equilibrium, not the bath-connected statics",
     RunStatus.INTERIOR_CONTACT: "the sheets closed to the contact gap above open tips: a contact topology "
                                 "outside I/II/III (the film model covers it)",
+    RunStatus.MENISCUS_CLOSED: "the sharp model's gap at the meniscus closed to the contact gap: the Laplace "
+                               "pressure E/H(Zm) diverges there (the film model carries this through)",
     RunStatus.EDGE_RELEASED: "the edge force of the coalesced zone (III) reached zero with Zc > 0: the sharp "
                              "model has no peeling front (the film model covers it)",
     RunStatus.CHATTERING: "regime switches accumulated (close, reopen, close, ...): the sharp model is "
