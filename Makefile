@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 JOBS ?= 2
 
-.PHONY: reproduce test smoke lint bench docs clean-results
+.PHONY: reproduce test smoke lint bench docs compare clean-results
 
 $(STAMP): pyproject.toml requirements.lock
 	@command -v $(PYTHON) >/dev/null 2>&1 || { echo "error: $(PYTHON) not found; set PYTHON=/path/to/python3.11" >&2; exit 2; }
@@ -33,6 +33,10 @@ bench: $(STAMP)
 docs: $(STAMP)
 	$(BIN)/snakemake -j$(JOBS) docs
 	$(BIN)/python workflow/scripts/splice_readme.py
+
+compare: $(STAMP)
+	@test -n "$(A)" -a -n "$(B)" || { echo "usage: make compare A=results-tree B=results-tree" >&2; exit 2; }
+	$(BIN)/python -m elastocap.compare $(A) $(B)
 
 clean-results:
 	find results -mindepth 1 ! -name README.md -exec rm -rf {} +
