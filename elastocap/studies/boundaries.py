@@ -26,6 +26,7 @@ edge, the smallest E with a regime-III equilibrium, each by bisection in ln E on
 
 from __future__ import annotations
 
+import logging
 import math
 from dataclasses import replace
 
@@ -45,6 +46,8 @@ COLUMNS = ["B", "kind", "E_below", "E_above", "E_boundary", "outcome_below", "ou
            "reason"]
 RUN_COLUMNS = MAP_COLUMNS + ["role"]
 EDGE_COLUMNS = ["B", "static_I_upper", "static_I_upper_status", "static_II_III", "static_II_III_status"]
+
+_log = logging.getLogger(__name__)
 
 
 def outcome(row: dict, family: str) -> str:
@@ -112,12 +115,22 @@ class RowTracer:
         reason = f"the run at E = {E_failed:.8g} ended {row['run_status']}: {row['reason']}"
         return self._crossing(family, E_lo, a, E_hi, b, n_runs, str(row["run_status"]), reason)
 
+    def _log_run(self, family: str, E: float, outcome: str | None, new: bool, E_lo: float, E_hi: float) -> None:
+        """One INFO line a bisection run: B, the family, E, its outcome, the run's status and CPU (a run shared
+        with another crossing's bisection, made earlier, is said to be so)."""
+        row = self.rows[E]
+        _log.info("B=%.6g %s bisection in [%.8g, %.8g] E=%.8g: %s (%s), %.3f s CPU%s", self.B, family, E_lo, E_hi, E,
+                  outcome if outcome is not None else "not at rest", row["run_status"],
+                  float(row.get("cpu_s", math.nan)), "" if new else " (run shared, made before)")
+
     def bisect(self, family: str, E_lo: float, a: str, E_hi: float, b: str, n_runs: int = 0) -> list[dict]:
         while bracket_width(E_lo, E_hi) >= self.rel_tol:
             E_mid = math.sqrt(E_lo * E_hi)
+            new = E_mid not in self.rows
             self.run(E_mid)
             n_runs += 1
             mid = self.outcome(E_mid, family)
+            self._log_run(family, E_mid, mid, new, E_lo, E_hi)
             if mid is None:
                 return [self._failed(family, E_lo, a, E_hi, b, n_runs, E_mid)]
             if mid == a:
@@ -203,13 +216,19 @@ def trace_rows(B_rows, options: MapOptions, solver: SolverOptions, map_table: pd
         else:
             points = points_at(E_axis, np.full(E_axis.size, float(B)), options)
             statics = statics_at(points["E"], points["B"], allow_tensile)
-            for point, static in zip(points.to_dict("records"), statics):
+            for n, (point, static) in enumerate(zip(points.to_dict("records"), statics), start=1):
                 row = relate(run_point(point, solver), static) | {"role": "row"}
                 tracer.runs.append(row)
                 tracer.add(row)
+                _log.info("B=%.6g row point %d/%d E=%.8g: %s, %.3f s CPU", float(B), n, len(points), point["E"],
+                          row["run_status"], row["cpu_s"])
         E_row = sorted(tracer.rows)
-        crossings += tracer.trace(E_row)
+        found = tracer.trace(E_row)
+        crossings += found
         runs += tracer.runs
+        _log.info("B=%.6g: %d crossings (%d located), %d runs, %.1f s CPU", float(B), len(found),
+                  sum(c["status"] == "ok" for c in found), len(tracer.runs),
+                  sum(float(r["cpu_s"]) for r in tracer.runs))
     runs_table = as_table(runs)
     runs_table["role"] = [r["role"] for r in runs]
     return pd.DataFrame(crossings, columns=COLUMNS), runs_table[RUN_COLUMNS]

@@ -23,7 +23,9 @@ H(0) ~ 1e-5 (``h_tip_end_below``). There E_c is the threshold of contact in fini
 
 from __future__ import annotations
 
+import logging
 import math
+import time
 from dataclasses import asdict, dataclass
 
 import numpy as np
@@ -35,6 +37,8 @@ from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
 from elastocap.params import tanner_constant
 from elastocap.studies.options import ContactThresholdOptions
+
+_log = logging.getLogger(__name__)
 
 AT_REST = (RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.STALLED_SEALED)
 """End states of a run at rest (or filled): a run ending so without contact never touches."""
@@ -134,12 +138,15 @@ def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
     guess * (1 + width)^(-1, +1), each end moved out (its log-width doubling) until it holds, never past
     [E_lo, E_hi]. Returns a ``Bracket``: status ``ok``, ``bracket_failed`` (contact at E_lo, or none at
     E_hi; the ends NaN) or ``run_failed`` (a run decided nothing; the ends the last bracket that held).
+    One INFO log line a run (``_log_run``), so that a long bisection's log shows how far it got.
     """
     cache = {}
 
     def at(E):
         if E not in cache:
+            start = time.process_time()
             cache[E] = probe(E)
+            _log_run("bisection", cache[E], time.process_time() - start, len(cache))
         out = cache[E]
         if not out.decided:
             raise _Undecided(out)
@@ -181,6 +188,18 @@ def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
     except _Undecided as exc:
         return result(lo, hi, None, None, "run_failed", str(exc))
     return result(lo, hi, below, above)
+
+
+def describe(outcome: Outcome) -> str:
+    """How one run relates to contact, in words: ``touches``, ``no contact`` (at rest), ``undecided``."""
+    return "touches" if outcome.touched else "no contact" if outcome.decided else "undecided"
+
+
+def _log_run(role: str, outcome: Outcome, cpu_s: float, n: int | None = None) -> None:
+    """One INFO line for a run of the bisection or the check: B, E, the outcome, the run's status, CPU."""
+    count = f" {n}" if n is not None else ""
+    _log.info("B=%.6g %s run%s E=%.8g: %s (%s), %.3f s CPU", outcome.B, role, count, outcome.E, describe(outcome),
+              outcome.run_status, cpu_s)
 
 
 def _guess(done, B):
@@ -226,6 +245,8 @@ def contact_threshold_curve(B_rows, threshold: ContactThresholdOptions, options:
         lo, hi, below, above, status, reason = b.E_below, b.E_above, b.below, b.above, b.status, b.reason
         runs += [dict(asdict(o), role="bisection") for o in b.runs]
         E_c = math.sqrt(lo * hi) if status == "ok" else math.nan
+        _log.info("B=%.6g: E_c %.8g in [%.8g, %.8g], %s%s, %d runs", B, E_c, lo, hi, status,
+                  f" ({reason})" if reason else "", len(b.runs))
         done.append((B, E_c))
         row = dict(B=B, source=sources[i], aspect=float(aspect), tanner_gamma=float(tanner_gamma), contact=contact,
                    n_nodes=options.n_nodes, rtol=options.rtol, E_below=lo, E_above=hi, E_threshold=E_c,
@@ -246,7 +267,12 @@ def contact_threshold_curve(B_rows, threshold: ContactThresholdOptions, options:
 
 def _check(probe, lo, hi, options, runs):
     """The bracket [lo, hi] run again with ``options``: ``same`` when lo does not touch and hi does."""
-    below, above = probe(lo, opts=options), probe(hi, opts=options)
+    ends = []
+    for E in (lo, hi):
+        start = time.process_time()
+        ends.append(probe(E, opts=options))
+        _log_run(f"check ({options.n_nodes} nodes)", ends[-1], time.process_time() - start)
+    below, above = ends
     runs += [dict(asdict(o), role="check") for o in (below, above)]
     out = dict(check_n_nodes=options.n_nodes)
     if not (below.decided and above.decided):
