@@ -143,14 +143,37 @@ def test_regime_three_domain_violation_is_reported():
     assert r.status[1] == "invalid_guess"
 
 
+DIVERGENCE_REASONS = {"max_iter", "nonfinite"}
+"""How a Newton iteration that does not converge is reported: out of iterations, or its iterates overflowed first.
+Which of the two comes first from a given far guess depends on the rounding of the machine's BLAS kernel (at 8
+nodes: "nonfinite" with OpenBLAS's Sandybridge, Nehalem or Prescott kernels, "max_iter" with Haswell or Zen)."""
+
+
+def assert_divergence_reported(r, i):
+    """Point `i` of `r` is not converged, and its status is a divergence whose reason its own numbers show."""
+    assert not r.converged[i] and r.status[i] in DIVERGENCE_REASONS, (r.status[i], r.residual[i])
+    if r.status[i] == "nonfinite":
+        unknowns = np.concatenate([r.q_wet[i], r.c_wet[i], r.c_dry[i], [r.zm[i], r.zc[i]]])
+        assert not (np.isfinite(r.residual[i]) and np.all(np.isfinite(unknowns)))
+    else:
+        assert np.isfinite(r.residual[i]) and r.residual[i] > 1e-11
+        assert r.iterations[i] == col.MAX_ITER
+
+
 def test_newton_divergence_inside_batch_is_reported():
-    # at 4 nodes the middle guess runs out of iterations, at 8 (the default) its iterates overflow first
-    for n_nodes, status in ((4, "max_iter"), (8, "nonfinite")):
+    """A far guess between two good ones in one batch: that point is not converged and is reported with a
+    divergence status whose reason its numbers bear out, and its neighbours converge to the root the good guess
+    reaches on its own."""
+    alone = {n: col.polish("III", 192.0, 3.9, 0.66, 0.28, n_nodes=n) for n in (4, 8)}
+    for n_nodes in (4, 8):
         r = col.polish("III", np.full(3, 192.0), 3.9, [0.66, 0.3, 0.66], [0.28, 0.29, 0.28], n_nodes=n_nodes)
         np.testing.assert_array_equal(r.converged, [True, False, True])
-        assert r.status[1] == status and r.status[0] == r.status[2] == "ok"
-        assert r.zm[0] == r.zm[2]
-    assert col.polish("III", 192.0, 3.9, 0.3, 0.29, n_nodes=4).iterations[0] == col.MAX_ITER
+        assert r.status[0] == r.status[2] == "ok"
+        assert_divergence_reported(r, 1)
+        assert alone[n_nodes].converged[0] and np.all(r.residual[[0, 2]] <= 1e-11)
+        np.testing.assert_allclose(r.zm[[0, 2]], alone[n_nodes].zm[0], rtol=1e-12, atol=0)
+        np.testing.assert_allclose(r.zc[[0, 2]], alone[n_nodes].zc[0], rtol=1e-12, atol=0)
+    assert_divergence_reported(col.polish("III", 192.0, 3.9, 0.3, 0.29, n_nodes=4), 0)
 
 
 def test_far_guesses_fail_visibly_or_land_on_a_true_root():
