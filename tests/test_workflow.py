@@ -1,20 +1,26 @@
 """The smoke configuration end to end through Snakemake, and reruns scoped to what a change touches."""
 
+import json
+import os
 import re
+import shutil
 import subprocess
-from collections import Counter
+from collections import Counter, defaultdict
+from pathlib import Path
 
 import pytest
 import yaml
 
+from code_closure import script_closure
 from conftest import copy_workflow, snakemake_cmd, subprocess_env
+from test_code_closure import rule_scripts
 
 pytestmark = pytest.mark.workflow
 
 
-def run(workdir, *args, timeout=600):
+def run(workdir, *args, timeout=600, env=None):
     proc = subprocess.run(snakemake_cmd(*args), cwd=workdir, capture_output=True, text=True,
-                          env=subprocess_env(), timeout=timeout)
+                          env=env or subprocess_env(), timeout=timeout)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
     return proc.stdout + proc.stderr
 
@@ -34,10 +40,40 @@ def planned(output: str) -> Counter:
     return jobs
 
 
+IMPORT_TRACER = """\
+import atexit, json, os, sys
+from pathlib import Path
+
+
+def _record_imports():
+    # a Snakemake job runs its script as .snakemake/scripts/tmpXXXXXXXX.<script>.py
+    script = Path(sys.argv[0]) if sys.argv and sys.argv[0] else None
+    if script is None or script.parent.name != "scripts" or script.parent.parent.name != ".snakemake":
+        return
+    modules = sorted(name for name, module in list(sys.modules.items())
+                     if name.split(".")[0] == "elastocap"
+                     or Path(os.path.realpath(getattr(module, "__file__", None) or "/")).parent.parts[-2:]
+                     == ("workflow", "scripts"))
+    with open(os.environ["ELASTOCAP_IMPORT_TRACE"], "a") as handle:
+        handle.write(json.dumps({"script": script.name.split(".", 1)[1], "modules": modules}) + "\\n")
+
+
+atexit.register(_record_imports)
+"""
+"""A sitecustomize for the smoke run: each job's script, as it exits, appends the package and workflow modules it
+loaded to $ELASTOCAP_IMPORT_TRACE (the loaded modules, not the import statements: what the code hashes must
+cover)."""
+
+
 @pytest.fixture(scope="module")
 def smoke(tmp_path_factory):
     workdir = copy_workflow(tmp_path_factory.mktemp("smoke"))
-    run(workdir, "-j2", "--configfile", "config/smoke.yaml")
+    tracer = tmp_path_factory.mktemp("tracer")
+    (tracer / "sitecustomize.py").write_text(IMPORT_TRACER)
+    env = subprocess_env()
+    env["PYTHONPATH"] = os.pathsep.join([str(tracer), *filter(None, [env.get("PYTHONPATH")])])
+    env["ELASTOCAP_IMPORT_TRACE"] = str(workdir / "imports.jsonl")
+    run(workdir, "-j2", "--configfile", "config/smoke.yaml", env=env)
     return workdir
 
 
@@ -197,3 +233,97 @@ def test_boundary_change_plans_only_the_boundaries_and_their_figure(smoke):
     jobs = dry_run_with(smoke, lambda c: c["dynamics"]["map"]["boundaries"].update(rel_tol=0.03))
     assert set(jobs) == {"dynamics_boundaries_chunk", "dynamics_boundaries_merge", "figure_dynamic_regime_map",
                          "all"}, jobs
+
+
+# ---------------------------------------------------------------------------------------------- code hashes
+
+
+def test_every_module_a_job_loaded_is_in_its_rules_code_hash(smoke):
+    """Each job of the smoke run recorded the modules it had loaded at exit (IMPORT_TRACER): all of them are in
+    the closure its rule's `code` param hashes (found from import statements, workflow/lib/code_closure.py)."""
+    import elastocap
+
+    loaded = defaultdict(set)
+    for line in (smoke / "imports.jsonl").read_text().splitlines():
+        record = json.loads(line)
+        loaded[record["script"]] |= set(record["modules"])
+    assert set(loaded) >= set(rule_scripts().values()) - {"docs.py"}, sorted(loaded)
+    package = Path(elastocap.__file__).parent
+    for script, modules in loaded.items():
+        assert "elastocap" in modules and "_common" in modules, script
+        closure = script_closure(smoke / "workflow/scripts" / script, package)
+        assert modules <= set(closure.modules), (script, sorted(modules - set(closure.modules)))
+
+
+@pytest.fixture(scope="module")
+def package_copy(tmp_path_factory):
+    """A copy of the package to edit, put first on PYTHONPATH of the dry runs (the installed one is not touched)."""
+    import elastocap
+
+    dest = tmp_path_factory.mktemp("package")
+    shutil.copytree(Path(elastocap.__file__).parent, dest / "elastocap", ignore=shutil.ignore_patterns("__pycache__"))
+    return dest
+
+
+def dry_run_on(workdir, package, *args):
+    env = subprocess_env()
+    env["PYTHONPATH"] = str(package)
+    return planned(run(workdir, "-n", "--configfile", "config/smoke.yaml", *args, env=env))
+
+
+def in_closure(workdir, package, path) -> list:
+    """The rules whose script's closure has `path`."""
+    return sorted(rule for rule, script in rule_scripts().items()
+                  if path in script_closure(workdir / "workflow/scripts" / script, package / "elastocap").files)
+
+
+@pytest.fixture(scope="module")
+def smoke_rules(smoke, package_copy):
+    """The rules with jobs in the smoke run (`--forcerun` of a rule outside it would add it as a target)."""
+    return set(dry_run_on(smoke, package_copy, "--forceall"))
+
+
+def test_an_identical_copy_of_the_package_plans_nothing(smoke, package_copy):
+    assert dry_run_on(smoke, package_copy) == Counter()
+
+
+def test_files_outside_every_closure_plan_nothing(smoke, package_copy):
+    """The command line (no workflow script imports it) and a new module nothing imports."""
+    cli = package_copy / "elastocap/cli.py"
+    assert in_closure(smoke, package_copy, cli) == []
+    text = cli.read_text()
+    cli.write_text(text + "\n# a change no job runs\n")
+    (package_copy / "elastocap/unused_module.py").write_text("X = 1\n")
+    try:
+        assert dry_run_on(smoke, package_copy) == Counter()
+    finally:
+        cli.write_text(text)
+        (package_copy / "elastocap/unused_module.py").unlink()
+
+
+@pytest.mark.parametrize("touched", ["dynamics/newton.c", "params.py", "studies/options.py", "plotting/film.py"])
+def test_a_changed_file_plans_the_rules_whose_closure_has_it_and_what_depends_on_them(smoke, package_copy, smoke_rules,
+                                                                                      touched):
+    """A comment appended to one file of the package plans what forcing the rules whose closure has the file
+    plans (`--forcerun`: those rules and every job downstream), nothing else. newton.c (read by the generated C
+    of the Newton iterations) plans the dynamics and no statics; a plotting module plans figures only."""
+    path = package_copy / "elastocap" / touched
+    rules = sorted(set(in_closure(smoke, package_copy, path)) & smoke_rules)
+    assert rules, touched
+    forced = dry_run_on(smoke, package_copy, "--forcerun", *rules)
+    assert set(rules) <= set(forced), (rules, forced)
+    text = path.read_text()
+    path.write_text(text + ("\n/* touched */\n" if path.suffix == ".c" else "\n# touched\n"))
+    try:
+        jobs = dry_run_on(smoke, package_copy)
+    finally:
+        path.write_text(text)
+    assert jobs == forced, (touched, jobs, forced)
+    if touched == "dynamics/newton.c":
+        assert {"dynamics_simulate", "dynamics_map_chunk", "dynamics_boundaries_chunk", "dynamics_contact_threshold",
+                "dynamics_threshold_scaling_model"} <= set(jobs), jobs
+        assert not any(rule.startswith("statics_") for rule in jobs), jobs
+    if touched.startswith("plotting/"):
+        assert set(jobs) - {"all"} and all(rule.startswith("figure_") for rule in set(jobs) - {"all"}), jobs
+    if touched == "plotting/film.py":
+        assert set(jobs) == {"figure_film_thickness", "all"}, jobs

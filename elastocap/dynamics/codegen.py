@@ -146,7 +146,10 @@ def _renamed(fn: ca.Function, prefix: str) -> ca.Function:
     return ca.Function(prefix + fn.name(), inputs, fn.call(inputs), fn.name_in(), fn.name_out())
 
 
-NEWTON_SOURCE = Path(__file__).with_name("newton.c")
+DATA_FILES = ("newton.c",)
+"""The files beside this module that it reads (the workflow's code hashes follow them: workflow/lib/code_closure.py)."""
+
+NEWTON_SOURCE = Path(__file__).with_name(DATA_FILES[0])
 """The Newton iterations of one step and the factorisation of its matrix in C (``native.NativeNewton``), compiled with
 a set that has ``bdf_residual``."""
 

@@ -1,7 +1,3 @@
-ANALYSIS_CODE = code_hash(PACKAGE / "analysis", PACKAGE / "studies" / "case.py", PACKAGE / "model.py",
-                          PACKAGE / "rigid.py", PACKAGE / "roots.py", PACKAGE / "paper.py", PACKAGE / "statics",
-                          PACKAGE / "dynamics")
-
 from elastocap.analysis.collapse import at_density, oil_groups
 from elastocap.analysis.tanner_sensitivity import case_tanner_gamma, with_tanner_gamma
 
@@ -66,7 +62,7 @@ rule tanner_simulate:
     params:
         run=lambda wc: run_params(with_tanner_gamma(config["dynamics"]["cases"][wc.case], float(wc.gamma)),
                                   config["dynamics"]["solver"]),
-        code=DYNAMICS_CODE,
+        code=script_code("dynamics_simulate.py"),
     log:
         "logs/studies/tanner_gamma/{case}/gamma_{gamma}.log",
     benchmark:
@@ -89,7 +85,7 @@ rule tanner_simulate_check:
         run=lambda wc: run_params({**with_tanner_gamma(config["dynamics"]["cases"][wc.case], float(wc.gamma)),
                                    "n_nodes": TANNER["check"]["n_nodes"]},
                                   {**config["dynamics"]["solver"], "rtol": TANNER["check"]["rtol"]}),
-        code=DYNAMICS_CODE,
+        code=script_code("dynamics_simulate.py"),
     log:
         "logs/studies/tanner_gamma_check/{case}/gamma_{gamma}.log",
     benchmark:
@@ -109,7 +105,7 @@ rule tanner_contact_threshold:
                                         "check": {**THRESHOLD["check"], "B": []}}),
         rows=[TANNER_THRESHOLD_B],
         solver=canonical(config["dynamics"]["solver"]),
-        code=THRESHOLD_CODE,
+        code=script_code("dynamics_contact_threshold.py"),
     log:
         "logs/studies/tanner_gamma/contact_threshold_gamma_{gamma}.log",
     benchmark:
@@ -139,7 +135,7 @@ rule tanner_sensitivity:
         threshold_B=TANNER_THRESHOLD_B,
         analysis=canonical(config["analysis"]),
         allow_tensile=config["statics"]["allow_tensile"],
-        code=ANALYSIS_CODE,
+        code=script_code("tanner_sensitivity.py"),
     log:
         "logs/analysis/tanner_sensitivity.log",
     benchmark:
@@ -160,7 +156,7 @@ rule common_B_simulate:
     params:
         run=lambda wc: run_params(at_density(config["dynamics"]["cases"][wc.case], COLLAPSE["reference_fluid"]),
                                   config["dynamics"]["solver"]),
-        code=DYNAMICS_CODE,
+        code=script_code("dynamics_simulate.py"),
     log:
         "logs/studies/common_B/{case}.log",
     benchmark:
@@ -181,7 +177,7 @@ rule viscosity_collapse:
         groups=OIL_GROUPS,
         common=COMMON_B_CASES,
         reference_fluid=COLLAPSE["reference_fluid"],
-        code=ANALYSIS_CODE,
+        code=script_code("viscosity_collapse.py"),
     log:
         "logs/analysis/viscosity_collapse.log",
     benchmark:
@@ -196,6 +192,8 @@ rule cases_table:
         expand("results/dynamics/{case}/parameters.json", case=CASES),
     output:
         "results/tables/cases.csv",
+    params:
+        code=script_code("cases_table.py"),
     log:
         "logs/analysis/cases_table.log",
     script:
@@ -216,7 +214,7 @@ rule dynamics_measures:
         cases=CASES,
         analysis=canonical(config["analysis"]),
         allow_tensile=config["statics"]["allow_tensile"],
-        code=ANALYSIS_CODE,
+        code=script_code("dynamics_measures.py"),
     log:
         "logs/analysis/dynamics_measures.log",
     script:
@@ -238,7 +236,7 @@ rule analysis_tables:
         cases=CASES,
         analysis=canonical(config["analysis"]),
         default_delta=config["dynamics"]["solver"]["delta"],
-        code=ANALYSIS_CODE,
+        code=script_code("analysis_tables.py"),
     log:
         "logs/analysis/analysis_tables.log",
     script:
@@ -253,7 +251,7 @@ rule film_thickness:
     params:
         target=paper.T_STAR_VISCOELASTIC,
         h0=config["figures"]["family_h0"],
-        code=ANALYSIS_CODE,
+        code=script_code("film_thickness.py"),
     log:
         "logs/analysis/film_thickness.log",
     script:
@@ -285,7 +283,7 @@ rule paper_comparison:
         default_delta=config["dynamics"]["solver"]["delta"],
         examples=config["statics"]["examples"],
         analysis=canonical(config["analysis"]),
-        code=ANALYSIS_CODE,
+        code=script_code("paper_comparison.py"),
     log:
         "logs/analysis/paper_comparison.log",
     script:
@@ -302,7 +300,7 @@ rule film_study:
         fits="results/tables/film_delta_fits.csv",
     params:
         cases=CASES,
-        code=ANALYSIS_CODE,
+        code=script_code("film_study.py"),
     log:
         "logs/analysis/film_study.log",
     script:

@@ -11,10 +11,19 @@ from elastocap import paper
 WORKFLOW_LIB = os.path.join(os.path.abspath(workflow.basedir), "workflow", "lib")
 if WORKFLOW_LIB not in sys.path:
     sys.path.insert(0, WORKFLOW_LIB)
-from rerun_params import canonical, code_hash
+from code_closure import script_closure
+from rerun_params import canonical
 
 PACKAGE = Path(elastocap.__file__).parent
-STATICS_CODE = code_hash(PACKAGE / "statics", PACKAGE / "discretization", PACKAGE / "model.py")
+SCRIPTS = Path(workflow.basedir) / "workflow" / "scripts"
+
+
+def script_code(script):
+    """The `code` param of a rule that runs workflow/scripts/`script`: the hash of every file the script can run or
+    read (itself, the modules it imports from this directory and from the package, transitively, and the data files
+    they declare; workflow/lib/code_closure.py), so that a change of any of them reruns the rule."""
+    return script_closure(SCRIPTS / script, PACKAGE).digest
+
 
 CASES = sorted(config["dynamics"]["cases"])
 FORMATS = config["figures"]["formats"]
@@ -32,7 +41,7 @@ def case_run(wildcards):
 
 def statics_solver():
     keys = ("allow_tensile", "collocation", "agreement")
-    return canonical({k: config["statics"][k] for k in keys} | {"code": STATICS_CODE})
+    return canonical({k: config["statics"][k] for k in keys})
 
 
 def case_files(cases, name):

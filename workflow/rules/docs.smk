@@ -25,6 +25,7 @@ rule docs:
         analysis="docs/analysis_summary.md",
     params:
         power_law_cases=list(dict.fromkeys(FIG4_CASES + FIG6_CASES)),
+        code=script_code("docs.py"),
     log:
         "logs/docs.log",
     script:

@@ -1,14 +1,3 @@
-DYNAMICS_SOURCES = (PACKAGE / "dynamics", PACKAGE / "model.py", PACKAGE / "rigid.py", PACKAGE / "roots.py")
-MEASURES_SOURCES = (PACKAGE / "analysis" / "measures.py", PACKAGE / "analysis" / "primitives.py")
-DYNAMICS_CODE = code_hash(*DYNAMICS_SOURCES)
-THRESHOLD_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "studies" / "contact_threshold.py")
-SCALING_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "studies" / "contact_threshold.py",
-                         PACKAGE / "studies" / "threshold_scaling.py")
-MAP_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "statics", PACKAGE / "studies" / "dynamic_map.py")
-BOUNDARIES_CODE = code_hash(*DYNAMICS_SOURCES, *MEASURES_SOURCES, PACKAGE / "statics",
-                            PACKAGE / "studies" / "dynamic_map.py", PACKAGE / "studies" / "boundaries.py")
-
-
 rule dynamics_simulate:
     output:
         parameters="results/dynamics/{case}/parameters.json",
@@ -18,7 +7,7 @@ rule dynamics_simulate:
         result="results/dynamics/{case}/result.json",
     params:
         run=case_run,
-        code=DYNAMICS_CODE,
+        code=script_code("dynamics_simulate.py"),
     log:
         "logs/dynamics/{case}/simulate.log",
     benchmark:
@@ -36,7 +25,7 @@ rule dynamics_contact_threshold:
         threshold=canonical(config["dynamics"]["contact_threshold"]),
         map_B=canonical(config["dynamics"]["map"]["grid"]["B"]),
         solver=canonical(config["dynamics"]["solver"]),
-        code=THRESHOLD_CODE,
+        code=script_code("dynamics_contact_threshold.py"),
     log:
         "logs/dynamics/contact_threshold.log",
     benchmark:
@@ -59,7 +48,7 @@ rule dynamics_map_chunk:
         map=canonical(MAP_RUNS),
         solver=canonical(config["dynamics"]["solver"]),
         allow_tensile=config["statics"]["allow_tensile"],
-        code=MAP_CODE,
+        code=script_code("dynamics_map_chunk.py"),
     log:
         "logs/dynamics/map/chunk_{chunk}.log",
     script:
@@ -73,6 +62,8 @@ rule dynamics_map_merge:
         map="results/dynamics/map.parquet",
         summary=report("results/tables/dynamic_map_summary.csv", caption="../report/dynamic_regime_map.rst",
                        category="Dynamics"),
+    params:
+        code=script_code("dynamics_map_merge.py"),
     log:
         "logs/dynamics/map/merge.log",
     script:
@@ -97,7 +88,7 @@ rule dynamics_threshold_scaling_model:
     params:
         scaling=scaling_params,
         solver=canonical(config["dynamics"]["solver"]),
-        code=SCALING_CODE,
+        code=script_code("dynamics_threshold_scaling_model.py"),
     log:
         "logs/dynamics/threshold_scaling/{model}_N{n}.log",
     benchmark:
@@ -115,7 +106,7 @@ rule dynamics_threshold_scaling:
         laws="results/tables/threshold_scaling_laws.csv",
     params:
         laws=canonical(SCALING["laws"]),
-        code=SCALING_CODE,
+        code=script_code("dynamics_threshold_scaling.py"),
     log:
         "logs/dynamics/threshold_scaling/merge.log",
     script:
@@ -133,7 +124,7 @@ rule dynamics_boundaries_chunk:
         boundaries=canonical(BOUNDARIES),
         solver=canonical(config["dynamics"]["solver"]),
         allow_tensile=config["statics"]["allow_tensile"],
-        code=BOUNDARIES_CODE,
+        code=script_code("dynamics_boundaries_chunk.py"),
     log:
         "logs/dynamics/boundaries/chunk_{chunk}.log",
     script:
@@ -153,7 +144,7 @@ rule dynamics_boundaries_merge:
         map=canonical(MAP_RUNS),
         boundaries=canonical(BOUNDARIES),
         allow_tensile=config["statics"]["allow_tensile"],
-        code=BOUNDARIES_CODE,
+        code=script_code("dynamics_boundaries_merge.py"),
     log:
         "logs/dynamics/boundaries/merge.log",
     script:

@@ -8,6 +8,7 @@ rule figure_cases:
         figure_files("cases_EB"),
     params:
         figures=FIGURES,
+        code=script_code("figure_cases.py"),
     log:
         "logs/figures/cases_EB.log",
     script:
@@ -25,6 +26,7 @@ rule figure_fig2_regime_map:
     params:
         figures=FIGURES,
         examples=config["statics"]["examples"],
+        code=script_code("figure_fig2_regime_map.py"),
     log:
         "logs/figures/fig2_regime_map.log",
     script:
@@ -38,6 +40,7 @@ rule figure_fig2_profiles:
         report(figure_files("fig2_profiles"), caption="../report/fig2_profiles.rst", category="Statics"),
     params:
         figures=FIGURES,
+        code=script_code("figure_fig2_profiles.py"),
     log:
         "logs/figures/fig2_profiles.log",
     script:
@@ -56,6 +59,7 @@ rule figure_fig2_regime_map_other_convention:
     params:
         figures=FIGURES,
         examples=config["statics"]["examples"],
+        code=script_code("figure_fig2_regime_map.py"),
     log:
         "logs/figures/fig2_regime_map_other_convention.log",
     script:
@@ -74,6 +78,7 @@ rule figure_fig3:
     params:
         figures=FIGURES,
         solver=canonical({k: config["dynamics"]["solver"][k] for k in ("contact", "delta")}),
+        code=script_code("figure_fig3.py"),
     log:
         "logs/figures/fig3.log",
     script:
@@ -91,6 +96,7 @@ rule figure_fig4:
     params:
         figures=FIGURES,
         cases=FIG4_CASES,
+        code=script_code("figure_fig4.py"),
     log:
         "logs/figures/fig4.log",
     script:
@@ -110,6 +116,7 @@ rule figure_fig5:
     params:
         figures=FIGURES,
         cases=CASES,
+        code=script_code("figure_fig5.py"),
     log:
         "logs/figures/fig5.log",
     script:
@@ -131,6 +138,7 @@ rule figure_fig6:
     params:
         figures=FIGURES,
         cases=FIG6_CASES,
+        code=script_code("figure_fig6.py"),
     log:
         "logs/figures/fig6.log",
     script:
@@ -148,6 +156,7 @@ rule figure_regime_map_dynamics:
     params:
         figures=FIGURES,
         examples=config["statics"]["examples"],
+        code=script_code("figure_regime_map_dynamics.py"),
     log:
         "logs/figures/regime_map_dynamics.log",
     script:
@@ -170,6 +179,7 @@ rule figure_dynamic_regime_map:
         report(figure_files("dynamic_regime_map"), caption="../report/dynamic_regime_map.rst", category="Dynamics"),
     params:
         figures=FIGURES,
+        code=script_code("figure_dynamic_regime_map.py"),
     log:
         "logs/figures/dynamic_regime_map.log",
     script:
@@ -184,6 +194,7 @@ rule figure_film_thickness:
         report(figure_files("film_thickness"), caption="../report/figure_film_thickness.rst", category="Analysis"),
     params:
         figures=FIGURES,
+        code=script_code("figure_film_thickness.py"),
     log:
         "logs/figures/film_thickness.log",
     script:
@@ -204,6 +215,7 @@ rule figure_branch_diagrams:
         report(figure_files("branch_diagrams"), caption="../report/branch_diagrams.rst", category="Statics"),
     params:
         figures=FIGURES,
+        code=script_code("figure_branch_diagrams.py"),
     log:
         "logs/figures/branch_diagrams.log",
     script:
@@ -218,6 +230,7 @@ rule figure_threshold_scaling:
         report(figure_files("threshold_scaling"), caption="../report/threshold_scaling.rst", category="Dynamics"),
     params:
         figures=FIGURES,
+        code=script_code("figure_threshold_scaling.py"),
     log:
         "logs/figures/threshold_scaling.log",
     script:

@@ -6,6 +6,7 @@ rule statics_grid:
         "results/statics/grid.parquet",
     params:
         grid=canonical(config["statics"]["grid"]),
+        code=script_code("statics_grid.py"),
     log:
         "logs/statics/grid.log",
     script:
@@ -21,6 +22,7 @@ rule statics_chunk:
     params:
         solver=statics_solver(),
         chunks=config["statics"]["chunks"],
+        code=script_code("statics_chunk.py"),
     threads: config["statics"]["collocation"]["threads"]
     log:
         "logs/statics/chunk_{chunk}.log",
@@ -36,6 +38,8 @@ rule statics_merge:
         equilibria="results/statics/equilibria.parquet",
         regime_map="results/statics/regime_map.parquet",
         summary="results/tables/statics_summary.csv",
+    params:
+        code=script_code("statics_merge.py"),
     log:
         "logs/statics/merge.log",
     script:
@@ -48,7 +52,7 @@ rule statics_examples:
     params:
         examples=config["statics"]["examples"],
         allow_tensile=config["statics"]["allow_tensile"],
-        code=STATICS_CODE,
+        code=script_code("statics_examples.py"),
     log:
         "logs/statics/examples.log",
     script:
@@ -62,7 +66,7 @@ rule statics_edge:
     params:
         edge=canonical(config["statics"]["edge"]),
         allow_tensile=config["statics"]["allow_tensile"],
-        code=STATICS_CODE,
+        code=script_code("statics_edge.py"),
     log:
         "logs/statics/edge.log",
     script:
@@ -78,6 +82,7 @@ rule statics_other_convention:
     params:
         solver=canonical(statics_solver() | {"allow_tensile": not config["statics"]["allow_tensile"]}),
         chunks=1,
+        code=script_code("statics_chunk.py"),
     threads: config["statics"]["collocation"]["threads"]
     log:
         "logs/statics/other_convention.log",
@@ -90,7 +95,7 @@ rule statics_conventions:
         "results/tables/fig2_conventions.csv",
     params:
         conventions=canonical(config["statics"]["conventions"]),
-        code=STATICS_CODE,
+        code=script_code("statics_conventions.py"),
     log:
         "logs/statics/conventions.log",
     script:
@@ -106,7 +111,7 @@ rule statics_folds:
     params:
         folds=canonical(config["statics"]["folds"]),
         allow_tensile=config["statics"]["allow_tensile"],
-        code=STATICS_CODE,
+        code=script_code("statics_folds.py"),
     log:
         "logs/statics/folds.log",
     script:
@@ -118,7 +123,7 @@ rule statics_branch_diagrams:
         "results/statics/branch_diagrams.parquet",
     params:
         diagrams=canonical(config["statics"]["branch_diagrams"]),
-        code=STATICS_CODE,
+        code=script_code("statics_branch_diagrams.py"),
     log:
         "logs/statics/branch_diagrams.log",
     script:
