@@ -1,5 +1,6 @@
 """What the workflow's rules receive as ``params``, so that Snakemake's params rerun trigger sees exactly what
-a rule depends on: config subsections in a canonical form, and hashes of the package sources a rule runs.
+a rule depends on: config subsections in a canonical form (the hash of the code a rule runs is
+``code_closure.script_closure``, found from its script's imports).
 
 Snakemake glue, kept beside the workflow (``workflow/rules/common.smk`` puts this directory on ``sys.path``);
 the ``elastocap`` package itself knows nothing of Snakemake.
@@ -12,8 +13,8 @@ from pathlib import Path
 
 
 def code_hash(*paths) -> str:
-    """SHA-256 of the Python sources at `paths` (files or directories), so that a change of solver code
-    reruns the rules that run it."""
+    """SHA-256 of the Python sources at `paths` (files or directories). The rules no longer use it (a kept list of
+    paths missed files: their `code` params are their scripts' closures, ``code_closure``); kept for callers."""
     digest = hashlib.sha256()
     for root in map(Path, paths):
         files = sorted(root.rglob("*.py")) if root.is_dir() else [root]
