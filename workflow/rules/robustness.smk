@@ -1,6 +1,5 @@
 # The robustness sweep (studies/robustness.py): Sobol points over the documented input space, each run at the
 # default numerics and its end state checked against the statics; `snakemake robustness` runs it.
-ROBUSTNESS_CODE = code_hash(*DYNAMICS_SOURCES, PACKAGE / "inputs.py", PACKAGE / "studies" / "robustness.py")
 ROBUSTNESS_CHUNKS = range(config["robustness"]["chunks"])
 
 
@@ -16,7 +15,7 @@ rule robustness_chunk:
         "results/robustness/chunk_{chunk}.parquet",
     params:
         robustness=canonical(config["robustness"]),
-        code=ROBUSTNESS_CODE,
+        code=script_code("robustness_chunk.py"),
     log:
         "logs/robustness/chunk_{chunk}.log",
     script:
@@ -32,6 +31,7 @@ rule robustness_merge:
                        category="Robustness"),
     params:
         robustness=canonical(config["robustness"]),
+        code=script_code("robustness_merge.py"),
     log:
         "logs/robustness/merge.log",
     script:
@@ -45,6 +45,7 @@ rule figure_robustness:
         figure_files("robustness"),
     params:
         figures=FIGURES,
+        code=script_code("figure_robustness.py"),
     log:
         "logs/figures/robustness.log",
     script:
