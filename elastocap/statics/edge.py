@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from elastocap.bisection import arithmetic, bisect, steps_to
+
 from . import exact
 
 
@@ -26,11 +28,9 @@ def regime_I_upper_edge(B, E_range=(1e-3, 1e5), *, allow_tensile=False, rtol=1e-
     ok_lo = has_regime_I(np.exp(lo), B, allow_tensile)
     ok_hi = has_regime_I(np.exp(hi), B, allow_tensile)
     bracketed = ok_lo & ~ok_hi
-    for _ in range(int(np.ceil(np.log2((hi[0] - lo[0]) / rtol)))):
-        mid = 0.5 * (lo + hi)
-        inside = has_regime_I(np.exp(mid), B, allow_tensile)
-        lo = np.where(inside, mid, lo)
-        hi = np.where(inside, hi, mid)
+    end = bisect(lambda mid: ~has_regime_I(np.exp(mid), B, allow_tensile), lo, hi,
+                 steps=steps_to(hi[0] - lo[0], rtol), midpoint=arithmetic)
+    lo, hi = end.lo, end.hi
     status = np.where(bracketed, "ok", np.where(~ok_lo, "no_regime_I", "beyond_range"))
     return pd.DataFrame({"B": B, "E_edge": np.exp(0.5 * (lo + hi)), "status": status})
 

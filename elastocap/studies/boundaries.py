@@ -32,6 +32,7 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
+from elastocap.bisection import arithmetic, bisect, steps_to
 from elastocap.statics import exact
 from elastocap.statics.branch import REGIME_ORDER
 from elastocap.statics.edge import regime_I_upper_edge
@@ -113,20 +114,22 @@ class RowTracer:
         return self._crossing(family, E_lo, a, E_hi, b, n_runs, str(row["run_status"]), reason)
 
     def bisect(self, family: str, E_lo: float, a: str, E_hi: float, b: str, n_runs: int = 0) -> list[dict]:
-        while bracket_width(E_lo, E_hi) >= self.rel_tol:
-            E_mid = math.sqrt(E_lo * E_hi)
-            self.run(E_mid)
-            n_runs += 1
-            mid = self.outcome(E_mid, family)
-            if mid is None:
-                return [self._failed(family, E_lo, a, E_hi, b, n_runs, E_mid)]
-            if mid == a:
-                E_lo = E_mid
-            elif mid == b:
-                E_hi = E_mid
-            else:
-                return self.bisect(family, E_lo, a, E_mid, mid, n_runs) + self.bisect(family, E_mid, mid, E_hi, b)
-        return [self._crossing(family, E_lo, a, E_hi, b, n_runs)]
+        """The crossings between outcome ``a`` at E_lo and ``b`` at E_hi, bisected in ln E (``bisection.bisect``)
+        until ``bracket_width`` is below ``rel_tol``: one, or more where a midpoint has a third outcome."""
+
+        def side(E):
+            self.run(E)
+            mid = self.outcome(E, family)
+            return False if mid == a else True if mid == b else mid
+
+        end = bisect(side, E_lo, E_hi, narrow=lambda lo, hi: not bracket_width(lo, hi) >= self.rel_tol)
+        E_lo, E_hi, n_runs = end.lo, end.hi, n_runs + end.n_evaluated
+        if not end.stopped:
+            return [self._crossing(family, E_lo, a, E_hi, b, n_runs)]
+        E_mid, mid = end.stopped_at, end.stopped_by
+        if mid is None:
+            return [self._failed(family, E_lo, a, E_hi, b, n_runs, E_mid)]
+        return self.bisect(family, E_lo, a, E_mid, mid, n_runs) + self.bisect(family, E_mid, mid, E_hi, b)
 
     def _pass(self, points, compared, located) -> list[dict]:
         """Crossings between neighbours of ``points`` for every family, except pairs already ``compared`` or
@@ -216,6 +219,8 @@ def trace_rows(B_rows, options: MapOptions, solver: SolverOptions, map_table: pd
 
 
 def _lowest_E_with(regime: str, B, E_range, allow_tensile=False, rtol=1e-6):
+    """The smallest E in ``E_range`` with an equilibrium in ``regime`` at each B, bisected in ln E to ``rtol``,
+    and its status (``ok`` where bracketed)."""
     B = np.asarray(B, dtype=float)
     lo, hi = np.full(B.shape, math.log(E_range[0])), np.full(B.shape, math.log(E_range[1]))
 
@@ -224,12 +229,9 @@ def _lowest_E_with(regime: str, B, E_range, allow_tensile=False, rtol=1e-6):
         return np.bincount(br.point[br.regime == regime], minlength=B.size) > 0
 
     bracketed = ~has(lo) & has(hi)
-    for _ in range(int(math.ceil(math.log2((hi[0] - lo[0]) / rtol)))):
-        mid = 0.5 * (lo + hi)
-        inside = has(mid)
-        hi, lo = np.where(inside, mid, hi), np.where(inside, lo, mid)
+    end = bisect(has, lo, hi, steps=steps_to(hi[0] - lo[0], rtol), midpoint=arithmetic)
     status = np.where(bracketed, "ok", "not_bracketed")
-    return np.exp(0.5 * (lo + hi)), status
+    return np.exp(0.5 * (end.lo + end.hi)), status
 
 
 def static_edges(B, *, allow_tensile=False, E_range=(0.1, 1.0e4)) -> pd.DataFrame:

@@ -30,6 +30,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap.analysis.measures import closest_approach, t_contact
+from elastocap.bisection import bisect
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
@@ -137,10 +138,13 @@ def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
     """
     cache = {}
 
-    def at(E):
+    def probe_once(E):
         if E not in cache:
             cache[E] = probe(E)
-        out = cache[E]
+        return cache[E]
+
+    def at(E):
+        out = probe_once(E)
         if not out.decided:
             raise _Undecided(out)
         return out
@@ -171,16 +175,17 @@ def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
             lo, below = hi, above
             hi = min(hi * math.exp(step), E_hi)
             above = at(hi)
-        while hi / lo > 1 + rel_tol:
-            mid = math.sqrt(lo * hi)
-            out = at(mid)
-            if out.touched:
-                hi, above = mid, out
-            else:
-                lo, below = mid, out
     except _Undecided as exc:
         return result(lo, hi, None, None, "run_failed", str(exc))
-    return result(lo, hi, below, above)
+
+    def touches(E):
+        out = probe_once(E)
+        return out.touched if out.decided else None
+
+    end = bisect(touches, lo, hi, narrow=lambda lo, hi: not hi / lo > 1 + rel_tol)
+    if end.stopped:
+        return result(end.lo, end.hi, None, None, "run_failed", str(_Undecided(cache[end.stopped_at])))
+    return result(end.lo, end.hi, cache[end.lo], cache[end.hi])
 
 
 def _guess(done, B):
