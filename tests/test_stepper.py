@@ -1,4 +1,4 @@
-"""The physics-free BDF2 stepper on problems with known solutions."""
+"""The physics-free variable-order BDF stepper (VariableOrderBDF) on problems with known solutions."""
 
 import numpy as np
 import scipy.sparse as sp

@@ -3,8 +3,8 @@
 ``codegen.compile_functions`` builds them beside the generated residual; ``NativeNewton`` passes the problem's
 sizes, layout and parameters, the stepper's kept factorisation (a ``NativeLU``, made by ``newton.c`` too), the
 magnitudes of the last linearisation (for the row scale) and one step's BDF
-terms through one ``ctypes`` call per Newton solve. It is ``stepper.BDF2._iterate`` with the same iteration and
-tests, and results equal to rounding.
+terms through one ``ctypes`` call per Newton solve. It is ``stepper.VariableOrderBDF._iterate`` with the same
+iteration and tests, and results equal to rounding.
 """
 
 from __future__ import annotations
@@ -112,7 +112,7 @@ class NativeNewton:
         return NativeLU(self._banded, values, self._factorise, self._indices)
 
     def __call__(self, factorisation, y, a0, ghist, damping, tol, max_newton, slow_factor):
-        """``BDF2._iterate`` from y: (converged, y, g, relative residual, iterations, solves, first relative
+        """``VariableOrderBDF._iterate`` from y: (converged, y, g, relative residual, iterations, solves, first relative
         residual), or None where the factorisation is not a ``NativeLU`` (regime III's refined one)."""
         if not isinstance(factorisation, NativeLU):
             return None

@@ -1,6 +1,6 @@
 /* The simplified Newton iterations of one BDF step, compiled beside the generated residual.
 
-   The same iteration as elastocap/dynamics/stepper.py (BDF2._iterate), for problems
+   The same iteration as elastocap/dynamics/stepper.py (VariableOrderBDF._iterate), for problems
    whose Newton matrix is factored by elastocap/dynamics/linalg.py (BorderedBandedLU, without refinement):
    correction dy = damping A^-1 R with the kept factors, y <- y - dy, the iterate rejected when dy is not finite
    or the state is not admissible (ElastocapillaryProblem.admissible), the residual of
@@ -40,7 +40,7 @@ typedef struct {
 } elastocap_newton_data;
 
 /* ElastocapillaryProblem.row_scale: per row, sum_groups |A| size(group) + sum |dR/dgdot| (|a0 g| + |ghist|),
-   at least 1e-300 (BDF2._row_scale); the sizes of the groups as ElastocapillaryProblem._group_scale. */
+   at least 1e-300 (VariableOrderBDF._row_scale); the sizes of the groups as ElastocapillaryProblem._group_scale. */
 static void row_scale(const elastocap_newton_data *d, const double *y, const double *g, double *scale,
                       double *sizes) {
     const long long f = d->n_fields, ng = d->n_groups;
@@ -255,7 +255,7 @@ static int admissible(const elastocap_newton_data *d, const double *y) {
     return least > 0.0;
 }
 
-/* BDF2._iterate from y: returns 1 converged (y, R, g of the converged iterate), 0 not (those of the best iterate,
+/* VariableOrderBDF._iterate from y: returns 1 converged (y, R, g of the converged iterate), 0 not (those of the best iterate,
    or y unchanged if none had a finite residual), -1 if out of memory. out: [relative residual, iterations,
    solves, relative residual of the first iterate]. */
 int ELASTOCAP_NEWTON(const elastocap_newton_data *d, double *y, double *R, double *g, double *out) {

@@ -15,7 +15,7 @@ class SolverOptions:
 
     * ``n_nodes``: nodes on the wet region (tip-graded, ``layout.tip_graded_nodes``); odd counts nest when
       halved (41, 81, 161);
-    * ``rtol``: local error tolerance of the BDF2 stepper on the gap and the meniscus position
+    * ``rtol``: local error tolerance of the variable-order BDF stepper on the gap and the meniscus position
       (``atol = 1e-3 rtol``);
     * ``t_end``: a safety bound; a run normally stops at rest (``steady_tol``);
     * ``zm0``: initial meniscus height; None: ``simulate.start_height`` (the paper's 0.001 where the early-time

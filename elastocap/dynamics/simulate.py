@@ -36,7 +36,7 @@ from elastocap.dynamics.rest import UNCHECKED, RestCheck, check_rest
 from elastocap.dynamics.rows import InterpolatedRow, PendingRow, complete
 from elastocap.dynamics.status import RunStatus
 from elastocap.inputs import check_run
-from elastocap.dynamics.stepper import BDF2, EventSet, interpolate_event
+from elastocap.dynamics.stepper import EventSet, VariableOrderBDF, interpolate_event
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
 
@@ -59,7 +59,7 @@ _LABEL, _ROW, _PROFILE = 0, 1, 2
 """What falls inside a step (``Run._inside_step``), in the order handled at equal times."""
 
 STEPPER_ORDER = 5
-"""Highest order of the variable-order BDF stepper (``stepper.BDF2`` with ``max_order``; 2 is plain BDF2)."""
+"""Highest order of the variable-order BDF stepper (``stepper.VariableOrderBDF`` with ``max_order``; 2 is plain BDF2)."""
 
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
@@ -247,7 +247,7 @@ class Run:
     # ---- the run -------------------------------------------------------------------------------------
     def _stepper(self, problem, t, y, h0):
         o = self.options
-        return BDF2(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_groups=problem.layout.error_groups(),
+        return VariableOrderBDF(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_groups=problem.layout.error_groups(),
                     h0=h0, h_max_rel=o.h_max_rel, max_order=STEPPER_ORDER)
 
     def _count(self, stepper):

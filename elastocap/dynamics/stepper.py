@@ -1,4 +1,5 @@
-"""Adaptive variable-step BDF2 for implicit DAEs in conservation form (no physics here).
+"""Adaptive variable-step, variable-order BDF (orders 1 to 5, ``VariableOrderBDF``) for implicit DAEs in conservation
+form (no physics here).
 
 The system is ``R(t, y, d/dt g(y)) = 0``: ``g`` maps the ``n`` unknowns to the ``m`` conserved quantities whose
 time derivatives enter the residual; rows without ``gdot`` are algebraic constraints. ``d/dt g`` at ``t_{n+1}`` is
@@ -18,14 +19,15 @@ Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
 ``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (R_y, R_gdot g_y)`` values on ``problem.pattern``,
 ``factorise(values) -> object with solve(rhs)``, ``row_scale(y, gterms)`` (per row, the sum of the magnitudes
 of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``;
-optionally ``iterations`` (None, or a callable that does ``BDF2._iterate`` and returns ``(converged, y, g, relative
-residual, iterations, solves, first relative residual)``, or None where it cannot; compiled code).
+optionally ``iterations`` (None, or a callable that does ``VariableOrderBDF._iterate`` and returns
+``(converged, y, g, relative residual, iterations, solves, first relative residual)``, or None where it cannot; compiled code).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -42,7 +44,7 @@ REFRESH_RATE = 0.1
 """A kept Newton matrix is relinearised at the next step when it contracted the residual by less than this
 factor per iteration."""
 
-__all__ = ["DAEProblem", "BDF2", "Event", "EventSet", "IntegrationResult", "integrate", "bdf_coefficients",
+__all__ = ["DAEProblem", "VariableOrderBDF", "Event", "EventSet", "IntegrationResult", "integrate", "bdf_coefficients",
            "locate_event", "interpolate_event", "crossed", "lagrange_weights_many"]
 
 
@@ -222,7 +224,18 @@ def _error_factor(h, hp, hpp):
     return C / (K + C)
 
 
-class BDF2:
+class NewtonResult(NamedTuple):
+    """A Newton solve (``VariableOrderBDF._newton``, ``_iterate``): ``converged``; the iterate ``y`` and its
+    ``gdot`` (the converged one, else the best so far; ``gdot`` None if none); its ``residual`` relative to the
+    row scale (inf if none)."""
+
+    converged: bool
+    y: np.ndarray
+    gdot: np.ndarray | None
+    residual: float
+
+
+class VariableOrderBDF:
     """One integration of a DAE problem, advanced by ``step()``.
 
     ``step(t_bound)`` tries steps (shrinking on rejection; a step that fails the error test is retried at its
@@ -298,32 +311,34 @@ class BDF2:
         """Per row, the sum of the magnitudes of its terms: what a residual is judged against."""
         return np.maximum(self.problem.row_scale(y, gterms), 1e-300)
 
-    def _newton(self, t, y0, a0, ghist):
-        """Solve R(t, y, a0 g(y) + ghist) = 0 from y0: (ok, y, gdot, relative residual).
+    def _newton(self, t, y0, a0, ghist) -> "NewtonResult":
+        """Solve R(t, y, a0 g(y) + ghist) = 0 from y0: a ``NewtonResult``.
 
         First with the kept factorisation while a0 is within a factor ``REUSE`` of the a0 it was made with (the
         corrections are then scaled by 2 / (1 + a0 / a0_factor), as in SUNDIALS IDA); if that stalls, once more
         with a matrix linearised at the best iterate so far (the smallest relative residual; y0 if none).
         """
         p = self.problem
-        result = (False, y0, None, math.inf)
+        result = NewtonResult(False, y0, None, math.inf)
         reusable = (self._fac is not None and not self._refresh and 1.0 / REUSE < a0 / self._fac_a0 < REUSE)
         self._refresh = False
         for fresh in ((False, True) if reusable else (True,)):
-            y = result[1].copy() if result[3] < math.inf else y0.copy()
+            y = result.y.copy() if result.residual < math.inf else y0.copy()
             if fresh:
                 self._linearise(t, y, a0 * p.g(t, y) + ghist)
                 try:
                     self._factor(a0)
                 except SingularMatrix:
                     self._fac = None
-                    return False, y0, None, math.inf
+                    return NewtonResult(False, y0, None, math.inf)
             result = self._iterate(t, y, a0, ghist, fresh, 2.0 / (1.0 + a0 / self._fac_a0))
-            if result[0]:
+            if result.converged:
                 return result
         return result
 
-    def _iterate(self, t, y, a0, ghist, fresh, damping):
+    def _iterate(self, t, y, a0, ghist, fresh, damping) -> "NewtonResult":
+        """Newton iterations from y with the kept factorisation: converged, else the best iterate (the smallest
+        relative residual)."""
         p = self.problem
         if getattr(p, "iterations", None) is not None:
             native = p.iterations(self._fac, y, a0, ghist, damping, self.newton_tol, self.max_newton,
@@ -333,7 +348,7 @@ class BDF2:
         previous = math.inf
         rel = math.inf
         scale = None
-        best = (False, y, None, math.inf)
+        best = NewtonResult(False, y, None, math.inf)
         for it in range(self.max_newton + 1):
             R, gy = p.bdf_residual(t, y, a0, ghist)
             gdot = a0 * gy + ghist
@@ -346,11 +361,11 @@ class BDF2:
                 if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
                     self._refresh = True
                 self._g_new = gy
-                return True, y, gdot, rel
+                return NewtonResult(True, y, gdot, rel)
             if it == 0:
                 first = rel
-            if rel < best[3]:
-                best = (False, y, gdot, rel)
+            if rel < best.residual:
+                best = NewtonResult(False, y, gdot, rel)
             slow = rel > (10.0 if fresh else 0.3) * previous
             if it == self.max_newton or (it >= 1 and slow):
                 break
@@ -370,7 +385,7 @@ class BDF2:
             if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
                 self._refresh = True
             self._g_new = gy
-        return ok, y, a0 * gy + ghist, rel
+        return NewtonResult(ok, y, a0 * gy + ghist, rel)
 
     # ---- one step --------------------------------------------------------------------------------------
     def _err_norm(self, e, y):
@@ -554,7 +569,7 @@ class IntegrationResult:
     event: str | None = None
 
 
-def locate_event(stepper: BDF2, event: Event, t0, v0):
+def locate_event(stepper: VariableOrderBDF, event: Event, t0, v0):
     """Stop ``stepper`` exactly at the zero of ``event`` inside its last step (which started at t0 with value
     v0): the root of the dense output, then steps redone to it and refined by secant updates."""
     t1 = stepper.t
@@ -581,7 +596,7 @@ def locate_event(stepper: BDF2, event: Event, t0, v0):
     return True
 
 
-def interpolate_event(stepper: BDF2, event: Event, t0, v0):
+def interpolate_event(stepper: VariableOrderBDF, event: Event, t0, v0):
     """Time of the zero of ``event`` inside the last step (which started at t0 with value v0), on the dense output,
     leaving the step as it is (for events that change no equation: a record, not a restart)."""
     t1 = stepper.t
@@ -631,7 +646,7 @@ class EventSet:
                 self.armed[j] = abs(v) > e.tol
         return fired
 
-    def locate(self, stepper: BDF2, j, t0):
+    def locate(self, stepper: VariableOrderBDF, j, t0):
         """Stop ``stepper`` at the zero of event j inside its last step (from t0); the values are then those at
         the located point, and event j, on its zero, is disarmed. False if the zero could not be reached."""
         if not locate_event(stepper, self.events[j], t0, self.before[j]):
@@ -648,9 +663,9 @@ class EventSet:
 def integrate(problem, t0, y0, t_end, *, events=(), callback=None, **options):
     """Integrate from (t0, y0) (consistent) to t_end; stop at the first event or a callback's string.
 
-    ``options`` go to ``BDF2``. ``callback(stepper)`` is called on every accepted point.
+    ``options`` go to ``VariableOrderBDF``. ``callback(stepper)`` is called on every accepted point.
     """
-    stepper = BDF2(problem, t0, y0, **options)
+    stepper = VariableOrderBDF(problem, t0, y0, **options)
     watched = EventSet(events, t0, stepper.y)
     status, message, name = "t_end", "reached t_end", None
     while stepper.t < t_end * (1 - 1e-15) - 1e-300:
