@@ -42,6 +42,7 @@ import yaml  # noqa: E402
 
 from elastocap.config import resolve_case  # noqa: E402
 from elastocap.dynamics import codegen  # noqa: E402
+from elastocap.dynamics.contact_model import FilmParameters  # noqa: E402
 from elastocap.dynamics.problem import ElastocapillaryProblem, _Compiled, early_state  # noqa: E402
 from elastocap.dynamics.simulate import simulate  # noqa: E402
 from elastocap.studies.dynamic_map import map_points, run_point  # noqa: E402
@@ -65,7 +66,7 @@ def build(n_nodes, generated, regime="I", film=True):
 
 def per_call(fns, n_nodes, calls):
     """Microseconds per call of each function at the early state of a film problem."""
-    problem = ElastocapillaryProblem(30.0, 2.0, k=0.006, n_nodes=n_nodes, film=(0.01, 1.0))
+    problem = ElastocapillaryProblem(30.0, 2.0, k=0.006, n_nodes=n_nodes, film=FilmParameters(0.01, 1.0))
     y = early_state(problem, 1e-3)
     gdot = np.zeros(problem.m)
     args = {"residual": (y, gdot, problem.p), "linearise": (y, gdot, problem.p), "g": (y,),

@@ -161,6 +161,7 @@ def idas(cases, t_ends):
     import numpy as np
 
     from elastocap.dynamics.layout import StateLayout
+    from elastocap.dynamics.contact_model import FilmParameters
     from elastocap.dynamics.problem import ElastocapillaryProblem, _equations
     from elastocap.dynamics.simulate import early_state
     from elastocap.rigid import time_to_reach
@@ -177,7 +178,7 @@ def idas(cases, t_ends):
         ode = ca.vertcat(-ca.substitute(R["mass"], gdot, rates), zmdot)
         others = [key for key in R if key not in ("mass", "tanner")]
         alg = ca.vertcat(*[R[key] for key in others], g - x)
-        problem = ElastocapillaryProblem(c["E"], c["B"], k=c["k"], n_nodes=n, film=(c["delta"], c["E"]))
+        problem = ElastocapillaryProblem(c["E"], c["B"], k=c["k"], n_nodes=n, film=FilmParameters(c["delta"], c["E"]))
         y0 = early_state(problem, 1e-3)
         T0 = time_to_reach(1e-3, c["E"], c["B"], c["k"])
         F = ca.integrator("F", "idas", {"x": x, "z": y, "p": p, "ode": ode, "alg": alg}, T0, t_ends[name],

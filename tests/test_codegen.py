@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from elastocap.dynamics import codegen
+from elastocap.dynamics.contact_model import FilmParameters
 from elastocap.dynamics.linalg import BorderedBandedLU, SingularMatrix
 from elastocap.dynamics.native import NativeLU, NativeNewton
 from elastocap.dynamics.problem import ElastocapillaryProblem, _Compiled
@@ -146,7 +147,7 @@ def test_compiled_factorisation_equals_lapack(regime, film, cache, monkeypatch):
     monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
     monkeypatch.setenv(codegen.ENV_SWITCH, "all")
     problem = ElastocapillaryProblem(20.0, 2.0, k=0.01, n_nodes=N_NODES, regime=regime,
-                                     film=(0.01, 1.0) if film else None)
+                                     film=FilmParameters(0.01, 1.0) if film else None)
     assert problem.iterations is not None
     y = problem.plate_state(0.3, np.linspace(-1.0, -3.0, problem.layout.n_nodes))
     A, Bm = problem.linearise(0.0, y, np.zeros(problem.m))

@@ -12,6 +12,7 @@ from helpers import FIG4C, classical_zhat, rounds_to
 from elastocap import params
 from elastocap.analysis.primitives import first_crossing
 from elastocap.dynamics.contact import interior_minimum
+from elastocap.dynamics.contact_model import FilmParameters
 from elastocap.dynamics.layout import StateLayout, tip_graded_nodes
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.simulate import simulate
@@ -66,7 +67,7 @@ def test_early_times_profile_eq_4_1_and_sqrt_law():
 
 
 @pytest.mark.parametrize("regime", ["I", "II", "III"])
-@pytest.mark.parametrize("film", [None, (0.05, 12.0)])
+@pytest.mark.parametrize("film", [None, FilmParameters(0.05, 12.0)])
 def test_newton_matrix_is_the_derivative_of_the_residual(regime, film):
     """The automatic-differentiation Jacobian against central differences of the residual, in every regime."""
     if film is not None and regime != "I":

@@ -29,9 +29,11 @@ functions whose zeros are the label changes (records, not restarts).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
+from elastocap.dynamics.contact_model import FilmParameters
 from elastocap.dynamics.layout import State
 from elastocap.dynamics.problem import ElastocapillaryProblem
 from elastocap.dynamics.status import RunStatus
@@ -44,6 +46,14 @@ approach without bound (the time to close a smooth minimum diverges), so a gap, 
 
 
 
+class RegimeLabel(NamedTuple):
+    """The regime label of a state (the sharp model's regime; a film state's sharp label, ``film_regime``) and
+    its contact length ``zc``."""
+
+    regime: str
+    zc: float
+
+
 @dataclass(frozen=True)
 class NextRegime:
     """Outcome of a regime event that switches the sharp model to ``regime`` ("I", "II" or "III")."""
@@ -51,11 +61,11 @@ class NextRegime:
     regime: str
 
 
-def film_parameters(E, delta, amplitude):
-    """(delta, amplitude) of the film model; the amplitude defaults to E (the capillary pressure scale)."""
+def film_parameters(E, delta, amplitude) -> FilmParameters:
+    """The ``FilmParameters`` of a film run; the amplitude defaults to E (the capillary pressure scale)."""
     if delta is None or not (delta > 0):
         raise ValueError("contact='film' needs a film thickness delta > 0")
-    return float(delta), float(E if amplitude is None else amplitude)
+    return FilmParameters(float(delta), float(E if amplitude is None else amplitude))
 
 
 def interior_minimum(state: State) -> float:
@@ -138,7 +148,7 @@ def film_regime(state: State, delta: float, factor: float):
     (delta / zc^3)^(1/3)). zc is where H first exceeds factor * delta (linear between nodes).
     """
     label, zc, _ = film_zone(state, delta, factor)
-    return label, zc
+    return RegimeLabel(label, zc)
 
 
 def film_zone(state: State, delta: float, factor: float):
@@ -178,14 +188,14 @@ class FilmLabels:
             return self._values
         tip = float(y[self._tip])
         if tip > self.gap:
-            self._y, self._values = y, (tip - self.gap, 1.0, ("I", 0.0))
+            self._y, self._values = y, (tip - self.gap, 1.0, RegimeLabel("I", 0.0))
             return self._values
         label, zc, zone = film_zone(self.layout.unpack(y), self.delta, self.factor)
-        self._y, self._values = y, (tip - self.gap, zone, (label, zc))
+        self._y, self._values = y, (tip - self.gap, zone, RegimeLabel(label, zc))
         return self._values
 
     def label(self, y):
-        """(label, zc) of the state y."""
+        """The ``RegimeLabel`` of the state y."""
         return self._evaluate(y)[2]
 
     def events(self):
@@ -194,13 +204,13 @@ class FilmLabels:
                 Event(lambda t, y: self._evaluate(y)[1], direction=0.0, name="film_zone", tol=1e-12)]
 
     def across(self, name, value_before, state: State):
-        """The (label, zc) just past a located zero of the label event ``name`` (the located state may sit a
+        """The ``RegimeLabel`` just past a located zero of the label event ``name`` (the located state may sit a
         rounding error short of it): the side the event function crossed to decides."""
         if name == "film_tip":
             if value_before < 0:
-                return "I", 0.0
+                return RegimeLabel("I", 0.0)
             return film_regime(state, self.delta, self.factor * (1 + 1e-9))
         label, zc = film_regime(state, self.delta, self.factor)
         if label == "I":
-            return label, zc
-        return ("III", zc) if value_before > 0 else ("II", 0.0)
+            return RegimeLabel(label, zc)
+        return RegimeLabel("III", zc) if value_before > 0 else RegimeLabel("II", 0.0)

@@ -16,7 +16,7 @@ import numpy as np
 from elastocap.dynamics.layout import N_FIELDS
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix, band_storage
 
-_SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "film", "max_newton",
+_SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "with_film", "max_newton",
           "n_groups", "n_rg")
 _REALS = ("a0", "damping", "tol", "slow_factor")
 _ARRAYS = ("lu", "piv", "X", "A21", "schur_inverse", "ghist", "p", "abs_A_by_group", "rg_rows", "rg_cols", "abs_Rg")
@@ -85,7 +85,7 @@ class NativeNewton:
         self._rg = [np.ascontiguousarray(a, dtype=np.int64) for a in problem.gdot_pattern_entries()]
         self._data = NewtonData(n=lay.size, nb=banded.nb, k=banded.k, kl=banded.kl, ku=banded.ku, ldab=banded.ldab,
                                 m=problem.m, izm=lay.izm, izc=-1 if lay.izc is None else lay.izc,
-                                n_nodes=lay.n_nodes, n_fields=N_FIELDS, film=problem.film is not None,
+                                n_nodes=lay.n_nodes, n_fields=N_FIELDS, with_film=problem.film is not None,
                                 n_groups=problem.n_groups, n_rg=self._rg[0].size, p=self._p.ctypes.data,
                                 rg_rows=self._rg[0].ctypes.data, rg_cols=self._rg[1].ctypes.data)
         self._pointer = ctypes.byref(self._data)

@@ -25,7 +25,7 @@
 
 typedef struct {
     long long n, nb, k, kl, ku, ldab, m;
-    long long izm, izc, n_nodes, n_fields, film;
+    long long izm, izc, n_nodes, n_fields, with_film;
     long long max_newton, n_groups, n_rg;
     double a0, damping, tol, slow_factor;
     const double *lu;             /* dgbtrf factors, column-major ldab x nb */
@@ -244,7 +244,7 @@ static int admissible(const elastocap_newton_data *d, const double *y) {
     if (!(zc < zm && zm < 1.0) || zc < -1e-12) return 0;
     const long long f = d->n_fields, nn = d->n_nodes;
     double least = INFINITY;
-    if (d->film) {
+    if (d->with_film) {
         for (long long i = 0; i < nn; ++i) least = y[i * f] < least ? y[i * f] : least;
     } else {
         for (long long i = 0; i + 1 < nn; ++i) {

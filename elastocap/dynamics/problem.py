@@ -51,6 +51,7 @@ import casadi as ca
 import numpy as np
 
 from elastocap.dynamics import codegen
+from elastocap.dynamics.contact_model import FilmParameters
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern, band_storage
 from elastocap.dynamics.native import NativeNewton
@@ -94,7 +95,7 @@ def _row_order(N, regime):
     return [name for name, _, _ in groups] + border, rows, np.concatenate([order, start + np.arange(len(border))])
 
 
-def _equations(lay: StateLayout, film: bool, y, gdot, p):
+def _equations(lay: StateLayout, with_film: bool, y, gdot, p):
     """Residual groups (name -> column expression), the conserved quantities g, and diagnostics.
 
     ``p = [E, B, k, delta, amplitude]``. Works on CasADi SX symbols.
@@ -118,7 +119,7 @@ def _equations(lay: StateLayout, film: bool, y, gdot, p):
     r = dS[0] / dS[1]
     tip_pressure = P[1] - r * (P[2] - P[1])
     P_load = ca.vertcat(tip_pressure, P[1:])
-    q = P_load + disjoining_pressure(H, delta, amp) if film else P_load
+    q = P_load + disjoining_pressure(H, delta, amp) if with_film else P_load
     qa, qb = q[:-1], q[1:]
     Va, Ma, sa = V[:-1], M[:-1], sl[:-1]
     h2 = h * h
@@ -158,7 +159,7 @@ def _equations(lay: StateLayout, film: bool, y, gdot, p):
     content[0] += L * dS[0] * (3.0 * H[0] + H[1]) / 8.0
     g = ca.vertcat(content, zm, *([zc] if lay.izc is not None else []))
     diagnostics = ca.vertcat(tip_flux, ca.sum1(content), L * ca.dot(weights, H),
-                             L * ca.dot(weights, disjoining_pressure(H, delta, amp)) if film else 0.0)
+                             L * ca.dot(weights, disjoining_pressure(H, delta, amp)) if with_film else 0.0)
     return R, g, diagnostics
 
 
@@ -187,13 +188,13 @@ class _Compiled:
     generated C (``elastocap.dynamics.codegen``) where a compiler is found; the others, and all by default,
     go through CasADi's interpreter."""
 
-    def __init__(self, regime, n_nodes, film, generated=()):
+    def __init__(self, regime, n_nodes, with_film, generated=()):
         self.layout = lay = StateLayout(n_nodes, regime)
         y = ca.SX.sym("y", lay.size)
         m = lay.N + (2 if regime == "III" else 1)
         gdot = ca.SX.sym("gdot", m)
         p = ca.SX.sym("p", 5)
-        R, g, diagnostics = _equations(lay, film, y, gdot, p)
+        R, g, diagnostics = _equations(lay, with_film, y, gdot, p)
         self.names, self.rows, order = _row_order(lay.N, regime)
         R_natural = ca.vertcat(*[R[name] for name in self.names])
         R_banded = R_natural[order.tolist()]
@@ -220,7 +221,7 @@ class _Compiled:
         self.generated = ()
         self.newton = None
         if chosen:
-            key = f"elastocap_{regime}_{n_nodes}_{'film' if film else 'sharp'}_"
+            key = f"elastocap_{regime}_{n_nodes}_{'film' if with_film else 'sharp'}_"
             native = codegen.compile_functions(chosen, key)
             if native is not None:
                 self.newton = native.pop("newton", None)
@@ -237,22 +238,22 @@ class _Compiled:
         return _Buffered(self._diagnostics.map(DIAGNOSTICS_BATCH, "serial"))
 
 
-def compiled(regime: str, n_nodes: int, film: bool) -> _Compiled:
-    return _cached(regime, n_nodes, film, codegen.generated())
+def compiled(regime: str, n_nodes: int, with_film: bool) -> _Compiled:
+    return _cached(regime, n_nodes, with_film, codegen.generated())
 
 
 @functools.lru_cache(maxsize=16)
-def _cached(regime, n_nodes, film, generated) -> _Compiled:
-    return _Compiled(regime, n_nodes, film, generated)
+def _cached(regime, n_nodes, with_film, generated) -> _Compiled:
+    return _Compiled(regime, n_nodes, with_film, generated)
 
 
 class ElastocapillaryProblem:
     """Residual, conserved quantities and Newton matrix of one regime (module docstring).
 
-    ``film`` is ``(delta, amplitude)`` for the film model (regime-I end conditions only) or None.
+    ``film`` is the ``contact_model.FilmParameters`` of the film model (regime-I end conditions only) or None.
     """
 
-    def __init__(self, E, B, k=0.0, n_nodes=81, regime="I", film=None):
+    def __init__(self, E, B, k=0.0, n_nodes=81, regime="I", film: FilmParameters | None = None):
         if film is not None and regime != "I":
             raise ValueError("the film model uses the regime-I end conditions only")
         self.E, self.B, self.k = float(E), float(B), float(k)
@@ -280,7 +281,7 @@ class ElastocapillaryProblem:
         if lay.izc is not None:
             group[cols == lay.izc] = N_FIELDS + 2
         self._row_group = self.pattern.rows * N_GROUPS + group
-        delta, amp = film if film is not None else (0.0, 0.0)
+        delta, amp = (film.delta, film.amplitude) if film is not None else (0.0, 0.0)
         self.p = np.array([self.E, self.B, self.k, delta, amp])
         self.n_groups = N_GROUPS
         self.iterations = NativeNewton(self._fn.newton, self) if self._fn.newton is not None else None

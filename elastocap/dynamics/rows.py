@@ -68,24 +68,24 @@ def interpolate(rows):
             r.nodes = r.states = None
 
 
-def complete(rows, label_of, film: bool):
+def complete(rows, label_of, with_film: bool):
     """``rows`` with every ``PendingRow`` replaced by its dict (``InterpolatedRow`` states evaluated first);
     ``label_of(problem, y)`` labels the rows recorded without one."""
     interpolate(rows)
     out, group = [], []
     for row in rows:
         if not (isinstance(row, PendingRow) and (not group or row.problem is group[0].problem)):
-            out.extend(_complete_group(group, label_of, film))
+            out.extend(_complete_group(group, label_of, with_film))
             group = []
         if isinstance(row, PendingRow):
             group.append(row)
         else:
             out.append(row)
-    out.extend(_complete_group(group, label_of, film))
+    out.extend(_complete_group(group, label_of, with_film))
     return out
 
 
-def _complete_group(group, label_of, film):
+def _complete_group(group, label_of, with_film):
     if not group:
         return []
     problem = group[0].problem
@@ -101,7 +101,7 @@ def _complete_group(group, label_of, film):
         regime, zc = r.label or label_of(problem, r.y)
         inflow, content, volume, film_force = diagnostics[j].tolist()
         row = dict(T=r.T, zm=zm[j], zc=zc, h_tip=h_tip[j], h_min=h_min[j], regime=regime,
-                   tip_force=film_force if film else reaction(problem, r.y), theta_d=theta_d[j], volume=volume,
+                   tip_force=film_force if with_film else reaction(problem, r.y), theta_d=theta_d[j], volume=volume,
                    inflow=inflow if r.gdot is not None else r.zmdot, cell_volume=content, dzm_dT=r.zmdot,
                    newton_residual=r.residual, status="ok", source=r.source)
         if r.overrides:

@@ -25,10 +25,12 @@ import functools
 import math
 import time
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
-from elastocap.dynamics.contact import FilmLabels, film_parameters, reaction, regime_events, switch_state
+from elastocap.dynamics.contact import (FilmLabels, RegimeLabel, film_parameters, reaction, regime_events,
+                                        switch_state)
 from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
@@ -57,6 +59,22 @@ steps it takes (a state is 3-7 KB at 41-81 nodes)."""
 
 _LABEL, _ROW, _PROFILE = 0, 1, 2
 """What falls inside a step (``Run._inside_step``), in the order handled at equal times."""
+
+
+class _Crossing(NamedTuple):
+    """A film label event that fired in a step: its ``name`` and its value at the step's start."""
+
+    name: str
+    value_before: float
+
+
+class _Mark(NamedTuple):
+    """Something that falls inside a step at ``T``: a ``kind`` (``_LABEL``, ``_ROW``, ``_PROFILE``) and, for a
+    label change, its ``_Crossing``."""
+
+    T: float
+    kind: int
+    crossing: _Crossing | None
 
 STEPPER_ORDER = 5
 """Highest order of the variable-order BDF stepper (``stepper.VariableOrderBDF`` with ``max_order``; 2 is plain BDF2)."""
@@ -163,8 +181,8 @@ class Run:
         self.film_contact_factor = options.film_contact_factor
         self.film_labels = None
         self.parameters = {**options.as_dict(), "E": self.E, "B": self.B, "k": self.k, "contact": contact,
-                           "delta": self.film[0] if self.film else None,
-                           "film_amplitude": self.film[1] if self.film else None}
+                           "delta": self.film.delta if self.film is not None else None,
+                           "film_amplitude": self.film.amplitude if self.film is not None else None}
         self.profile_times = profile_times
         self.analytic_rows = analytic_rows
         self.rows, self.profiles, self.events = [], [], []
@@ -179,9 +197,9 @@ class Run:
         self.cpu_start = time.process_time()
 
     # ---- recording -----------------------------------------------------------------------------------
-    def _labels(self, problem, y):
+    def _labels(self, problem, y) -> RegimeLabel:
         if self.film is None:
-            return problem.regime, float(problem.unpack(y).zc)
+            return RegimeLabel(problem.regime, float(problem.unpack(y).zc))
         return self.film_labels.label(y)
 
     def _record(self, problem, y, T, gdot, residual, label=None, source="numeric"):
@@ -266,8 +284,8 @@ class Run:
         if self.analytic_rows:
             self._analytic_rows(zm0, T0)
         problem = ElastocapillaryProblem(E, B, k=k, n_nodes=o.n_nodes, regime="I", film=self.film)
-        if self.film:
-            self.film_labels = FilmLabels(problem, self.film[0], self.film_contact_factor)
+        if self.film is not None:
+            self.film_labels = FilmLabels(problem, self.film.delta, self.film_contact_factor)
         try:
             y = early_state(problem, zm0)
         except (ValueError, RuntimeError, ArithmeticError) as exc:
@@ -317,7 +335,7 @@ class Run:
         """The events of a regime, as an ``EventSet`` at (T, y), and their outcomes: ``contact.regime_events``'
         (a ``NextRegime`` or a terminal ``RunStatus``), then the film's label events (outcome None)."""
         ended = regime_events(problem)
-        labels = self.film_labels.events() if self.film else []
+        labels = self.film_labels.events() if self.film is not None else []
         return EventSet([e for e, _ in ended] + labels, T, y), [o for _, o in ended] + [None] * len(labels)
 
     def _regime(self, problem, stepper, watched, pending):
@@ -345,7 +363,7 @@ class Run:
             zmdot = self._record_step(problem, stepper, pending)
             self.last_state = (problem, stepper.y, stepper.t)
             if self.monitor is not None and self.monitor(stepper.t, self.counters["n_steps"] + stepper.n_steps,
-                                                         self.label if self.film else problem.regime):
+                                                         self.label if self.film is not None else problem.regime):
                 return RunStatus.INTERRUPTED, f"interrupted at T={stepper.t:.6g}"
             if ended:
                 return self._regime_end(problem, stepper, events.events[ended[0]], outcomes[ended[0]])
@@ -361,9 +379,9 @@ class Run:
         while pending and T >= pending[0]:
             pending.pop(0)
             self._profile(problem, y, T)
-        if self.film is not None and label[0] != self.label:
-            kind = f"{self.label}->{label[0]}"
-            self.label = label[0]
+        if self.film is not None and label.regime != self.label:
+            kind = f"{self.label}->{label.regime}"
+            self.label = label.regime
             self._event(kind, problem, y, T)
         return zmdot
 
@@ -417,16 +435,16 @@ class Run:
         row with the label of the side it crossed to and an event; the rows due on the log grid
         ``(1 + row_spacing_rel)^j``; and the profiles due (popped from ``pending``), each with a row at its time."""
         T = stepper.t
-        marks = [(interpolate_event(stepper, e, t_old, v0), _LABEL, (e.name, v0)) for e, v0 in crossings]
-        marks += [(t, _ROW, None) for t in self._row_times(t_old, T)]
+        marks = [_Mark(interpolate_event(stepper, e, t_old, v0), _LABEL, _Crossing(e.name, v0)) for e, v0 in crossings]
+        marks += [_Mark(t, _ROW, None) for t in self._row_times(t_old, T)]
         while pending and pending[0] < T:
-            marks.append((max(pending.pop(0), t_old), _PROFILE, None))
-        marks = [m for m in marks if m[0] < T]
+            marks.append(_Mark(max(pending.pop(0), t_old), _PROFILE, None))
+        marks = [m for m in marks if m.T < T]
         if not marks:
             return
         nodes, states = stepper.interpolant()
         dense = None
-        for te, kind, crossing in sorted(marks, key=lambda m: (m[0], m[1])):
+        for te, kind, crossing in sorted(marks, key=lambda m: (m.T, m.kind)):
             if kind == _ROW:
                 if self._last_T() != te:
                     self._append(InterpolatedRow(problem, nodes, states, te))
@@ -440,12 +458,12 @@ class Run:
                     self._record(problem, ye, te, gdot, np.nan, source="interpolated")
                 self._profile(problem, ye, te)
                 continue
-            label = self.film_labels.across(crossing[0], crossing[1], problem.unpack(ye))
-            if label[0] == self.label:
+            label = self.film_labels.across(crossing.name, crossing.value_before, problem.unpack(ye))
+            if label.regime == self.label:
                 continue
             self._record(problem, ye, te, gdot, np.nan, label, source="interpolated")
-            self._event(f"{self.label}->{label[0]}", problem, ye, te, label)
-            self.label = label[0]
+            self._event(f"{self.label}->{label.regime}", problem, ye, te, label)
+            self.label = label.regime
 
     def _row_times(self, t0, t1):
         """The row grid's times strictly inside (t0, t1): (1 + row_spacing_rel)^j; none in a step no longer than
