@@ -80,7 +80,7 @@ try:
     from elastocap.studies.dynamic_map import map_points, run_point
 except ImportError:   # the baseline's map module sat at the package top
     from elastocap.dynamic_map import map_points, run_point
-from elastocap.dynamics.options import DEFAULTS
+from elastocap.dynamics.options import DEFAULT_SOLVER
 cfg = yaml.safe_load(open(sys.argv[1]))
 m = cfg["dynamics"]["map"]
 try:
@@ -88,8 +88,8 @@ try:
     m = MapOptions.from_section(m)
     options = m.solver_options(cfg["dynamics"]["solver"])
 except ImportError:   # the baseline: the section as a mapping, the map's n_nodes and rtol over dynamics.solver
-    solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULTS.names()}
-    options = DEFAULTS.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
+    solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULT_SOLVER.names()}
+    options = DEFAULT_SOLVER.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
 points = map_points(m)
 try:   # as the map jobs choose (workflow/scripts/dynamics_map_chunk.py); the baseline has no generated C
     from elastocap.dynamics import codegen

@@ -18,7 +18,7 @@ import time
 from . import __version__, inputs, params
 from .dynamics.api import simulate
 from .dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DEFAULT_DELTA
-from .dynamics.options import DEFAULTS
+from .dynamics.options import DEFAULT_SOLVER
 from .params import parameters
 from .statics.api import equilibria
 
@@ -282,22 +282,22 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--zm0", type=checked(P["zm0"]), default=None,
                    help="start height in units of l (default 1e-3, lowered to 0.3/E for E > 300 so that the "
                         "early-time profile fits)")
-    r.add_argument("--t-end", type=checked(P["t_end"]), default=DEFAULTS.t_end,
-                   help=f"safety bound on T, units of tau_ve (default {DEFAULTS.t_end:g}; runs stop at a "
+    r.add_argument("--t-end", type=checked(P["t_end"]), default=DEFAULT_SOLVER.t_end,
+                   help=f"safety bound on T, units of tau_ve (default {DEFAULT_SOLVER.t_end:g}; runs stop at a "
                         "verified rest)")
-    r.add_argument("--n-nodes", type=checked(P["n_nodes"]), default=DEFAULTS.n_nodes,
-                   help=f"grid nodes on the wet part (default {DEFAULTS.n_nodes})")
-    r.add_argument("--rtol", type=checked(P["rtol"]), default=DEFAULTS.rtol,
+    r.add_argument("--n-nodes", type=checked(P["n_nodes"]), default=DEFAULT_SOLVER.n_nodes,
+                   help=f"grid nodes on the wet part (default {DEFAULT_SOLVER.n_nodes})")
+    r.add_argument("--rtol", type=checked(P["rtol"]), default=DEFAULT_SOLVER.rtol,
                    help=f"local error tolerance of the variable-order BDF stepper (orders 1-5; default "
-                        f"{DEFAULTS.rtol:g})")
-    r.add_argument("--steady-tol", type=checked(P["steady_tol"]), default=DEFAULTS.steady_tol,
+                        f"{DEFAULT_SOLVER.rtol:g})")
+    r.add_argument("--steady-tol", type=checked(P["steady_tol"]), default=DEFAULT_SOLVER.steady_tol,
                    help=f"rest test: T |dZm/dT| below this while T doubles, then the end state is checked "
-                        f"against the statics (default {DEFAULTS.steady_tol:g})")
-    r.add_argument("--max-steps", type=checked(P["max_steps"]), default=DEFAULTS.max_steps,
-                   help=f"stop (status max_steps, exit 1) after this many steps (default {DEFAULTS.max_steps})")
-    r.add_argument("--max-cpu-s", type=checked(P["max_cpu_s"]), default=DEFAULTS.max_cpu_s,
+                        f"against the statics (default {DEFAULT_SOLVER.steady_tol:g})")
+    r.add_argument("--max-steps", type=checked(P["max_steps"]), default=DEFAULT_SOLVER.max_steps,
+                   help=f"stop (status max_steps, exit 1) after this many steps (default {DEFAULT_SOLVER.max_steps})")
+    r.add_argument("--max-cpu-s", type=checked(P["max_cpu_s"]), default=DEFAULT_SOLVER.max_cpu_s,
                    help=f"stop (status max_cpu, exit 1) after this much CPU time in s (default "
-                        f"{DEFAULTS.max_cpu_s:g})")
+                        f"{DEFAULT_SOLVER.max_cpu_s:g})")
     r.add_argument("--quiet", action="store_true", help="no progress line (none is shown off a terminal either)")
     r.add_argument("--out", required=True, help="trajectory file (.csv or .parquet)")
     r.set_defaults(func=_cmd_simulate, prog="elastocap simulate")

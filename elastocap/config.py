@@ -273,7 +273,7 @@ def resolve_case(case: dict, solver: dict) -> tuple[dict, SolverOptions]:
     else ``solver``'s, else ``dynamics.contact_model``'s; ``delta`` and ``film_amplitude`` are None for sharp
     runs) and the scales if known. The options are ``solver`` (the
     ``dynamics.solver`` section) with the case's own ``t_end`` and ``n_nodes``, built here once; a setting
-    neither gives takes its default (``elastocap.dynamics.options.DEFAULTS``).
+    neither gives takes its default (``elastocap.dynamics.options.DEFAULT_SOLVER``).
 
     Dimensional cases go through `elastocap.params.parameters`; a dimensionless case has k given, or
     k = Gamma h0 / (3 E l) from tanner_gamma and aspect = h0/l.

@@ -13,7 +13,7 @@ import elastocap
 from conftest import subprocess_env
 from elastocap import cli, params
 from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
-from elastocap.dynamics.options import DEFAULTS
+from elastocap.dynamics.options import DEFAULT_SOLVER
 from elastocap.statics.branch import JSON_FIELDS
 from test_cli import cli as run_cli
 
@@ -110,7 +110,7 @@ def test_simulate_returns_the_solver_result_with_the_default_settings():
     assert result.trajectory["T"].iloc[-1] == pytest.approx(0.01, rel=1e-12)
     # Settings not given are the one set of defaults; those given are used.
     given = {"n_nodes": 21, "t_end": 0.01, "zm0": 1e-3}  # zm0 None: the paper's 1e-3 where it fits (E < 300)
-    for name, value in DEFAULTS.as_dict().items():
+    for name, value in DEFAULT_SOLVER.as_dict().items():
         assert result.parameters[name] == given.get(name, value), name
     assert result.parameters["contact"] == DEFAULT_CONTACT and result.parameters["delta"] == DEFAULT_DELTA
 

@@ -210,14 +210,14 @@ def test_solver_defaults_have_one_source():
     """dynamics.solver in the schema describes exactly SolverOptions and the physics defaults (contact model,
     film thickness), with the same defaults."""
     from elastocap.dynamics import contact_model
-    from elastocap.dynamics.options import DEFAULTS, SolverOptions
+    from elastocap.dynamics.options import DEFAULT_SOLVER, SolverOptions
 
     solver = SCHEMA["properties"]["dynamics"]["properties"]["solver"]["properties"]
     assert set(solver) == set(SolverOptions.names()) | set(contact_model.PHYSICS_KEYS)
     assert not set(SolverOptions.names()) & set(contact_model.PHYSICS_KEYS)
     physics = {"contact": contact_model.DEFAULT_CONTACT, "delta": contact_model.DEFAULT_DELTA}
     for name, spec in solver.items():
-        assert spec["default"] == (physics[name] if name in physics else getattr(DEFAULTS, name)), name
+        assert spec["default"] == (physics[name] if name in physics else getattr(DEFAULT_SOLVER, name)), name
     assert solver["contact"]["enum"] == list(contact_model.CONTACT_MODELS)
 
 

@@ -14,26 +14,26 @@ SCHEMA = load_schema(ROOT / "workflow/schemas/config.schema.yaml")["properties"]
 
 def test_analysis_defaults_are_the_schema_defaults():
     """The schema's analysis section describes exactly AnalysisOptions, with the same defaults."""
-    from elastocap.analysis.options import DEFAULTS, FINAL_VALUES, POWER_LAW_STAGES, AnalysisOptions
+    from elastocap.analysis.options import DEFAULT_ANALYSIS, FINAL_VALUES, POWER_LAW_STAGES, AnalysisOptions
 
     analysis = SCHEMA["analysis"]["properties"]
     assert set(analysis) == set(AnalysisOptions.names())
-    defaults = DEFAULTS.as_dict()
+    defaults = DEFAULT_ANALYSIS.as_dict()
     for name, spec in analysis.items():
         assert spec["default"] == defaults[name], name
     assert analysis["final_value"]["enum"] == list(FINAL_VALUES)
     assert analysis["power_law_windows"]["propertyNames"]["enum"] == list(POWER_LAW_STAGES)
-    assert AnalysisOptions.from_section({name: spec["default"] for name, spec in analysis.items()}) == DEFAULTS
+    assert AnalysisOptions.from_section({name: spec["default"] for name, spec in analysis.items()}) == DEFAULT_ANALYSIS
 
 
 def test_analysis_options_are_built_once_from_the_section():
-    from elastocap.analysis.options import DEFAULTS, AnalysisOptions
+    from elastocap.analysis.options import DEFAULT_ANALYSIS, AnalysisOptions
 
     options = AnalysisOptions.from_section({"t_prime_departure": 0.1, "fits": {"late": [0.3, 3.0]},
                                             "contact_gap": None, "plateau_exponent": None})
     assert options.t_prime_departure == 0.1 and dict(options.fits) == {"late": (0.3, 3.0)}
-    assert options.plateau_exponent == DEFAULTS.plateau_exponent and options.contact_gap is None
-    assert AnalysisOptions.from_section(options) is options and AnalysisOptions.from_section(None) == DEFAULTS
+    assert options.plateau_exponent == DEFAULT_ANALYSIS.plateau_exponent and options.contact_gap is None
+    assert AnalysisOptions.from_section(options) is options and AnalysisOptions.from_section(None) == DEFAULT_ANALYSIS
     with pytest.raises(ValueError, match=r"analysis\.t_star_fractoin"):
         AnalysisOptions.from_section({"t_star_fractoin": 0.9})
     with pytest.raises(ValueError, match="final_value"):
@@ -75,36 +75,36 @@ def test_map_and_boundary_defaults_are_the_schema_defaults():
     """dynamics.map and its boundaries in the schema describe exactly MapOptions and BoundaryOptions, with the
     same defaults; the map's contact physics defaults are dynamics.contact_model's."""
     from elastocap.dynamics import contact_model
-    from elastocap.studies.options import DEFAULTS, BoundaryOptions, MapOptions
+    from elastocap.studies.options import DEFAULT_MAP, BoundaryOptions, MapOptions
 
     section = SCHEMA["dynamics"]["properties"]["map"]
     spec = section["properties"]
     assert set(spec) == set(f.name for f in dataclasses.fields(MapOptions))
-    defaults = DEFAULTS.as_dict()
+    defaults = DEFAULT_MAP.as_dict()
     for name, value in spec.items():
         if name != "boundaries":
             assert value["default"] == defaults[name], name
-    assert (DEFAULTS.contact, DEFAULTS.delta) == (contact_model.DEFAULT_CONTACT, contact_model.DEFAULT_DELTA)
+    assert (DEFAULT_MAP.contact, DEFAULT_MAP.delta) == (contact_model.DEFAULT_CONTACT, contact_model.DEFAULT_DELTA)
     assert spec["contact"]["enum"] == list(contact_model.CONTACT_MODELS)
     boundaries = spec["boundaries"]["properties"]
     assert set(boundaries) == set(f.name for f in dataclasses.fields(BoundaryOptions))
     for name, value in boundaries.items():
         assert value["default"] == defaults["boundaries"][name], name
-    assert MapOptions.from_section(section["default"]) == DEFAULTS
-    assert MapOptions.from_section({"boundaries": spec["boundaries"]["default"]}) == DEFAULTS
+    assert MapOptions.from_section(section["default"]) == DEFAULT_MAP
+    assert MapOptions.from_section({"boundaries": spec["boundaries"]["default"]}) == DEFAULT_MAP
 
 
 def test_map_options_are_built_once_from_the_section():
-    from elastocap.studies.options import DEFAULTS, MapOptions
+    from elastocap.studies.options import DEFAULT_MAP, MapOptions
 
     options = MapOptions.from_section({"grid": {"E": {"min": 2.0, "max": 60.0, "n": 3},
                                                 "B": {"min": 1.5, "max": 4.0, "n": 2, "spacing": "linear"}},
                                        "n_nodes": 21, "boundaries": {"extra_B": [3.0], "rel_tol": 0.01}})
     E, B = options.grid.points()
     assert E.size == 6 and B[-1] == 4.0 and options.boundaries.extra_B == (3.0,)
-    assert options.boundaries.chunks == DEFAULTS.boundaries.chunks and options.rtol == DEFAULTS.rtol
+    assert options.boundaries.chunks == DEFAULT_MAP.boundaries.chunks and options.rtol == DEFAULT_MAP.rtol
     solver = options.solver_options({"rtol": 1e-6, "max_steps": 7, "contact": "sharp", "delta": 0.02})
-    assert (solver.n_nodes, solver.rtol, solver.max_steps) == (21, DEFAULTS.rtol, 7)
+    assert (solver.n_nodes, solver.rtol, solver.max_steps) == (21, DEFAULT_MAP.rtol, 7)
     for section, key in (({"gird": {}}, "dynamics.map.gird"),
                          ({"boundaries": {"reltol": 0.1}}, "dynamics.map.boundaries.reltol"),
                          ({"grid": {"E": {"min": 1, "max": 2, "n": 2, "spcing": "log"}}}, "dynamics.map.grid.E.spcing")):

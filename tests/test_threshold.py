@@ -5,8 +5,8 @@ import math
 
 import pytest
 
-from elastocap.dynamics.options import DEFAULTS
-from elastocap.studies.contact_threshold import Outcome, bisect_threshold, contact_threshold_curve
+from elastocap.dynamics.options import DEFAULT_SOLVER
+from elastocap.studies.contact_threshold import ContactOutcome, bisect_threshold, contact_threshold_curve
 from elastocap.studies.options import ContactThresholdOptions, ThresholdCheck
 
 
@@ -17,7 +17,7 @@ def fake(E_c, undecided=()):
     def probe(E):
         calls.append(E)
         decided = not any(math.isclose(E, u) for u in undecided)
-        return Outcome(B=2.0, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
+        return ContactOutcome(B=2.0, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
                        touched=decided and E > E_c, decided=decided, t_contact=math.nan, h_tip_min=0.1,
                        T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps", T_end=10.0,
                        zm_end=0.5, static_residual=0.0, static_distance=0.0, verified=decided, n_steps=1)
@@ -60,7 +60,7 @@ def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():
     """The 0.1 % bracket found at 41 nodes, every run to rest, holds at 81 nodes (check_status "same")."""
     threshold = ContactThresholdOptions(aspect=0.0072, tanner_gamma=60.0, E_range=(11.5, 12.5), rel_tol=1e-3,
                                         check=ThresholdCheck(B=(2.0,), n_nodes=81))
-    table, runs = contact_threshold_curve([2.0], threshold, DEFAULTS.updated(n_nodes=41, rtol=1e-6))
+    table, runs = contact_threshold_curve([2.0], threshold, DEFAULT_SOLVER.updated(n_nodes=41, rtol=1e-6))
     row = table.iloc[0]
     assert row["status"] == "ok" and row["E_above"] / row["E_below"] <= 1.001
     assert row["check_status"] == "same", row["check_reason"]

@@ -25,7 +25,7 @@ from elastocap import paper
 from elastocap.rigid import early_prefactor, early_prefactor_ode, early_prefactor_time, rigid_rise
 import json
 
-from elastocap.analysis.options import DEFAULTS
+from elastocap.analysis.options import DEFAULT_ANALYSIS
 from elastocap.analysis.primitives import Measure, fail, first_crossing, interpolate_zm, trajectory_arrays
 from elastocap.params import resolve_fluid
 
@@ -52,7 +52,7 @@ def collapse_alpha(T, E, k):
     return early_prefactor_ode(collapse_time(T, E, k))
 
 
-def departure_from_collapse(trajectory, E, B, k, tol=DEFAULTS.t_prime_departure):
+def departure_from_collapse(trajectory, E, B, k, tol=DEFAULT_ANALYSIS.t_prime_departure):
     """The first T at which a run's Zm / sqrt(2 E T) leaves alpha(t') by a relative ``tol`` (paper Fig. 5).
 
     The ratio r = Zm / (alpha(t') sqrt(2 E T)) is formed at every row with T > 0 and Zm > 0 (rows with

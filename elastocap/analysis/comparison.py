@@ -20,7 +20,7 @@ from elastocap import paper
 from elastocap.analysis.power_laws import TOL as PLATEAU_TOL
 from elastocap.analysis.film_thickness import spread
 from elastocap.analysis.measures import t_star
-from elastocap.analysis.options import DEFAULTS, AnalysisOptions
+from elastocap.analysis.options import DEFAULT_ANALYSIS, AnalysisOptions
 from elastocap.analysis.tanner_sensitivity import SIMILAR_TOL, verdict as tanner_verdict
 from elastocap.grids import nearest_in_log, rows_at_nearest_B
 from elastocap.rigid import early_prefactor, early_prefactor_time, rigid_rise
@@ -496,7 +496,7 @@ def _fig4_values(measures, fig4_cases):
 
 def computed_values(*, regime_map, example_profiles, edge_exponents, measures, fig6_case, examples,
                     fig4_cases=(), contact_threshold=None, conventions=None, power_laws=None, t_prime_fits=None,
-                    film_thickness=None, edge=None, analysis: AnalysisOptions = DEFAULTS,
+                    film_thickness=None, edge=None, analysis: AnalysisOptions = DEFAULT_ANALYSIS,
                     default_delta=None, touching_case=None, t_prime_exponent=None,
                     tanner_sensitivity=None, viscosity_collapse=None, fold_points=None):
     """id -> Computed(value, note, reason) for every row of PAPER (module docstring): the values of each figure

@@ -19,7 +19,7 @@ from scipy.special import stdtrit
 
 from elastocap import paper
 from elastocap.rigid import rigid_rise
-from elastocap.analysis.options import DEFAULTS
+from elastocap.analysis.options import DEFAULT_ANALYSIS
 from elastocap.analysis.primitives import Measure, fail, first_crossing, fit_scaling, trajectory_arrays
 
 DEPARTURES = (0.01, 0.05, 0.10)
@@ -32,8 +32,8 @@ PREFACTOR_COLUMNS = ["departure", "prefactor", "ci_low", "ci_high", "confidence"
                      "zm_over_lec", "zm_over_lec_ci_low", "zm_over_lec_ci_high", "reason"]
 
 
-def t_prime(trajectory, params, *, departure=DEFAULTS.t_prime_departure, rigid_zm=None,
-            t_min=DEFAULTS.t_prime_t_min):
+def t_prime(trajectory, params, *, departure=DEFAULT_ANALYSIS.t_prime_departure, rigid_zm=None,
+            t_min=DEFAULT_ANALYSIS.t_prime_t_min):
     """T': the first T at which Zm departs from the rigid-sheet rise by a relative amount ``departure``.
 
     The comparison is |Zm(T) - Zm_r(T)| / Zm_r(T) >= departure with Zm_r the rigid-sheet rise with the
@@ -71,7 +71,7 @@ def t_prime(trajectory, params, *, departure=DEFAULTS.t_prime_departure, rigid_z
     return Measure(value, note=note, details=dict(direction=direction, zm=zm_at))
 
 
-def t_prime_thresholds(trajectory, params, departures=DEPARTURES, *, t_min=DEFAULTS.t_prime_t_min):
+def t_prime_thresholds(trajectory, params, departures=DEPARTURES, *, t_min=DEFAULT_ANALYSIS.t_prime_t_min):
     """T' of one run at each relative departure in ``departures`` (paper Fig. 5 inset), as a table with
     ``THRESHOLD_COLUMNS``: T_prime (NaN with the reason when the run never departs by that much), whether
     the run departs above or below the rigid rise, Zm and zm / l_ec = Zm E^(1/4) at T', and T' E^(3/2)

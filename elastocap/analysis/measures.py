@@ -17,14 +17,14 @@ import pandas as pd
 
 from elastocap.analysis.primitives import Measure, fail, final_exponent, first_crossing, trajectory_arrays, \
     trajectory_exponent
-from elastocap.analysis.options import DEFAULTS
+from elastocap.analysis.options import DEFAULT_ANALYSIS
 from elastocap.rigid import rigid_rise
 
 CONTACT_REGIMES = ("II", "III")
 
 
-def t_star(trajectory, *, fraction=DEFAULTS.t_star_fraction, zm_final=None,
-           settled_exponent=DEFAULTS.settled_exponent, smoothing=DEFAULTS.exponent_smoothing):
+def t_star(trajectory, *, fraction=DEFAULT_ANALYSIS.t_star_fraction, zm_final=None,
+           settled_exponent=DEFAULT_ANALYSIS.settled_exponent, smoothing=DEFAULT_ANALYSIS.exponent_smoothing):
     """t* / tau_ve: the first T at which zm reaches ``fraction`` of its final value (paper §2.3).
 
     The final value is ``zm_final`` when given (e.g. the static equilibrium the run settles on);
@@ -102,8 +102,9 @@ def _below_intervals(T, n, level):
     return out
 
 
-def tau_wait(trajectory, *, plateau_exponent=DEFAULTS.plateau_exponent, settled_exponent=DEFAULTS.settled_exponent,
-             contact_gap=DEFAULTS.contact_gap, smoothing=DEFAULTS.exponent_smoothing, use_speed=True, run_status=""):
+def tau_wait(trajectory, *, plateau_exponent=DEFAULT_ANALYSIS.plateau_exponent,
+             settled_exponent=DEFAULT_ANALYSIS.settled_exponent, contact_gap=DEFAULT_ANALYSIS.contact_gap,
+             smoothing=DEFAULT_ANALYSIS.exponent_smoothing, use_speed=True, run_status=""):
     """tau_wait / tau_ve: the time the meniscus spends on plateaux after the sheets first touch (paper §5).
 
     Definition: with n(T) = d ln Zm / d ln T, a plateau is a maximal interval after the first contact

@@ -89,6 +89,6 @@ class AnalysisOptions:
         return out
 
 
-DEFAULTS = AnalysisOptions()
+DEFAULT_ANALYSIS = AnalysisOptions()
 
-__all__ = ["AnalysisOptions", "DEFAULTS", "DEFAULT_FITS", "FINAL_VALUES", "POWER_LAW_STAGES", "Windows"]
+__all__ = ["AnalysisOptions", "DEFAULT_ANALYSIS", "DEFAULT_FITS", "FINAL_VALUES", "POWER_LAW_STAGES", "Windows"]

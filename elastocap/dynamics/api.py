@@ -25,7 +25,7 @@ def simulate(E, B, *, k=None, contact=None, delta=None, film_amplitude=None, opt
 
     The numerical settings are ``options`` (a complete ``SolverOptions``, used whole) or, without it, keyword
     ``settings`` by name (``n_nodes``, ``rtol``, ``t_end``, ``zm0``, ``steady_tol``, ``max_steps``, ...; the
-    rest ``elastocap.dynamics.options.DEFAULTS``'), ``profile_times`` asks for the sheet profiles at given
+    rest ``elastocap.dynamics.options.DEFAULT_SOLVER``'), ``profile_times`` asks for the sheet profiles at given
     times, and ``analytic_rows=False`` leaves out the rows of the rigid rise before the start. ``monitor``, if
     given, is called as ``monitor(T, n_steps, regime)`` after every accepted step; a true return ends the run with
     status ``interrupted`` and its rows so far (the CLI's progress line and Ctrl-C).

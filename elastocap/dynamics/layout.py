@@ -17,9 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from elastocap.model import REGIMES
+
 FIELDS = ("H", "slope", "moment", "shear", "pressure")
 N_FIELDS = len(FIELDS)
-REGIMES = ("I", "II", "III")
 
 
 def tip_graded_nodes(n_nodes: int) -> np.ndarray:

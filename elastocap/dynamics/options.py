@@ -65,7 +65,7 @@ class SolverOptions:
         return cls(**{**{k: v for k, v in section.items() if k not in PHYSICS_KEYS}, **overrides})
 
 
-DEFAULTS = SolverOptions()
+DEFAULT_SOLVER = SolverOptions()
 
 from elastocap.inputs import DYNAMICS as _DYNAMICS  # noqa: E402
 

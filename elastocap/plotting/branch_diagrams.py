@@ -9,10 +9,9 @@ import pandas as pd
 from matplotlib.lines import Line2D
 
 from elastocap.grids import rows_at_nearest_B
+from elastocap.model import REGIMES
 from elastocap.plotting import style
 from elastocap.plotting.style import math as sym
-
-REGIMES = ("I", "II", "III")
 
 
 def _runs(mask):

@@ -57,15 +57,15 @@ class Bracket:
 
     E_below: float
     E_above: float
-    below: "Outcome | None"
-    above: "Outcome | None"
+    below: "ContactOutcome | None"
+    above: "ContactOutcome | None"
     status: str
     reason: str
     runs: tuple
 
 
 @dataclass(frozen=True)
-class Outcome:
+class ContactOutcome:
     """How one run at (E, B) relates to contact: ``touched``; ``decided`` when it touched or came to rest
     without touching; the first contact time (NaN without contact), the closest approach min H(0) and its time,
     the end status and time, and the end state's check against the statics (``dynamics.rest``)."""
@@ -107,12 +107,12 @@ def contact_outcome(run) -> dict:
                 h_tip_min=float(approach.value), T_h_tip_min=float(approach.details.get("T", math.nan)))
 
 
-def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="sharp", delta=None) -> Outcome:
-    """One run to rest at (E, B) with k = Gamma (h0/l) / (3 E), reduced to its ``Outcome``."""
+def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="sharp", delta=None) -> ContactOutcome:
+    """One run to rest at (E, B) with k = Gamma (h0/l) / (3 E), reduced to its ``ContactOutcome``."""
     k = tanner_constant(E, aspect, tanner_gamma)
     run = simulate(E, B, k=k, contact=contact, delta=delta, options=options, profile_times=[])
     tr = run.trajectory
-    return Outcome(B=float(B), E=float(E), k=float(k), contact=contact,
+    return ContactOutcome(B=float(B), E=float(E), k=float(k), contact=contact,
                    delta=float(delta) if contact == "film" and delta is not None else math.nan,
                    n_nodes=options.n_nodes, rtol=options.rtol, **contact_outcome(run),
                    h_tip_end=float(tr["h_tip"].iloc[-1]) if len(tr) else math.nan,
@@ -122,7 +122,7 @@ def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="
 
 
 class _Undecided(Exception):
-    def __init__(self, outcome: Outcome):
+    def __init__(self, outcome: ContactOutcome):
         super().__init__(f"the run at E = {outcome.E:.8g} ended {outcome.run_status} at T = {outcome.T_end:.6g} "
                          "without contact and not at rest")
         self.outcome = outcome
@@ -131,7 +131,7 @@ class _Undecided(Exception):
 def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
     """Bracket [E_below, E_above] of the contact threshold, E_above / E_below <= 1 + rel_tol, bisected in ln E.
 
-    ``probe(E)`` returns an ``Outcome``. Without ``guess`` the bracket starts as [E_lo, E_hi]; with it as
+    ``probe(E)`` returns an ``ContactOutcome``. Without ``guess`` the bracket starts as [E_lo, E_hi]; with it as
     guess * (1 + width)^(-1, +1), each end moved out (its log-width doubling) until it holds, never past
     [E_lo, E_hi]. Returns a ``Bracket``: status ``ok``, ``bracket_failed`` (contact at E_lo, or none at
     E_hi; the ends NaN) or ``run_failed`` (a run decided nothing; the ends the last bracket that held).

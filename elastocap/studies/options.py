@@ -140,7 +140,7 @@ class MapOptions:
         return out
 
 
-DEFAULTS = MapOptions()
+DEFAULT_MAP = MapOptions()
 
 
 @dataclass(frozen=True)
@@ -208,5 +208,5 @@ class ContactThresholdOptions:
         return out
 
 
-__all__ = ["Axis", "Grid", "BoundaryOptions", "MapOptions", "DEFAULT_GRID", "DEFAULTS", "ThresholdCheck",
+__all__ = ["Axis", "Grid", "BoundaryOptions", "MapOptions", "DEFAULT_GRID", "DEFAULT_MAP", "ThresholdCheck",
            "ContactThresholdOptions"]
