@@ -12,7 +12,6 @@ schema wants a number: a string that YAML 1.2 reads as a float (`coerce_numbers`
 
 from __future__ import annotations
 
-import difflib
 import math
 import re
 
@@ -23,6 +22,7 @@ from . import params
 from .dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
 from .dynamics.options import SolverOptions
 from .grids import chunk_bounds, grid_axis, grid_points  # noqa: F401 (chunk_bounds, grid_points: former home)
+from .sections import closest, unknown_key_message
 from .statics.exact import MAX_STATICS_E
 
 MAX_GRID_POINTS = 10**8
@@ -101,8 +101,7 @@ def _unknown_keys(config, schema):
                 and error.validator_value is False:
             allowed = sorted(error.schema.get("properties", {}))
             for extra in sorted(set(error.instance) - set(allowed), key=str):
-                close = difflib.get_close_matches(str(extra), allowed, n=1)
-                yield tuple(error.absolute_path), extra, close[0] if close else None
+                yield tuple(error.absolute_path), extra, closest(extra, allowed)
 
 
 def _schema_errors(config, schema, unknown):
@@ -115,8 +114,7 @@ def _schema_errors(config, schema, unknown):
                 and error.validator_value is False:
             for where, extra, close in unknown:
                 if where == tuple(path):
-                    hint = f" (did you mean {close!r}?)" if close else ""
-                    yield f"{_key([*path, extra])}: unknown key{hint}"
+                    yield unknown_key_message(_key([*path, extra]), close)
             continue
         if error.validator == "required":
             missing = [k for k in error.validator_value if isinstance(error.instance, dict) and k not in error.instance]

@@ -334,7 +334,7 @@ def test_measures_row_classical_rise():
     assert row["tau_wait"] == 0.0 and math.isnan(row["t_contact"]) and row["t_contact_reason"]
     assert row["fit_early_exponent"] == pytest.approx(0.5, abs=1e-3)
     assert row["fit_early_prefactor"] == pytest.approx(1.0, abs=1e-3)
-    with pytest.raises(ValueError, match="unknown analysis keys"):
+    with pytest.raises(ValueError, match="analysis.t_star_fractoin: unknown key"):
         mr.measures_row(traj, params, {"t_star_fractoin": 0.9})
     row_eq = mr.measures_row(traj, dict(params, zm_equilibrium=1 / B), {"final_value": "equilibrium"})
     assert row_eq["zm_final_source"] == "supplied"

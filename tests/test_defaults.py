@@ -158,3 +158,21 @@ def test_every_dynamic_node_range_is_the_solver_range():
     assert len(specs) >= 6
     for path, spec in specs:
         assert (spec["minimum"], spec["maximum"]) == NODE_COUNTS, path
+
+
+def test_every_options_class_refuses_an_unknown_key_the_same_way():
+    """One refusal (sections.known_keys), in the words check_config uses for a key the schema does not know."""
+    from elastocap.analysis.options import AnalysisOptions
+    from elastocap.dynamics.options import SolverOptions
+    from elastocap.studies.options import ContactThresholdOptions, MapOptions
+    from elastocap.studies.robustness import RobustnessOptions
+
+    for cls, key, close in ((SolverOptions, "rtoll", "rtol"), (AnalysisOptions, "fit", "fits"),
+                            (MapOptions, "aspec", "aspect"), (ContactThresholdOptions, "rel_toll", "rel_tol"),
+                            (RobustnessOptions, "seeds", "seed")):
+        message = f"{cls.SECTION}.{key}: unknown key (did you mean {close!r}?)"
+        with pytest.raises(ValueError, match=message.replace(".", r"\.").replace("(", r"\(").replace(")", r"\)")
+                           .replace("?", r"\?")):
+            cls.from_section({key: 1})
+        with pytest.raises(ValueError, match=f"{cls.SECTION}.{key}: unknown key".replace(".", r"\.")):
+            cls().updated(**{key: 1})

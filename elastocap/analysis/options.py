@@ -4,7 +4,9 @@ checked against it by a test). Built once, by ``AnalysisOptions.from_section``, 
 
 from __future__ import annotations
 
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass, fields
+
+from elastocap.sections import SectionOptions
 
 FINAL_VALUES = ("last_row", "equilibrium")
 POWER_LAW_STAGES = ("early", "wedge", "late")
@@ -21,7 +23,7 @@ DEFAULT_FITS = _windows({"early": (1.0e-5, 1.0e-3), "wedge": (1.0e-2, 1.0e-1), "
 
 
 @dataclass(frozen=True)
-class AnalysisOptions:
+class AnalysisOptions(SectionOptions):
     """How the measures of a trajectory are read (times in units of tau_ve; ``analysis.measures``,
     ``analysis.crossover``, ``analysis.power_laws``).
 
@@ -36,6 +38,8 @@ class AnalysisOptions:
     * ``power_law_windows``: override: fixed windows of power_laws.csv stages (early, wedge, late);
     * ``fits``: fixed-window power-law fits, per named law (the fit_* columns of the measures table).
     """
+
+    SECTION = "analysis"
 
     t_star_fraction: float = 0.99
     t_prime_departure: float = 0.05
@@ -56,30 +60,14 @@ class AnalysisOptions:
             raise ValueError(f"analysis.power_law_windows: unknown stages {unknown}; stages: {list(POWER_LAW_STAGES)}")
 
     @classmethod
-    def names(cls):
-        return [f.name for f in fields(cls)]
-
-    @classmethod
-    def from_section(cls, section=None) -> "AnalysisOptions":
-        """The options of an ``analysis:`` section (a mapping; None or missing keys take the defaults, and
-        contact_gap None is its default); an unknown key raises ``ValueError`` naming it."""
-        if isinstance(section, cls):
-            return section
-        section = dict(section or {})
-        unknown = sorted(set(section) - set(cls.names()))
-        if unknown:
-            raise ValueError(f"unknown analysis keys {unknown} ({', '.join('analysis.' + k for k in unknown)}); "
-                             f"known: {sorted(cls.names())}")
+    def _from_mapping(cls, section, where) -> dict:
+        """An ``analysis:`` section's values (None takes the default: contact_gap None is its default; windows
+        as {name: [T0, T1]})."""
         given = {k: v for k, v in section.items() if v is not None}
         for key in ("fits", "power_law_windows"):
             if key in given:
                 given[key] = _windows(given[key])
-        return cls(**given)
-
-    def updated(self, **changes) -> "AnalysisOptions":
-        """A copy with the given settings changed (windows as mappings)."""
-        return replace(self, **{k: _windows(v) if k in ("fits", "power_law_windows") else v
-                                for k, v in changes.items()})
+        return given
 
     def as_dict(self) -> dict:
         """The options as the ``analysis:`` section would give them (windows as {name: [T0, T1]})."""

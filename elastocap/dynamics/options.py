@@ -4,13 +4,14 @@ test). The contact model and the film thickness are physics (``contact_model``),
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import dataclass
 
 from elastocap.dynamics.contact_model import PHYSICS_KEYS
+from elastocap.sections import SectionOptions
 
 
 @dataclass(frozen=True)
-class SolverOptions:
+class SolverOptions(SectionOptions):
     """Numerical settings of one dynamic run (units: T in tau_ve, Zm in l).
 
     * ``n_nodes``: nodes on the wet region (tip-graded, ``layout.tip_graded_nodes``); odd counts nest when
@@ -34,6 +35,8 @@ class SolverOptions:
       ``contact.film_regime``).
     """
 
+    SECTION = "dynamics.solver"
+
     n_nodes: int = 81
     rtol: float = 1e-6
     t_end: float = 1e15
@@ -47,22 +50,16 @@ class SolverOptions:
     profiles_per_decade: int = 4
     film_contact_factor: float = 1.5
 
-    def updated(self, **changes) -> "SolverOptions":
-        """A copy with the given settings changed (None leaves a setting at its value)."""
-        return replace(self, **{k: v for k, v in changes.items() if v is not None})
-
-    def as_dict(self) -> dict:
-        return asdict(self)
-
     @classmethod
-    def names(cls):
-        return [f.name for f in fields(cls)]
-
-    @classmethod
-    def from_section(cls, section: dict, **overrides) -> "SolverOptions":
+    def from_section(cls, section=None, where=None, **overrides) -> "SolverOptions":
         """The options of a ``dynamics.solver`` section (its physics keys, ``contact_model.PHYSICS_KEYS``,
-        left out) with ``overrides`` in place of its values, built in one step."""
-        return cls(**{**{k: v for k, v in section.items() if k not in PHYSICS_KEYS}, **overrides})
+        left out) with ``overrides`` in place of its values, built in one step; an unknown key is refused
+        (``sections.known_keys``)."""
+        if isinstance(section, cls) and not overrides:
+            return section
+        section = section.as_dict() if isinstance(section, cls) else dict(section or {})
+        settings = {k: v for k, v in section.items() if k not in PHYSICS_KEYS}
+        return super().from_section({**settings, **overrides}, where)
 
 
 DEFAULT_SOLVER = SolverOptions()

@@ -27,7 +27,6 @@ edge, the smallest E with a regime-III equilibrium, each by bisection in ln E on
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -194,7 +193,7 @@ def trace_rows(B_rows, options: MapOptions, solver: SolverOptions, map_table: pd
     taken from ``map_table`` where it has the row."""
     options = MapOptions.from_section(options)
     if rel_tol is not None:
-        options = options.updated(boundaries=replace(options.boundaries, rel_tol=rel_tol))
+        options = options.updated(boundaries=options.boundaries.updated(rel_tol=rel_tol))
     E_axis = options.grid.E.values()
     crossings, runs = [], []
     for B in B_rows:

@@ -1,12 +1,12 @@
 """The settings of the studies of many runs and their defaults: the dynamic regime map and its boundary tracing
-(the ``dynamics.map`` configuration section and its ``boundaries`` subsection, ``MapOptions``) and the contact
+(the ``dynamics.map`` configuration section and its ``boundaries`` subsection, ``MapOptions``), the contact
 threshold (``dynamics.contact_threshold``, ``ContactThresholdOptions``): the one source read by
 ``dynamic_map``, ``boundaries`` and ``contact_threshold`` (the schema's sections are checked against them by a
-test). Built once, by ``from_section``, where the section enters."""
+test). Built once, by ``from_section`` (``elastocap.sections``), where the section enters."""
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
@@ -14,24 +14,22 @@ from elastocap.dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DE
 from elastocap.dynamics.options import SolverOptions
 from elastocap.grids import grid_axis, grid_points
 from elastocap.params import TANNER_GAMMA
+from elastocap.sections import SectionOptions
 
 FIG4B_ASPECT = 0.0072
 """h0 / l of the paper's Fig. 4(b) sheets (the map's and the contact threshold's default)."""
 
 
-def _known(cls, section, where: str) -> dict:
-    """``section`` as a dict, refused with a message naming every key ``cls`` has no field for."""
-    section = dict(section or {})
-    unknown = sorted(set(section) - {f.name for f in fields(cls)})
-    if unknown:
-        raise ValueError(f"unknown keys {', '.join(f'{where}.{k}' for k in unknown)}; "
-                         f"known: {sorted(f.name for f in fields(cls))}")
-    return section
+def _tuples(section: dict, *keys) -> dict:
+    """``section`` with the lists at ``keys`` (where present) as tuples, as the frozen options hold them."""
+    return {**section, **{k: tuple(section[k]) for k in keys if k in section}}
 
 
 @dataclass(frozen=True)
-class Axis:
+class Axis(SectionOptions):
     """One grid axis: ``n`` values from ``min`` to ``max``, evenly spaced in ``log`` or ``linear``."""
+
+    SECTION = "dynamics.map.grid.E"
 
     min: float
     max: float
@@ -43,30 +41,30 @@ class Axis:
 
 
 @dataclass(frozen=True)
-class Grid:
+class Grid(SectionOptions):
     """The map's (E, B) grid."""
+
+    SECTION = "dynamics.map.grid"
 
     E: Axis
     B: Axis
 
     @classmethod
-    def from_section(cls, section, where="dynamics.map.grid") -> "Grid":
-        section = _known(cls, section, where)
-        return cls(**{name: Axis(**_known(Axis, axis, f"{where}.{name}")) for name, axis in section.items()})
+    def _from_mapping(cls, section, where) -> dict:
+        return {name: Axis.from_section(axis, f"{where}.{name}") for name, axis in section.items()}
 
     def points(self) -> tuple[np.ndarray, np.ndarray]:
         """Flattened (E, B), E varying fastest (``grids.grid_points``)."""
         return grid_points(self.as_dict())
 
-    def as_dict(self) -> dict:
-        return asdict(self)
-
 
 @dataclass(frozen=True)
-class BoundaryOptions:
+class BoundaryOptions(SectionOptions):
     """The map's boundaries traced (``studies.boundaries``): on every B row of the map and ``extra_B``, each
     pair of neighbouring points whose outcome differs is bisected in ln E until the bracket
     (E_above - E_below) / E_boundary is below ``rel_tol``; the rows split into ``chunks`` jobs."""
+
+    SECTION = "dynamics.map.boundaries"
 
     enabled: bool = True
     rel_tol: float = 0.005
@@ -74,18 +72,15 @@ class BoundaryOptions:
     chunks: int = 8
 
     @classmethod
-    def from_section(cls, section, where="dynamics.map.boundaries") -> "BoundaryOptions":
-        section = _known(cls, section, where)
-        if "extra_B" in section:
-            section["extra_B"] = tuple(section["extra_B"])
-        return cls(**section)
+    def _from_mapping(cls, section, where) -> dict:
+        return _tuples(section, "extra_B")
 
 
 DEFAULT_GRID = Grid(E=Axis(min=1.0, max=300.0, n=48), B=Axis(min=1.2, max=8.0, n=32))
 
 
 @dataclass(frozen=True)
-class MapOptions:
+class MapOptions(SectionOptions):
     """The dynamic regime map (``studies.dynamic_map``): one run to rest per point of ``grid``, with
     k = Gamma h0 / (3 E l) from ``tanner_gamma`` and ``aspect`` = h0 / l (or the fixed ``k``), the contact
     model ``contact`` with film thickness ``delta`` (physics, defaults of ``dynamics.contact_model``), at
@@ -94,6 +89,8 @@ class MapOptions:
 
     ``h_max_rel`` = 1 lets the map's runs take the steps their error allows on the long approach to rest (the
     cases keep ``dynamics.solver``'s 0.05); their rows stay log-spaced (``row_spacing_rel``)."""
+
+    SECTION = "dynamics.map"
 
     enabled: bool = True
     grid: Grid = DEFAULT_GRID
@@ -113,26 +110,19 @@ class MapOptions:
             raise ValueError(f"dynamics.map.contact must be one of {list(CONTACT_MODELS)}, got {self.contact!r}")
 
     @classmethod
-    def from_section(cls, section, where="dynamics.map") -> "MapOptions":
-        """The options of a ``dynamics.map`` section (missing keys take the defaults; ``boundaries`` may be
-        absent, as in the map rule's params); an unknown key raises ``ValueError`` naming it. Options are
-        returned as they are."""
-        if isinstance(section, cls):
-            return section
-        section = _known(cls, section, where)
+    def _from_mapping(cls, section, where) -> dict:
+        """A ``dynamics.map`` section's values (``boundaries`` may be absent, as in the map rule's params)."""
+        section = dict(section)
         if "grid" in section:
             section["grid"] = Grid.from_section(section["grid"], f"{where}.grid")
         if "boundaries" in section:
             section["boundaries"] = BoundaryOptions.from_section(section["boundaries"], f"{where}.boundaries")
-        return cls(**section)
+        return section
 
     def solver_options(self, solver: dict) -> SolverOptions:
         """The solver options of every map and boundary run: the ``dynamics.solver`` section with the map's
         n_nodes, rtol and h_max_rel."""
         return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol, h_max_rel=self.h_max_rel)
-
-    def updated(self, **changes) -> "MapOptions":
-        return replace(self, **changes)
 
     def as_dict(self) -> dict:
         out = asdict(self)
@@ -144,15 +134,21 @@ DEFAULT_MAP = MapOptions()
 
 
 @dataclass(frozen=True)
-class ThresholdCheck:
+class ThresholdCheck(SectionOptions):
     """The final bracket of the rows nearest each ``B`` run again at ``n_nodes`` (the check_status column)."""
+
+    SECTION = "dynamics.contact_threshold.check"
 
     B: tuple[float, ...] = (1.2, 2.0, 8.0)
     n_nodes: int = 81
 
+    @classmethod
+    def _from_mapping(cls, section, where) -> dict:
+        return _tuples(section, "B")
+
 
 @dataclass(frozen=True)
-class ContactThresholdOptions:
+class ContactThresholdOptions(SectionOptions):
     """The contact threshold E_c(B) of the sharp model (``studies.contact_threshold``): bisected in ln E on
     every B row of the map and ``extra_B`` until E_above / E_below <= 1 + ``rel_tol``, within ``E_range`` (the
     first row's bracket), each next row from the extrapolated curve times (1 + ``bracket_width``)^(-1, +1);
@@ -162,6 +158,8 @@ class ContactThresholdOptions:
     rtol 1e-6 with steps up to T the run at E = 11.8533, B = 2 (41 nodes) touched at T = 8.38 while the same run
     converged in time (rtol 1e-8, either step cap) and the 0.05 run at rtol 1e-6 do not (min H(0) 3.4e-5,
     2.1e-5): a time error, which moved E_c at B = 2 by one bracket."""
+
+    SECTION = "dynamics.contact_threshold"
 
     enabled: bool = True
     extra_B: tuple[float, ...] = (2.0, 4.0)
@@ -176,29 +174,16 @@ class ContactThresholdOptions:
     check: ThresholdCheck = field(default_factory=ThresholdCheck)
 
     @classmethod
-    def from_section(cls, section, where="dynamics.contact_threshold") -> "ContactThresholdOptions":
-        """The options of a ``dynamics.contact_threshold`` section (missing keys take the defaults); an unknown
-        key raises ``ValueError`` naming it. Options are returned as they are."""
-        if isinstance(section, cls):
-            return section
-        section = _known(cls, section, where)
-        for key in ("extra_B", "E_range"):
-            if key in section:
-                section[key] = tuple(section[key])
+    def _from_mapping(cls, section, where) -> dict:
+        section = _tuples(section, "extra_B", "E_range")
         if "check" in section:
-            check = _known(ThresholdCheck, section["check"], f"{where}.check")
-            if "B" in check:
-                check["B"] = tuple(check["B"])
-            section["check"] = ThresholdCheck(**check)
-        return cls(**section)
+            section["check"] = ThresholdCheck.from_section(section["check"], f"{where}.check")
+        return section
 
     def solver_options(self, solver: dict) -> SolverOptions:
         """The solver options of the bisection runs: the ``dynamics.solver`` section with this n_nodes, rtol
         and h_max_rel."""
         return SolverOptions.from_section(solver, n_nodes=self.n_nodes, rtol=self.rtol, h_max_rel=self.h_max_rel)
-
-    def updated(self, **changes) -> "ContactThresholdOptions":
-        return replace(self, **changes)
 
     def as_dict(self) -> dict:
         out = asdict(self)

@@ -14,7 +14,7 @@ from __future__ import annotations
 import logging
 import math
 import time
-from dataclasses import asdict, dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
@@ -22,6 +22,7 @@ import pandas as pd
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
+from elastocap.sections import SectionOptions
 
 _log = logging.getLogger(__name__)
 
@@ -36,29 +37,18 @@ COLUMNS = ["point", "E", "B", "k", "delta", "contact", "status", "reason", "fina
 
 
 @dataclass(frozen=True)
-class RobustnessOptions:
+class RobustnessOptions(SectionOptions):
     """The ``robustness`` configuration section: ``n_points`` Sobol points (a power of two keeps the sequence
     balanced), ``seed`` of the scrambling, ``chunks`` (jobs), ``max_cpu_s`` (each run's CPU budget, status
     ``max_cpu`` beyond it) and ``in_default_target``."""
+
+    SECTION = "robustness"
 
     n_points: int = 512
     seed: int = 2011
     chunks: int = 8
     max_cpu_s: float = 60.0
     in_default_target: bool = False
-
-    @classmethod
-    def from_section(cls, section) -> "RobustnessOptions":
-        if isinstance(section, cls):
-            return section
-        section = dict(section or {})
-        unknown = sorted(set(section) - {f.name for f in fields(cls)})
-        if unknown:
-            raise ValueError(f"unknown keys {', '.join('robustness.' + k for k in unknown)}")
-        return cls(**section)
-
-    def as_dict(self) -> dict:
-        return asdict(self)
 
 
 def sweep_points(options: RobustnessOptions) -> pd.DataFrame:
