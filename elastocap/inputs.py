@@ -75,6 +75,9 @@ DYNAMICS = _domains(
     Domain("row_spacing_rel", 0.0, 1.0, "largest gap between trajectory rows as a fraction of T", lo_open=True),
     Domain("profiles_per_decade", 1, 100, "sheet profiles per decade of T", integer=True),
     Domain("film_contact_factor", 1.0, 100.0, "film states touch where H <= this times delta", lo_open=True),
+    Domain("atol_rel", 0.0, 1.0, "absolute error tolerance of the stepper as a fraction of rtol", lo_open=True),
+    Domain("max_order", 2, 5, "highest order of the variable-order BDF stepper", integer=True),
+    Domain("newton_tol", 1e-14, 1e-6, "Newton: every row's residual below this relative to its terms' sizes"),
 )
 """The dynamics' domain (``simulate``; the CLI's ``simulate``): the documented input space, every point of which
 ends in a verified equilibrium, filled, or a named status with its reason (the robustness sweep,

@@ -61,14 +61,13 @@ def test_higher_order_takes_fewer_steps_at_the_same_accuracy(A, exact, t_end):
     assert errors[5] < 1.5 * errors[2]
 
 
-def test_film_run_at_order_five_settles_where_bdf2_does(monkeypatch):
+def test_film_run_at_order_five_settles_where_bdf2_does():
     """Fig. 4(a), film, 41 nodes: the variable-order stepper and plain BDF2 (max_order 2, the solver of f352d25)
     end at the same Zm to 1e-8 (measured 1.2e-9), in fewer steps."""
     case = dict(E=6.90148148148148, B=1.7814399428571428, k=0.023710324236244605, contact="film", delta=0.01,
                 n_nodes=41, profile_times=[])
     high = dyn.simulate(**case)
-    monkeypatch.setattr(dyn, "STEPPER_ORDER", 2)
-    low = dyn.simulate(**case)
+    low = dyn.simulate(**case, max_order=2)
     assert high.status == low.status == "equilibrium"
     assert abs(high.trajectory["zm"].iloc[-1] - low.trajectory["zm"].iloc[-1]) < 1e-8
     assert high.n_steps < 0.8 * low.n_steps

@@ -16,8 +16,7 @@ class SolverOptions(SectionOptions):
 
     * ``n_nodes``: nodes on the wet region (tip-graded, ``layout.tip_graded_nodes``); odd counts nest when
       halved (41, 81, 161);
-    * ``rtol``: local error tolerance of the variable-order BDF stepper on the gap and the meniscus position
-      (``atol = 1e-3 rtol``);
+    * ``rtol``: local error tolerance of the variable-order BDF stepper on the gap and the meniscus position;
     * ``t_end``: a safety bound; a run normally stops at rest (``steady_tol``);
     * ``zm0``: initial meniscus height; None: ``simulate.start_height`` (the paper's 0.001 where the early-time
       profile fits, lower for large E);
@@ -32,7 +31,12 @@ class SolverOptions(SectionOptions):
       so the rows are log-spaced whatever the steps;
     * ``profiles_per_decade``: sheet profiles recorded per decade of T (and at every event and the end);
     * ``film_contact_factor``: film states count as touching where H <= this times delta (their regime labels,
-      ``contact.film_regime``).
+      ``contact.film_regime``);
+    * ``atol_rel``: the stepper's absolute error tolerance as a fraction of ``rtol`` (``atol = atol_rel rtol``);
+    * ``max_order``: highest order of the variable-order BDF stepper (``stepper.VariableOrderBDF``; 2 is plain
+      BDF2, 5 the highest it has);
+    * ``newton_tol``: a Newton iterate is accepted when every row's residual is below this relative to the sum
+      of the magnitudes of that row's terms.
     """
 
     SECTION = "dynamics.solver"
@@ -49,6 +53,9 @@ class SolverOptions(SectionOptions):
     row_spacing_rel: float = 0.05
     profiles_per_decade: int = 4
     film_contact_factor: float = 1.5
+    atol_rel: float = 1e-3
+    max_order: int = 5
+    newton_tol: float = 1e-10
 
     @classmethod
     def from_section(cls, section=None, where=None, **overrides) -> "SolverOptions":

@@ -76,9 +76,6 @@ class _Mark(NamedTuple):
     kind: int
     crossing: _Crossing | None
 
-STEPPER_ORDER = 5
-"""Highest order of the variable-order BDF stepper (``stepper.VariableOrderBDF`` with ``max_order``; 2 is plain BDF2)."""
-
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
 EVENT_COLUMNS = ["T", "kind", "zm", "zc", "h_tip", "tip_force"]
@@ -265,8 +262,9 @@ class Run:
     # ---- the run -------------------------------------------------------------------------------------
     def _stepper(self, problem, t, y, h0):
         o = self.options
-        return VariableOrderBDF(problem, t, y, rtol=o.rtol, atol=1e-3 * o.rtol, error_groups=problem.layout.error_groups(),
-                    h0=h0, h_max_rel=o.h_max_rel, max_order=STEPPER_ORDER)
+        return VariableOrderBDF(problem, t, y, rtol=o.rtol, atol=o.atol_rel * o.rtol,
+                                error_groups=problem.layout.error_groups(), h0=h0, h_max_rel=o.h_max_rel,
+                                max_order=o.max_order, newton_tol=o.newton_tol)
 
     def _count(self, stepper):
         for key in self.counters:

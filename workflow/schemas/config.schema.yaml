@@ -181,6 +181,13 @@ properties:
                   description: "the cases' default film thickness in units of h0 (physics, elastocap.dynamics.contact_model)"}
           film_contact_factor: {type: number, exclusiveMinimum: 1, maximum: 100, default: 1.5,
                                 description: film states count as touching where H <= this times delta}
+          atol_rel: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1.0e-3,
+                     description: "the stepper's absolute error tolerance as a fraction of rtol (atol = atol_rel rtol)"}
+          max_order: {type: integer, minimum: 2, maximum: 5, default: 5,
+                      description: highest order of the variable-order BDF stepper (2 is plain BDF2)}
+          newton_tol: {type: number, minimum: 1.0e-14, maximum: 1.0e-6, default: 1.0e-10,
+                       description: "a Newton iterate is accepted when every row's residual is below this relative
+                         to the sum of the magnitudes of that row's terms"}
       contact_threshold:
         type: object
         additionalProperties: false
