@@ -160,16 +160,63 @@ def test_every_dynamic_node_range_is_the_solver_range():
         assert (spec["minimum"], spec["maximum"]) == NODE_COUNTS, path
 
 
+def test_threshold_scaling_defaults_are_the_schema_defaults():
+    """The schema's dynamics.threshold_scaling section describes exactly ThresholdScalingOptions (and its eps,
+    models and laws subsections), with the same defaults."""
+    from elastocap.studies.options import EpsLadder, LawOptions, ScalingModel, ThresholdScalingOptions
+
+    section = SCHEMA["dynamics"]["properties"]["threshold_scaling"]
+    spec = section["properties"]
+    defaults = ThresholdScalingOptions().as_dict()
+    assert set(spec) == set(ThresholdScalingOptions.names())
+    for name, value in spec.items():
+        if name not in ("eps", "laws"):
+            assert value["default"] == defaults[name], name
+    for name, cls in (("eps", EpsLadder), ("laws", LawOptions)):
+        sub = spec[name]["properties"]
+        assert set(sub) == set(cls.names()), name
+        for key, value in sub.items():
+            assert value["default"] == defaults[name][key], (name, key)
+    model = spec["models"]["items"]
+    assert set(model["properties"]) == set(ScalingModel.names())
+    assert set(model["required"]) == {f.name for f in dataclasses.fields(ScalingModel)
+                                      if f.default is dataclasses.MISSING}
+    assert ThresholdScalingOptions.from_section(section["default"]) == ThresholdScalingOptions()
+    assert ThresholdScalingOptions.from_section({name: value["default"] for name, value in spec.items()}) \
+        == ThresholdScalingOptions()
+
+
+def test_threshold_scaling_options_are_built_once_from_the_section():
+    from elastocap.studies.options import ThresholdScalingOptions
+
+    options = ThresholdScalingOptions.from_section({"B": 3.0, "eps": {"n": 5}, "n_nodes": [21],
+                                                    "models": [{"name": "f", "contact": "film", "delta": 0.02,
+                                                                "sides": ["above"]}],
+                                                    "laws": {"min_points": 3}})
+    assert (options.B, options.eps.n, options.eps.min, options.n_nodes) == (3.0, 5, 1.0e-4, (21,))
+    assert options.models[0].sides == ("above",) and options.models[0].delta == 0.02
+    assert options.laws.min_points == 3 and options.laws.tolerance == 0.05
+    assert ThresholdScalingOptions.from_section(options) is options
+    solver = options.solver_options({"rtol": 1e-3, "max_steps": 7, "contact": "sharp"})
+    assert (solver.rtol, solver.max_steps) == (options.rtol, 7)
+    for section, key in (({"eps": {"nn": 3}}, "dynamics.threshold_scaling.eps.nn"),
+                         ({"models": [{"name": "s", "contact": "sharp", "sides": ["below"], "delt": 1}]},
+                          "dynamics.threshold_scaling.models.0.delt"),
+                         ({"law": {}}, "dynamics.threshold_scaling.law")):
+        with pytest.raises(ValueError, match=key.replace(".", r"\.") + ": unknown key"):
+            ThresholdScalingOptions.from_section(section)
+
+
 def test_every_options_class_refuses_an_unknown_key_the_same_way():
     """One refusal (sections.known_keys), in the words check_config uses for a key the schema does not know."""
     from elastocap.analysis.options import AnalysisOptions
     from elastocap.dynamics.options import SolverOptions
-    from elastocap.studies.options import ContactThresholdOptions, MapOptions
+    from elastocap.studies.options import ContactThresholdOptions, MapOptions, ThresholdScalingOptions
     from elastocap.studies.robustness import RobustnessOptions
 
     for cls, key, close in ((SolverOptions, "rtoll", "rtol"), (AnalysisOptions, "fit", "fits"),
                             (MapOptions, "aspec", "aspect"), (ContactThresholdOptions, "rel_toll", "rel_tol"),
-                            (RobustnessOptions, "seeds", "seed")):
+                            (ThresholdScalingOptions, "E_gues", "E_guess"), (RobustnessOptions, "seeds", "seed")):
         message = f"{cls.SECTION}.{key}: unknown key (did you mean {close!r}?)"
         with pytest.raises(ValueError, match=message.replace(".", r"\.").replace("(", r"\(").replace(")", r"\)")
                            .replace("?", r"\?")):

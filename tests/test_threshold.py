@@ -81,9 +81,10 @@ def ladder(values_of, sides=("below",), eps=(1e-4, 0.3), n=9):
 
 
 def law(table, **kw):
+    from elastocap.studies.options import LawOptions
     from elastocap.studies.threshold_scaling import fit_laws
 
-    laws = fit_laws(table, **kw).set_index(["side", "quantity"])
+    laws = fit_laws(table, LawOptions(**kw)).set_index(["side", "quantity"])
     return laws.loc[("below", "t_star")]
 
 

@@ -1,8 +1,9 @@
 """The settings of the studies of many runs and their defaults: the dynamic regime map and its boundary tracing
 (the ``dynamics.map`` configuration section and its ``boundaries`` subsection, ``MapOptions``), the contact
-threshold (``dynamics.contact_threshold``, ``ContactThresholdOptions``): the one source read by
-``dynamic_map``, ``boundaries`` and ``contact_threshold`` (the schema's sections are checked against them by a
-test). Built once, by ``from_section`` (``elastocap.sections``), where the section enters."""
+threshold (``dynamics.contact_threshold``, ``ContactThresholdOptions``) and the near-threshold scaling
+(``dynamics.threshold_scaling``, ``ThresholdScalingOptions``): the one source read by ``dynamic_map``,
+``boundaries``, ``contact_threshold`` and ``threshold_scaling`` (the schema's sections are checked against them
+by a test). Built once, by ``from_section`` (``elastocap.sections``), where the section enters."""
 
 from __future__ import annotations
 
@@ -193,5 +194,102 @@ class ContactThresholdOptions(SectionOptions):
         return out
 
 
+@dataclass(frozen=True)
+class EpsLadder(SectionOptions):
+    """|eps| from ``min`` to ``max``, ``n`` values evenly spaced in ln |eps| (``threshold_scaling.eps_ladder``)."""
+
+    SECTION = "dynamics.threshold_scaling.eps"
+
+    min: float = 1.0e-4
+    max: float = 0.3
+    n: int = 9
+
+
+@dataclass(frozen=True)
+class ScalingModel(SectionOptions):
+    """One model of the near-threshold study: its ``name``, ``contact`` model, film thickness ``delta`` (film;
+    None: not given) and the ``sides`` of its threshold run ("below", "above")."""
+
+    SECTION = "dynamics.threshold_scaling.models"
+
+    name: str
+    contact: str
+    sides: tuple[str, ...]
+    delta: float | None = None
+
+    @classmethod
+    def _from_mapping(cls, section, where) -> dict:
+        return _tuples(section, "sides")
+
+    def as_dict(self) -> dict:
+        out = {"name": self.name, "contact": self.contact, "sides": list(self.sides)}
+        return out if self.delta is None else {**out, "delta": self.delta}
+
+
+@dataclass(frozen=True)
+class LawOptions(SectionOptions):
+    """A plateau of the near-threshold laws (``threshold_scaling.fit_laws``): at least ``min_points`` consecutive
+    eps over which the local exponent stays within ``tolerance`` of its mean (the local slope within that
+    fraction, for a logarithm)."""
+
+    SECTION = "dynamics.threshold_scaling.laws"
+
+    tolerance: float = 0.05
+    min_points: int = 4
+
+
+SCALING_MODELS = (ScalingModel("sharp", "sharp", ("below", "above")),
+                  ScalingModel("film_1e-2", "film", ("below", "above"), 0.01),
+                  ScalingModel("film_1e-3", "film", ("below", "above"), 0.001))
+
+
+@dataclass(frozen=True)
+class ThresholdScalingOptions(SectionOptions):
+    """The near-threshold study (``studies.threshold_scaling``): for each of ``models`` at each resolution of
+    ``n_nodes``, the model's own threshold E_c at ``B`` bisected in ln E to ``threshold_rel_tol`` from
+    ``E_guess`` (1 + ``bracket_width``)^(-1, +1), then one run to rest at E = E_c (1 + eps) for each eps of
+    ``eps`` on each side asked for; Tanner with ``tanner_gamma`` and ``aspect`` = h0 / l, runs at ``rtol`` (the
+    rest of the solver options from ``dynamics.solver``); ``laws`` for the fits."""
+
+    SECTION = "dynamics.threshold_scaling"
+
+    enabled: bool = True
+    B: float = 2.0
+    aspect: float = FIG4B_ASPECT
+    tanner_gamma: float = TANNER_GAMMA
+    E_guess: float = 11.85
+    bracket_width: float = 0.05
+    threshold_rel_tol: float = 2.0e-6
+    eps: EpsLadder = field(default_factory=EpsLadder)
+    n_nodes: tuple[int, ...] = (41, 81)
+    rtol: float = 1.0e-6
+    models: tuple[ScalingModel, ...] = SCALING_MODELS
+    laws: LawOptions = field(default_factory=LawOptions)
+
+    @classmethod
+    def _from_mapping(cls, section, where) -> dict:
+        section = _tuples(section, "n_nodes")
+        if "eps" in section:
+            section["eps"] = EpsLadder.from_section(section["eps"], f"{where}.eps")
+        if "models" in section:
+            section["models"] = tuple(ScalingModel.from_section(m, f"{where}.models.{i}")
+                                      for i, m in enumerate(section["models"]))
+        if "laws" in section:
+            section["laws"] = LawOptions.from_section(section["laws"], f"{where}.laws")
+        return section
+
+    def solver_options(self, solver: dict) -> SolverOptions:
+        """The solver options of the study's runs: the ``dynamics.solver`` section with this rtol (each
+        resolution's n_nodes set per run)."""
+        return SolverOptions.from_section(solver, rtol=self.rtol)
+
+    def as_dict(self) -> dict:
+        out = asdict(self)
+        out["n_nodes"] = list(self.n_nodes)
+        out["models"] = [m.as_dict() for m in self.models]
+        return out
+
+
 __all__ = ["Axis", "Grid", "BoundaryOptions", "MapOptions", "DEFAULT_GRID", "DEFAULT_MAP", "ThresholdCheck",
-           "ContactThresholdOptions"]
+           "ContactThresholdOptions", "EpsLadder", "ScalingModel", "LawOptions", "SCALING_MODELS",
+           "ThresholdScalingOptions"]

@@ -24,6 +24,7 @@ from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.params import tanner_constant
 from elastocap.studies.contact_threshold import bisect_threshold, contact_outcome, run_outcome
+from elastocap.studies.options import LawOptions, ScalingModel, ThresholdScalingOptions
 
 SCALING_COLUMNS = ["model", "contact", "delta", "n_nodes", "B", "E_c", "E_c_below", "E_c_above", "side", "eps", "E",
                    "touched", "t_star", "t_star_reason", "tau_wait", "tau_wait_reason", "h_tip_min", "T_h_tip_min",
@@ -33,6 +34,8 @@ LAW_COLUMNS = ["model", "n_nodes", "side", "quantity", "n_values", "eps_min", "e
                "exponent_max", "verdict", "law", "exponent", "prefactor", "slope", "offset", "eps_from", "eps_to",
                "plateau_points", "reason"]
 QUANTITIES = ("t_star", "t_contact", "h_tip_min", "tau_wait")
+E_RANGE = (1.0, 300.0)
+"""Where each model's threshold may lie: its bisection never leaves [1, 300]."""
 
 
 def eps_ladder(eps_min, eps_max, n):
@@ -56,31 +59,31 @@ def measure_run(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact, 
                 static_distance=run.rest.distance, verified=bool(run.rest.verified), n_steps=int(run.n_steps))
 
 
-def scaling_runs(model, B, *, aspect, tanner_gamma, options: SolverOptions, eps, E_guess, bracket_width=0.05,
-                 threshold_rel_tol=2e-6, E_range=(1.0, 300.0)):
-    """The rows of one model (``model``: name, contact, delta, sides) at one resolution: its threshold, then one
-    run per eps and side. A threshold that cannot be bracketed is one row with the reason."""
-    contact, delta = model["contact"], model.get("delta")
+def scaling_runs(model: ScalingModel, scaling: ThresholdScalingOptions, options: SolverOptions, eps) -> list[dict]:
+    """The rows of one model at one resolution (``options``): its threshold, bisected within ``E_RANGE`` from
+    ``scaling.E_guess``, then one run per eps and side. A threshold that cannot be bracketed is one row with the
+    reason."""
+    contact, delta, B = model.contact, model.delta, scaling.B
 
     def probe(E):
-        return run_outcome(E, B, aspect=aspect, tanner_gamma=tanner_gamma, options=options, contact=contact,
-                           delta=delta)
+        return run_outcome(E, B, aspect=scaling.aspect, tanner_gamma=scaling.tanner_gamma, options=options,
+                           contact=contact, delta=delta)
 
-    b = bisect_threshold(probe, E_lo=E_range[0], E_hi=E_range[1], rel_tol=threshold_rel_tol, guess=E_guess,
-                         width=bracket_width)
-    base = dict(model=model["name"], contact=contact, delta=delta if contact == "film" else math.nan,
+    b = bisect_threshold(probe, E_lo=E_RANGE[0], E_hi=E_RANGE[1], rel_tol=scaling.threshold_rel_tol,
+                         guess=scaling.E_guess, width=scaling.bracket_width)
+    base = dict(model=model.name, contact=contact, delta=delta if contact == "film" else math.nan,
                 n_nodes=options.n_nodes, B=float(B), E_c_below=b.E_below, E_c_above=b.E_above)
     if b.status != "ok":
         return [dict(base, E_c=math.nan, side="", run_status=b.status, t_star_reason=b.reason)]
     E_c = math.sqrt(b.E_below * b.E_above)
     rows = []
-    for side in model["sides"]:
+    for side in model.sides:
         sign = -1.0 if side == "below" else 1.0
         for e in eps:
             E = E_c * (1 + sign * e)
             rows.append(dict(base, E_c=E_c, side=side, eps=sign * e,
-                             **measure_run(E, B, aspect=aspect, tanner_gamma=tanner_gamma, options=options,
-                                           contact=contact, delta=delta)))
+                             **measure_run(E, B, aspect=scaling.aspect, tanner_gamma=scaling.tanner_gamma,
+                                           options=options, contact=contact, delta=delta)))
     return rows
 
 
@@ -103,8 +106,10 @@ def _plateaux(x, local, tolerance, relative, min_points):
     return best
 
 
-def fit_laws(rows: pd.DataFrame, *, tolerance=0.05, min_points=4) -> pd.DataFrame:
-    """One row per (model, n_nodes, side, quantity): local exponents' range and the verdict (module docstring)."""
+def fit_laws(rows: pd.DataFrame, laws: LawOptions = LawOptions()) -> pd.DataFrame:
+    """One row per (model, n_nodes, side, quantity): local exponents' range and the verdict (module docstring),
+    plateaux as ``laws`` defines them."""
+    tolerance, min_points = laws.tolerance, laws.min_points
     out = []
     ok = rows[rows["side"].isin(["below", "above"])]
     for (model, n_nodes, side), g in ok.groupby(["model", "n_nodes", "side"], sort=True):
@@ -150,21 +155,19 @@ def fit_laws(rows: pd.DataFrame, *, tolerance=0.05, min_points=4) -> pd.DataFram
     return pd.DataFrame(out, columns=LAW_COLUMNS)
 
 
-def threshold_scaling(models, B, *, aspect, tanner_gamma, options: SolverOptions, n_nodes, eps_min, eps_max,
-                      n_eps, E_guess, bracket_width=0.05, threshold_rel_tol=2e-6, tolerance=0.05, min_points=4):
-    """(rows, laws) of the near-threshold study: every model at every resolution of ``n_nodes``."""
-    eps = eps_ladder(eps_min, eps_max, n_eps)
+def threshold_scaling(scaling: ThresholdScalingOptions, options: SolverOptions):
+    """(rows, laws) of the near-threshold study: every model of ``scaling`` at every resolution of its
+    ``n_nodes``, each run with ``options`` at that node count (``scaling.solver_options``)."""
+    eps = eps_ladder(scaling.eps.min, scaling.eps.max, scaling.eps.n)
     rows = []
-    for n in n_nodes:
-        for model in models:
-            rows += scaling_runs(model, B, aspect=aspect, tanner_gamma=tanner_gamma,
-                                 options=options.updated(n_nodes=n), eps=eps, E_guess=E_guess,
-                                 bracket_width=bracket_width, threshold_rel_tol=threshold_rel_tol)
+    for n in scaling.n_nodes:
+        for model in scaling.models:
+            rows += scaling_runs(model, scaling, options.updated(n_nodes=n), eps)
     table = pd.DataFrame(rows, columns=SCALING_COLUMNS)
-    return table, fit_laws(table, tolerance=tolerance, min_points=min_points)
+    return table, fit_laws(table, scaling.laws)
 
 
-def disabled_rows(model, reason) -> pd.DataFrame:
+def disabled_rows(model: ScalingModel, reason) -> pd.DataFrame:
     """The one row of a model whose study is not run, with the reason."""
-    return pd.DataFrame([dict(model=model["name"], contact=model["contact"], run_status="disabled",
+    return pd.DataFrame([dict(model=model.name, contact=model.contact, run_status="disabled",
                               t_star_reason=reason)], columns=SCALING_COLUMNS)
