@@ -278,11 +278,11 @@ def resolve_case(case: dict, solver: dict) -> tuple[dict, SolverOptions]:
     """
     options = SolverOptions.from_section({**solver, **{key: case[key] for key in ("t_end", "n_nodes") if key in case}})
     contact = case.get("contact", solver.get("contact", DEFAULT_CONTACT))
-    film = contact == "film"
+    is_film = contact == "film"
     run = {
         "contact": contact,
-        "delta": case.get("delta", solver.get("delta", DEFAULT_DELTA)) if film else None,
-        "film_amplitude": case.get("film_amplitude") if film else None,
+        "delta": case.get("delta", solver.get("delta", DEFAULT_DELTA)) if is_film else None,
+        "film_amplitude": case.get("film_amplitude") if is_film else None,
     }
     if "dimensional" in case:
         d = dict(case["dimensional"])

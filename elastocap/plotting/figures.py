@@ -317,12 +317,12 @@ def _default_runs(m, default_contact, default_delta):
 def _ladder_markers(ax, ladder, x, y, norm, cmap):
     """The runs off the default film thickness: faded markers, coloured by delta, sharp runs as grey crosses;
     no line joins them. Returns the scatter of the film runs (for the colour bar) or None."""
-    film = ladder[np.isfinite(pd.to_numeric(ladder.get("delta", pd.Series(dtype=float)), errors="coerce"))] \
+    film_runs = ladder[np.isfinite(pd.to_numeric(ladder.get("delta", pd.Series(dtype=float)), errors="coerce"))] \
         if "delta" in ladder.columns else ladder.iloc[:0]
-    sharp = ladder.drop(film.index)
+    sharp = ladder.drop(film_runs.index)
     scatter = None
-    for fluid in _fluids(film) if len(film) else []:
-        g = film[film["fluid"].astype(str) == fluid]
+    for fluid in _fluids(film_runs) if len(film_runs) else []:
+        g = film_runs[film_runs["fluid"].astype(str) == fluid]
         marker = FLUID_MARKERS.get(fluid, "o")
         scatter = ax.scatter(g[x], g[y], c=g["delta"].astype(float), cmap=cmap, norm=norm, marker=marker,
                              s=22, alpha=0.55, linewidths=0.8 if marker == "+" else 0.4, zorder=1,

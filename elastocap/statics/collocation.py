@@ -182,8 +182,8 @@ class _Problem:
         Hw = W[0][:n]
         Zw = zc + hw * ca.DM(self.x + 1)
         # Pi depends on H only through delta/H, so Pi(H; delta, A) = Pi(1; delta/H, A).
-        film = disjoining_pressure(1.0, p[2] / Hw, p[3]) if regime == "film" else ca.DM.zeros(n)
-        plate = q - hw**4 * (-G * Zw + film)
+        film_pressure = disjoining_pressure(1.0, p[2] / Hw, p[3]) if regime == "film" else ca.DM.zeros(n)
+        plate = q - hw**4 * (-G * Zw + film_pressure)
         if regime in ("I", "film"):
             lower = [c[2], c[3]]
         elif regime == "II":
@@ -195,7 +195,7 @@ class _Problem:
         laplace = B * zm * W[0][n] - 1
         rest = ca.vertcat(*lower, *matching, *clamp, laplace)
         residual = ca.vertcat(plate / (1 + G * hw**4), rest)
-        report = ca.vertcat(plate / (1 + hw**4 * (G + ca.fabs(film))), rest)
+        report = ca.vertcat(plate / (1 + hw**4 * (G + ca.fabs(film_pressure))), rest)
         first = 1 if regime in ("II", "III") else 0
         h_check = ca.mtimes(self.check_taylor[first:, :], c) + ca.mtimes(self.check_K[first:, :], q)
         if regime == "film":

@@ -68,9 +68,9 @@ def points_at(E, B, options: MapOptions) -> pd.DataFrame:
         k = np.full(E.size, float(options.k))
     else:
         k = np.array([tanner_constant(e, options.aspect, options.tanner_gamma) for e in E])
-    film = options.contact == "film"
+    is_film = options.contact == "film"
     return pd.DataFrame({"point": np.arange(E.size), "E": E, "B": B, "k": k, "contact": options.contact,
-                         "delta": options.delta if film else math.nan})
+                         "delta": options.delta if is_film else math.nan})
 
 
 def map_options(section: dict, solver: dict) -> SolverOptions:

@@ -15,6 +15,7 @@ mean (relative for the slope); the fitted law is the least-squares fit over the 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
@@ -87,9 +88,16 @@ def scaling_runs(model: ScalingModel, scaling: ThresholdScalingOptions, options:
     return rows
 
 
-def _plateaux(x, local, tolerance, relative, min_points):
-    """(i, j) of the longest run of consecutive local values (each between x[k] and x[k+1]) within tolerance of
-    their mean; None when no run spans min_points values of x."""
+class Plateau(NamedTuple):
+    """Values ``first`` to ``last`` of x (indices) spanned by a run of local values (``_plateaux``)."""
+
+    first: int
+    last: int
+
+
+def _plateaux(x, local, tolerance, relative, min_points) -> Plateau | None:
+    """The longest run of consecutive local values (each between x[k] and x[k+1]) within tolerance of their
+    mean, as the ``Plateau`` of x it spans; None when no run spans min_points values of x."""
     best = None
     n = len(local)
     for i in range(n):
@@ -101,8 +109,8 @@ def _plateaux(x, local, tolerance, relative, min_points):
             spread = np.max(np.abs(seg - m)) / (abs(m) if relative and m != 0 else 1.0)
             if spread > tolerance:
                 break
-            if j - i + 1 >= min_points and (best is None or j - i > best[1] - best[0]):
-                best = (i, j)
+            if j - i + 1 >= min_points and (best is None or j - i > best.last - best.first):
+                best = Plateau(i, j)
     return best
 
 
@@ -133,7 +141,7 @@ def fit_laws(rows: pd.DataFrame, laws: LawOptions = LawOptions()) -> pd.DataFram
             row.update(exponent_min=float(exponent.min()), exponent_max=float(exponent.max()))
             power = _plateaux(la, exponent, tolerance, False, min_points)
             log = _plateaux(la, slope, tolerance, True, min_points)
-            span = {k: (p[1] - p[0]) if p else -1 for k, p in (("power_law", power), ("logarithm", log))}
+            span = {k: (p.last - p.first) if p else -1 for k, p in (("power_law", power), ("logarithm", log))}
             if power is None and log is None:
                 out.append(row | dict(reason=f"no {min_points} consecutive values with the local exponent within "
                                       f"{tolerance:g} or the local slope within {100 * tolerance:g} %"))

@@ -16,9 +16,9 @@ summary = measures[[c for c in columns if c in measures]]
 threshold = read_table(snakemake.input.threshold)
 text = ["### Dynamic runs of the default configuration", "", markdown_table(summary), "",
         "### Contact threshold at fixed B", "", markdown_table(threshold), ""]
-film = read_table(snakemake.input.film)
-if len(film):
-    text += ["### Film thickness towards the sharp limit", "", markdown_table(film), "",
+film_table = read_table(snakemake.input.film)
+if len(film_table):
+    text += ["### Film thickness towards the sharp limit", "", markdown_table(film_table), "",
              markdown_table(read_table(snakemake.input.film_fits)), ""]
 text += ["### Dynamic regime map", "", markdown_table(read_table(snakemake.input.map_summary)), ""]
 write_text("\n".join(text), snakemake.output.dynamics)
