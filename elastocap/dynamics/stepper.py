@@ -20,7 +20,8 @@ Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
 ``factorise(values) -> object with solve(rhs)``, ``row_scale(y, gterms)`` (per row, the sum of the magnitudes
 of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``;
 optionally ``iterations`` (None, or a callable that does ``VariableOrderBDF._iterate`` and returns
-``(converged, y, g, relative residual, iterations, solves, first relative residual)``, or None where it cannot; compiled code).
+``(converged, y, g, relative residual, iterations, solves, first relative residual)``, or None where it cannot;
+compiled code).
 """
 
 from __future__ import annotations
