@@ -80,7 +80,7 @@ try:
     from elastocap.studies.dynamic_map import map_points, run_point
 except ImportError:   # the baseline's map module sat at the package top
     from elastocap.dynamic_map import map_points, run_point
-from elastocap.dynamics.options import DEFAULTS
+from elastocap.dynamics.options import DEFAULT_SOLVER
 cfg = yaml.safe_load(open(sys.argv[1]))
 m = cfg["dynamics"]["map"]
 try:
@@ -88,8 +88,8 @@ try:
     m = MapOptions.from_section(m)
     options = m.solver_options(cfg["dynamics"]["solver"])
 except ImportError:   # the baseline: the section as a mapping, the map's n_nodes and rtol over dynamics.solver
-    solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULTS.names()}
-    options = DEFAULTS.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
+    solver = {k: v for k, v in cfg["dynamics"]["solver"].items() if k in DEFAULT_SOLVER.names()}
+    options = DEFAULT_SOLVER.updated(**solver).updated(n_nodes=m["n_nodes"], rtol=m["rtol"])
 points = map_points(m)
 try:   # as the map jobs choose (workflow/scripts/dynamics_map_chunk.py); the baseline has no generated C
     from elastocap.dynamics import codegen
@@ -161,6 +161,7 @@ def idas(cases, t_ends):
     import numpy as np
 
     from elastocap.dynamics.layout import StateLayout
+    from elastocap.dynamics.contact_model import FilmParameters
     from elastocap.dynamics.problem import ElastocapillaryProblem, _equations
     from elastocap.dynamics.simulate import early_state
     from elastocap.rigid import time_to_reach
@@ -177,7 +178,7 @@ def idas(cases, t_ends):
         ode = ca.vertcat(-ca.substitute(R["mass"], gdot, rates), zmdot)
         others = [key for key in R if key not in ("mass", "tanner")]
         alg = ca.vertcat(*[R[key] for key in others], g - x)
-        problem = ElastocapillaryProblem(c["E"], c["B"], k=c["k"], n_nodes=n, film=(c["delta"], c["E"]))
+        problem = ElastocapillaryProblem(c["E"], c["B"], k=c["k"], n_nodes=n, film=FilmParameters(c["delta"], c["E"]))
         y0 = early_state(problem, 1e-3)
         T0 = time_to_reach(1e-3, c["E"], c["B"], c["k"])
         F = ca.integrator("F", "idas", {"x": x, "z": y, "p": p, "ode": ode, "alg": alg}, T0, t_ends[name],

@@ -3,8 +3,8 @@
 ``codegen.compile_functions`` builds them beside the generated residual; ``NativeNewton`` passes the problem's
 sizes, layout and parameters, the stepper's kept factorisation (a ``NativeLU``, made by ``newton.c`` too), the
 magnitudes of the last linearisation (for the row scale) and one step's BDF
-terms through one ``ctypes`` call per Newton solve. It is ``stepper.BDF2._iterate`` with the same iteration and
-tests, and results equal to rounding.
+terms through one ``ctypes`` call per Newton solve. It is ``stepper.VariableOrderBDF._iterate`` with the same
+iteration and tests, and results equal to rounding.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 from elastocap.dynamics.layout import N_FIELDS
 from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix, band_storage
 
-_SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "film", "max_newton",
+_SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "with_film", "max_newton",
           "n_groups", "n_rg")
 _REALS = ("a0", "damping", "tol", "slow_factor")
 _ARRAYS = ("lu", "piv", "X", "A21", "schur_inverse", "ghist", "p", "abs_A_by_group", "rg_rows", "rg_cols", "abs_Rg")
@@ -85,7 +85,7 @@ class NativeNewton:
         self._rg = [np.ascontiguousarray(a, dtype=np.int64) for a in problem.gdot_pattern_entries()]
         self._data = NewtonData(n=lay.size, nb=banded.nb, k=banded.k, kl=banded.kl, ku=banded.ku, ldab=banded.ldab,
                                 m=problem.m, izm=lay.izm, izc=-1 if lay.izc is None else lay.izc,
-                                n_nodes=lay.n_nodes, n_fields=N_FIELDS, film=problem.film is not None,
+                                n_nodes=lay.n_nodes, n_fields=N_FIELDS, with_film=problem.film is not None,
                                 n_groups=problem.n_groups, n_rg=self._rg[0].size, p=self._p.ctypes.data,
                                 rg_rows=self._rg[0].ctypes.data, rg_cols=self._rg[1].ctypes.data)
         self._pointer = ctypes.byref(self._data)
@@ -112,7 +112,7 @@ class NativeNewton:
         return NativeLU(self._banded, values, self._factorise, self._indices)
 
     def __call__(self, factorisation, y, a0, ghist, damping, tol, max_newton, slow_factor):
-        """``BDF2._iterate`` from y: (converged, y, g, relative residual, iterations, solves, first relative
+        """``VariableOrderBDF._iterate`` from y: (converged, y, g, relative residual, iterations, solves, first relative
         residual), or None where the factorisation is not a ``NativeLU`` (regime III's refined one)."""
         if not isinstance(factorisation, NativeLU):
             return None

@@ -4,19 +4,19 @@ test). The contact model and the film thickness are physics (``contact_model``),
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import dataclass
 
 from elastocap.dynamics.contact_model import PHYSICS_KEYS
+from elastocap.sections import SectionOptions
 
 
 @dataclass(frozen=True)
-class SolverOptions:
+class SolverOptions(SectionOptions):
     """Numerical settings of one dynamic run (units: T in tau_ve, Zm in l).
 
     * ``n_nodes``: nodes on the wet region (tip-graded, ``layout.tip_graded_nodes``); odd counts nest when
       halved (41, 81, 161);
-    * ``rtol``: local error tolerance of the BDF2 stepper on the gap and the meniscus position
-      (``atol = 1e-3 rtol``);
+    * ``rtol``: local error tolerance of the variable-order BDF stepper on the gap and the meniscus position;
     * ``t_end``: a safety bound; a run normally stops at rest (``steady_tol``);
     * ``zm0``: initial meniscus height; None: ``simulate.start_height`` (the paper's 0.001 where the early-time
       profile fits, lower for large E);
@@ -31,8 +31,15 @@ class SolverOptions:
       so the rows are log-spaced whatever the steps;
     * ``profiles_per_decade``: sheet profiles recorded per decade of T (and at every event and the end);
     * ``film_contact_factor``: film states count as touching where H <= this times delta (their regime labels,
-      ``contact.film_regime``).
+      ``contact.film_regime``);
+    * ``atol_rel``: the stepper's absolute error tolerance as a fraction of ``rtol`` (``atol = atol_rel rtol``);
+    * ``max_order``: highest order of the variable-order BDF stepper (``stepper.VariableOrderBDF``; 2 is plain
+      BDF2, 5 the highest it has);
+    * ``newton_tol``: a Newton iterate is accepted when every row's residual is below this relative to the sum
+      of the magnitudes of that row's terms.
     """
+
+    SECTION = "dynamics.solver"
 
     n_nodes: int = 81
     rtol: float = 1e-6
@@ -46,26 +53,23 @@ class SolverOptions:
     row_spacing_rel: float = 0.05
     profiles_per_decade: int = 4
     film_contact_factor: float = 1.5
-
-    def updated(self, **changes) -> "SolverOptions":
-        """A copy with the given settings changed (None leaves a setting at its value)."""
-        return replace(self, **{k: v for k, v in changes.items() if v is not None})
-
-    def as_dict(self) -> dict:
-        return asdict(self)
+    atol_rel: float = 1e-3
+    max_order: int = 5
+    newton_tol: float = 1e-10
 
     @classmethod
-    def names(cls):
-        return [f.name for f in fields(cls)]
-
-    @classmethod
-    def from_section(cls, section: dict, **overrides) -> "SolverOptions":
+    def from_section(cls, section=None, where=None, **overrides) -> "SolverOptions":
         """The options of a ``dynamics.solver`` section (its physics keys, ``contact_model.PHYSICS_KEYS``,
-        left out) with ``overrides`` in place of its values, built in one step."""
-        return cls(**{**{k: v for k, v in section.items() if k not in PHYSICS_KEYS}, **overrides})
+        left out) with ``overrides`` in place of its values, built in one step; an unknown key is refused
+        (``sections.known_keys``)."""
+        if isinstance(section, cls) and not overrides:
+            return section
+        section = section.as_dict() if isinstance(section, cls) else dict(section or {})
+        settings = {k: v for k, v in section.items() if k not in PHYSICS_KEYS}
+        return super().from_section({**settings, **overrides}, where)
 
 
-DEFAULTS = SolverOptions()
+DEFAULT_SOLVER = SolverOptions()
 
 from elastocap.inputs import DYNAMICS as _DYNAMICS  # noqa: E402
 

@@ -36,7 +36,7 @@ class PendingRow:
 
 
 class InterpolatedRow(PendingRow):
-    """A row on the row grid inside a step: the points of the stepper's interpolant (``BDF2.interpolant``,
+    """A row on the row grid inside a step: the points of the stepper's interpolant (``VariableOrderBDF.interpolant``,
     shared by the step's rows) and its time, strictly between the step's ends (``simulate.Run._row_times``), so
     never on a node. Its state, gdot (dZm/dT at the meniscus entry, zero elsewhere) and dZm/dT are evaluated by
     ``interpolate`` when the rows are completed."""
@@ -51,7 +51,7 @@ class InterpolatedRow(PendingRow):
 def interpolate(rows):
     """The state, gdot and dZm/dT of every ``InterpolatedRow`` of ``rows`` not yet evaluated: the weights of the
     rows of a problem and order at once (``stepper.lagrange_weights_many``), then each row's state and rate as
-    ``BDF2.dense_output_with_rate`` gives them (the same doubles)."""
+    ``VariableOrderBDF.dense_output_with_rate`` gives them (the same doubles)."""
     groups = {}
     for r in rows:
         if isinstance(r, InterpolatedRow) and r.y is None:
@@ -68,24 +68,24 @@ def interpolate(rows):
             r.nodes = r.states = None
 
 
-def complete(rows, label_of, film: bool):
+def complete(rows, label_of, with_film: bool):
     """``rows`` with every ``PendingRow`` replaced by its dict (``InterpolatedRow`` states evaluated first);
     ``label_of(problem, y)`` labels the rows recorded without one."""
     interpolate(rows)
     out, group = [], []
     for row in rows:
         if not (isinstance(row, PendingRow) and (not group or row.problem is group[0].problem)):
-            out.extend(_complete_group(group, label_of, film))
+            out.extend(_complete_group(group, label_of, with_film))
             group = []
         if isinstance(row, PendingRow):
             group.append(row)
         else:
             out.append(row)
-    out.extend(_complete_group(group, label_of, film))
+    out.extend(_complete_group(group, label_of, with_film))
     return out
 
 
-def _complete_group(group, label_of, film):
+def _complete_group(group, label_of, with_film):
     if not group:
         return []
     problem = group[0].problem
@@ -101,7 +101,7 @@ def _complete_group(group, label_of, film):
         regime, zc = r.label or label_of(problem, r.y)
         inflow, content, volume, film_force = diagnostics[j].tolist()
         row = dict(T=r.T, zm=zm[j], zc=zc, h_tip=h_tip[j], h_min=h_min[j], regime=regime,
-                   tip_force=film_force if film else reaction(problem, r.y), theta_d=theta_d[j], volume=volume,
+                   tip_force=film_force if with_film else reaction(problem, r.y), theta_d=theta_d[j], volume=volume,
                    inflow=inflow if r.gdot is not None else r.zmdot, cell_volume=content, dzm_dT=r.zmdot,
                    newton_residual=r.residual, status="ok", source=r.source)
         if r.overrides:

@@ -32,6 +32,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap.analysis.measures import closest_approach, t_contact
+from elastocap.bisection import bisect
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
@@ -60,15 +61,15 @@ class Bracket:
 
     E_below: float
     E_above: float
-    below: "Outcome | None"
-    above: "Outcome | None"
+    below: "ContactOutcome | None"
+    above: "ContactOutcome | None"
     status: str
     reason: str
     runs: tuple
 
 
 @dataclass(frozen=True)
-class Outcome:
+class ContactOutcome:
     """How one run at (E, B) relates to contact: ``touched``; ``decided`` when it touched or came to rest
     without touching; the first contact time (NaN without contact), the closest approach min H(0) and its time,
     the end status and time, and the end state's check against the statics (``dynamics.rest``)."""
@@ -110,12 +111,12 @@ def contact_outcome(run) -> dict:
                 h_tip_min=float(approach.value), T_h_tip_min=float(approach.details.get("T", math.nan)))
 
 
-def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="sharp", delta=None) -> Outcome:
-    """One run to rest at (E, B) with k = Gamma (h0/l) / (3 E), reduced to its ``Outcome``."""
+def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="sharp", delta=None) -> ContactOutcome:
+    """One run to rest at (E, B) with k = Gamma (h0/l) / (3 E), reduced to its ``ContactOutcome``."""
     k = tanner_constant(E, aspect, tanner_gamma)
     run = simulate(E, B, k=k, contact=contact, delta=delta, options=options, profile_times=[])
     tr = run.trajectory
-    return Outcome(B=float(B), E=float(E), k=float(k), contact=contact,
+    return ContactOutcome(B=float(B), E=float(E), k=float(k), contact=contact,
                    delta=float(delta) if contact == "film" and delta is not None else math.nan,
                    n_nodes=options.n_nodes, rtol=options.rtol, **contact_outcome(run),
                    h_tip_end=float(tr["h_tip"].iloc[-1]) if len(tr) else math.nan,
@@ -125,7 +126,7 @@ def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="
 
 
 class _Undecided(Exception):
-    def __init__(self, outcome: Outcome):
+    def __init__(self, outcome: ContactOutcome):
         super().__init__(f"the run at E = {outcome.E:.8g} ended {outcome.run_status} at T = {outcome.T_end:.6g} "
                          "without contact and not at rest")
         self.outcome = outcome
@@ -134,7 +135,7 @@ class _Undecided(Exception):
 def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
     """Bracket [E_below, E_above] of the contact threshold, E_above / E_below <= 1 + rel_tol, bisected in ln E.
 
-    ``probe(E)`` returns an ``Outcome``. Without ``guess`` the bracket starts as [E_lo, E_hi]; with it as
+    ``probe(E)`` returns an ``ContactOutcome``. Without ``guess`` the bracket starts as [E_lo, E_hi]; with it as
     guess * (1 + width)^(-1, +1), each end moved out (its log-width doubling) until it holds, never past
     [E_lo, E_hi]. Returns a ``Bracket``: status ``ok``, ``bracket_failed`` (contact at E_lo, or none at
     E_hi; the ends NaN) or ``run_failed`` (a run decided nothing; the ends the last bracket that held).
@@ -142,12 +143,15 @@ def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
     """
     cache = {}
 
-    def at(E):
+    def probe_once(E):
         if E not in cache:
             start = time.process_time()
             cache[E] = probe(E)
             _log_run("bisection", cache[E], time.process_time() - start, len(cache))
-        out = cache[E]
+        return cache[E]
+
+    def at(E):
+        out = probe_once(E)
         if not out.decided:
             raise _Undecided(out)
         return out
@@ -178,24 +182,25 @@ def bisect_threshold(probe, *, E_lo, E_hi, rel_tol, guess=None, width=0.02):
             lo, below = hi, above
             hi = min(hi * math.exp(step), E_hi)
             above = at(hi)
-        while hi / lo > 1 + rel_tol:
-            mid = math.sqrt(lo * hi)
-            out = at(mid)
-            if out.touched:
-                hi, above = mid, out
-            else:
-                lo, below = mid, out
     except _Undecided as exc:
         return result(lo, hi, None, None, "run_failed", str(exc))
-    return result(lo, hi, below, above)
+
+    def touches(E):
+        out = probe_once(E)
+        return out.touched if out.decided else None
+
+    end = bisect(touches, lo, hi, narrow=lambda lo, hi: not hi / lo > 1 + rel_tol)
+    if end.stopped:
+        return result(end.lo, end.hi, None, None, "run_failed", str(_Undecided(cache[end.stopped_at])))
+    return result(end.lo, end.hi, cache[end.lo], cache[end.hi])
 
 
-def describe(outcome: Outcome) -> str:
+def describe(outcome: "ContactOutcome") -> str:
     """How one run relates to contact, in words: ``touches``, ``no contact`` (at rest), ``undecided``."""
     return "touches" if outcome.touched else "no contact" if outcome.decided else "undecided"
 
 
-def _log_run(role: str, outcome: Outcome, cpu_s: float, n: int | None = None) -> None:
+def _log_run(role: str, outcome: "ContactOutcome", cpu_s: float, n: int | None = None) -> None:
     """One INFO line for a run of the bisection or the check: B, E, the outcome, the run's status, CPU."""
     count = f" {n}" if n is not None else ""
     _log.info("B=%.6g %s run%s E=%.8g: %s (%s), %.3f s CPU", outcome.B, role, count, outcome.E, describe(outcome),
