@@ -102,9 +102,9 @@ figures:
   dpi: 150
   formats: [png, pdf]
 
-robustness:                 # `snakemake -j2 robustness`: 512 Sobol points over the input space (model.md section 3.8)
+robustness:                 # `snakemake -j2 robustness`: 512 Sobol points over the input space, each with both contact models
   n_points: 512
   seed: 2011
   chunks: 8
-  max_cpu_s: 60.0           # each run's CPU budget (status max_cpu)
+  max_cpu_s: 30.0           # each run's CPU budget (status max_cpu); the slowest run that ends otherwise: 1.8 s
   in_default_target: false

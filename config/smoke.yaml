@@ -43,4 +43,4 @@ figures:
   fig4_cases: [fig4a]
   fig6_case: fig4a
 
-robustness: {n_points: 8, chunks: 1, max_cpu_s: 30.0, in_default_target: true}   # 8 of the sweep's points
+robustness: {n_points: 4, chunks: 1, max_cpu_s: 30.0, in_default_target: true}   # 4 of the sweep's points, 8 runs

@@ -11,7 +11,10 @@ from elastocap.studies.robustness import (COLUMNS, SWEEP_RANGES, RobustnessOptio
 
 def test_the_sweep_covers_the_documented_domain_with_both_models():
     points = sweep_points(RobustnessOptions(n_points=512))
-    assert len(points) == 512 and set(points["contact"]) == {"film", "sharp"}
+    assert len(points) == 1024 and points["point"].nunique() == 512
+    for contact in ("film", "sharp"):  # both models over the whole box
+        runs = points[points["contact"] == contact]
+        assert len(runs) == 512 and (runs["B"] > 1).mean() == pytest.approx(np.log(50) / np.log(5e4), abs=0.02)
     for name, (lo, hi) in SWEEP_RANGES.items():
         values = points[name].dropna().to_numpy()
         assert np.all((values >= lo) & (values <= hi)), name
@@ -25,7 +28,7 @@ def test_the_sweep_covers_the_documented_domain_with_both_models():
 
 
 def test_a_chunk_of_the_sweep_ends_every_run_verified_filled_or_named():
-    options = RobustnessOptions(n_points=8, max_cpu_s=30.0)
+    options = RobustnessOptions(n_points=4, max_cpu_s=30.0)
     table = run_chunk(sweep_points(options), options)
     assert list(table.columns) == COLUMNS and len(table) == 8
     assert "exception" not in set(table["status"])

@@ -1,10 +1,12 @@
 """The robustness sweep: runs at points of a scrambled Sobol sequence over the documented input space
-(``elastocap.inputs.DOMAIN``; model.md section 3.8), each ending in a verified equilibrium, filled, or a named
+(``elastocap.inputs.DYNAMICS``; model.md section 3.8), each ending in a verified equilibrium, filled, or a named
 status with its reason.
 
 The points are log-uniform in (E, B, k, delta) over ``SWEEP_RANGES`` (scipy.stats.qmc.Sobol, scrambled with a
-stated seed, so the same configuration gives the same points on any machine); the contact model alternates
-between the point's index parity (even: film, odd: sharp), so both models see the same coverage. Every run
+stated seed, so the same configuration gives the same points on any machine), and each point is run with both
+contact models. (Alternating the model between consecutive points would not do: consecutive Sobol points lie in
+opposite halves of every axis at once, so the model would follow the axes' halves; it did, with B < 1 for every
+sharp run.) Every run
 uses the default numerics (``SolverOptions()``) with the sweep's CPU budget; the end state is checked against the
 statics of its model (``dynamics.rest``) and that check is recorded whatever the status.
 """
@@ -27,7 +29,7 @@ from elastocap.sections import SectionOptions
 _log = logging.getLogger(__name__)
 
 SWEEP_RANGES = {"E": (1e-6, 1e4), "B": (1e-3, 50.0), "k": (1e-6, 10.0), "delta": (1e-5, 0.3)}
-"""The sampled box, each axis log-uniform (inside ``inputs.DOMAIN``)."""
+"""The sampled box, each axis log-uniform (inside ``inputs.DYNAMICS``)."""
 
 EXCEPTION = "exception"
 """The status of a run that raised: never expected, counted by ``summary``."""
@@ -39,7 +41,7 @@ COLUMNS = ["point", "E", "B", "k", "delta", "contact", "status", "reason", "fina
 @dataclass(frozen=True)
 class RobustnessOptions(SectionOptions):
     """The ``robustness`` configuration section: ``n_points`` Sobol points (a power of two keeps the sequence
-    balanced), ``seed`` of the scrambling, ``chunks`` (jobs), ``max_cpu_s`` (each run's CPU budget, status
+    balanced), each run with both contact models, ``seed`` of the scrambling, ``chunks`` (jobs), ``max_cpu_s`` (each run's CPU budget, status
     ``max_cpu`` beyond it) and ``in_default_target``."""
 
     SECTION = "robustness"
@@ -47,12 +49,13 @@ class RobustnessOptions(SectionOptions):
     n_points: int = 512
     seed: int = 2011
     chunks: int = 8
-    max_cpu_s: float = 60.0
+    max_cpu_s: float = 30.0
     in_default_target: bool = False
 
 
 def sweep_points(options: RobustnessOptions) -> pd.DataFrame:
-    """The sweep's points: ``point``, E, B, k, delta (NaN for the sharp model) and ``contact``."""
+    """The sweep's runs: ``point`` (the Sobol index), E, B, k, delta (NaN for the sharp model) and ``contact``,
+    each point twice, film then sharp."""
     from scipy.stats import qmc
 
     options = RobustnessOptions.from_section(options)
@@ -63,9 +66,8 @@ def sweep_points(options: RobustnessOptions) -> pd.DataFrame:
     values = np.exp(qmc.scale(unit, lo, hi))
     table = pd.DataFrame(values, columns=names)
     table.insert(0, "point", np.arange(options.n_points))
-    table["contact"] = np.where(table["point"] % 2 == 0, "film", "sharp")
-    table.loc[table["contact"] == "sharp", "delta"] = math.nan
-    return table
+    film, sharp = table.assign(contact="film"), table.assign(contact="sharp", delta=math.nan)
+    return pd.concat([film, sharp]).sort_values(["point", "contact"], kind="stable").reset_index(drop=True)
 
 
 def run_point(point: dict, options: SolverOptions) -> dict:

@@ -438,13 +438,14 @@ properties:
     default: {}
     description: >
       the robustness sweep (elastocap.studies.robustness.RobustnessOptions; target `robustness`):
-      n_points scrambled Sobol points over the documented input space (model.md section 3.8), each run at the
+      n_points scrambled Sobol points over the documented input space (model.md section 3.8), each run with both
+      contact models at the
       default numerics with a CPU budget, its end state checked against the statics
     properties:
       n_points: {type: integer, minimum: 1, maximum: 1000000, default: 512}
       seed: {type: integer, minimum: 0, default: 2011, description: seed of the Sobol scrambling}
       chunks: {type: integer, minimum: 1, maximum: 1000, default: 8}
-      max_cpu_s: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, default: 60.0,
+      max_cpu_s: {type: number, exclusiveMinimum: 0, maximum: 1.0e+5, default: 30.0,
                   description: CPU budget of each run in seconds (status max_cpu)}
       in_default_target: {type: boolean, default: false,
                           description: also build the sweep with the default target (snakemake -j2)}
