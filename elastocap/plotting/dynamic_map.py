@@ -62,80 +62,71 @@ def _boundary_curves(ax, boundaries, edges):
     return handles
 
 
-def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, boundaries=None, edges=None,
-                       formats=("png", "pdf"), dpi=150):
-    """Four panels on the map's (E, B) range: the static regimes (the Fig. 2 map) with the static edges, the
-    final regime of each run with the points where dynamics and statics differ marked and the traced dynamic
-    boundaries as curves beside the static edges, t*/tau_ve and tau_wait. Returns the caption."""
-    at_rest = table["run_status"].isin(["equilibrium", "filled"])
-    finals = table["final_regime"].fillna("failed").astype(str).where(at_rest, "failed")
-    E, B, _ = _grid(table, np.zeros(len(table)))
-    E_lo, E_hi = _log_edges(E)[[0, -1]]
-    B_lo, B_hi = _log_edges(B)[[0, -1]]
-    inside = regime_map["E"].between(E_lo, E_hi) & regime_map["B"].between(B_lo, B_hi)
-    statics = regime_map[inside]
+def _static_panel(ax, statics, equilibria, edges, E, B):
+    """The static regimes of ``statics`` (the Fig. 2 map) with the static edges of ``edges``, if given."""
     static_labels = regime_labels(statics, equilibria)
     static_cats = sorted(static_labels.unique(), key=_order_key)
-    with style.context():
-        fig = style.figure((11.0, 8.2))
-        axes = fig.subplots(2, 2)
-        ax = axes[0, 0]
-        code = {c: i for i, c in enumerate(static_cats)}
-        sE, sB, sgrid = _grid(statics, [code[c] for c in static_labels])
-        cmap = ListedColormap([style.regime_colour(c) for c in static_cats])
-        ax.pcolormesh(_log_edges(sE), _log_edges(sB), np.ma.masked_invalid(sgrid), cmap=cmap,
-                      norm=BoundaryNorm(np.arange(len(static_cats) + 1) - 0.5, len(static_cats)), shading="flat",
-                      rasterized=True)
-        ax.legend(handles=[Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=c)
-                           for c in static_cats], fontsize=7, loc="lower left", ncols=2)
-        if edges is not None:
-            for column, (label, ls) in STATIC_EDGES.items():
-                ok = edges[edges[f"{column}_status"] == "ok"].sort_values("B")
-                ax.plot(ok[column], ok["B"], color="k", ls=ls, lw=1.2)
-        ax.set_title("static equilibria (compressive contact)")
-        _axes(ax, E, B)
+    code = {c: i for i, c in enumerate(static_cats)}
+    sE, sB, sgrid = _grid(statics, [code[c] for c in static_labels])
+    cmap = ListedColormap([style.regime_colour(c) for c in static_cats])
+    ax.pcolormesh(_log_edges(sE), _log_edges(sB), np.ma.masked_invalid(sgrid), cmap=cmap,
+                  norm=BoundaryNorm(np.arange(len(static_cats) + 1) - 0.5, len(static_cats)), shading="flat",
+                  rasterized=True)
+    ax.legend(handles=[Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=c)
+                       for c in static_cats], fontsize=7, loc="lower left", ncols=2)
+    if edges is not None:
+        for column, (label, ls) in STATIC_EDGES.items():
+            ok = edges[edges[f"{column}_status"] == "ok"].sort_values("B")
+            ax.plot(ok[column], ok["B"], color="k", ls=ls, lw=1.2)
+    ax.set_title("static equilibria (compressive contact)")
+    _axes(ax, E, B)
 
-        ax = axes[0, 1]
-        cats = [c for c in FINAL_ORDER if c in set(finals)]
-        code = {c: i for i, c in enumerate(cats)}
-        _, _, fgrid = _grid(table, [code[c] for c in finals])
-        cmap = ListedColormap([style.regime_colour(c) for c in cats])
-        ax.pcolormesh(_log_edges(E), _log_edges(B), fgrid, cmap=cmap,
-                      norm=BoundaryNorm(np.arange(len(cats) + 1) - 0.5, len(cats)), shading="flat")
-        handles = [Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=f"ends in {c}")
-                   for c in cats]
-        for relation, (marker, colour) in RELATION_MARKERS.items():
-            sel = table["relation"] == relation
-            if sel.any():
-                ax.plot(table.loc[sel, "E"], table.loc[sel, "B"], marker, ls="", color=colour, mfc="none",
-                        ms=5, mew=0.9)
-                handles.append(Line2D([], [], ls="", marker=marker, color=colour, mfc="none",
-                                      label=f"{relation.replace('_', ' ')} ({int(sel.sum())})"))
-        first = ax.legend(handles=handles, fontsize=7, loc="lower left", ncols=2)
-        if boundaries is not None and edges is not None:
-            ax.add_artist(first)
-            ax.legend(handles=_boundary_curves(ax, boundaries, edges), fontsize=6, loc="upper right",
-                      title="boundaries", title_fontsize=6)
-        ax.set_title("final regime of the dynamics")
-        _axes(ax, E, B)
 
-        for ax, column, title in ((axes[1, 0], "t_star_over_tau_ve", f"{sym('tstar')} / {sym('tau_ve')}"),
-                                  (axes[1, 1], "tau_wait", r"$\tau_{wait}$ / " + sym("tau_ve"))):
-            values = table[column].astype(float).to_numpy()
-            positive = values[np.isfinite(values) & (values > 0)]
-            _, _, grid = _grid(table, np.where(values > 0, values, np.nan))
-            if positive.size:
-                mesh = ax.pcolormesh(_log_edges(E), _log_edges(B), np.ma.masked_invalid(grid), cmap="viridis",
-                                     norm=LogNorm(positive.min(), positive.max()), shading="flat")
-                fig.colorbar(mesh, ax=ax, label=title)
-            zero = np.isfinite(values) & (values == 0)
-            if zero.any():
-                ax.plot(table.loc[zero, "E"], table.loc[zero, "B"], ".", color="0.6", ms=2, label=f"{title} = 0")
-                ax.legend(loc="lower left", fontsize=7)
-            ax.set_title(title + " (blank: not at rest)")
-            _axes(ax, E, B)
-        style.save(fig, out_stem, formats, dpi)
+def _final_panel(ax, table, finals, E, B, boundaries, edges):
+    """The final regime of each run, the points where dynamics and statics differ marked, and the traced
+    boundaries beside the static edges where both are given."""
+    cats = [c for c in FINAL_ORDER if c in set(finals)]
+    code = {c: i for i, c in enumerate(cats)}
+    _, _, fgrid = _grid(table, [code[c] for c in finals])
+    cmap = ListedColormap([style.regime_colour(c) for c in cats])
+    ax.pcolormesh(_log_edges(E), _log_edges(B), fgrid, cmap=cmap,
+                  norm=BoundaryNorm(np.arange(len(cats) + 1) - 0.5, len(cats)), shading="flat")
+    handles = [Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=f"ends in {c}")
+               for c in cats]
+    for relation, (marker, colour) in RELATION_MARKERS.items():
+        sel = table["relation"] == relation
+        if sel.any():
+            ax.plot(table.loc[sel, "E"], table.loc[sel, "B"], marker, ls="", color=colour, mfc="none",
+                    ms=5, mew=0.9)
+            handles.append(Line2D([], [], ls="", marker=marker, color=colour, mfc="none",
+                                  label=f"{relation.replace('_', ' ')} ({int(sel.sum())})"))
+    first = ax.legend(handles=handles, fontsize=7, loc="lower left", ncols=2)
+    if boundaries is not None and edges is not None:
+        ax.add_artist(first)
+        ax.legend(handles=_boundary_curves(ax, boundaries, edges), fontsize=6, loc="upper right",
+                  title="boundaries", title_fontsize=6)
+    ax.set_title("final regime of the dynamics")
+    _axes(ax, E, B)
 
+
+def _time_panel(fig, ax, table, column, title, E, B):
+    """A positive time of each run (``column``) as a log colour map, its zeros as grey dots."""
+    values = table[column].astype(float).to_numpy()
+    positive = values[np.isfinite(values) & (values > 0)]
+    _, _, grid = _grid(table, np.where(values > 0, values, np.nan))
+    if positive.size:
+        mesh = ax.pcolormesh(_log_edges(E), _log_edges(B), np.ma.masked_invalid(grid), cmap="viridis",
+                             norm=LogNorm(positive.min(), positive.max()), shading="flat")
+        fig.colorbar(mesh, ax=ax, label=title)
+    zero = np.isfinite(values) & (values == 0)
+    if zero.any():
+        ax.plot(table.loc[zero, "E"], table.loc[zero, "B"], ".", color="0.6", ms=2, label=f"{title} = 0")
+        ax.legend(loc="lower left", fontsize=7)
+    ax.set_title(title + " (blank: not at rest)")
+    _axes(ax, E, B)
+
+
+def _caption(table, E, B, boundaries):
     n = len(table)
     counts = table["relation"].value_counts()
     ts = table["t_star_over_tau_ve"].astype(float)
@@ -154,3 +145,25 @@ def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, boundaries=No
                f" Curves: {int((boundaries['status'] == 'ok').sum())} traced crossings (bisected in ln E to "
                f"{(boundaries['E_above'] - boundaries['E_below']).div(boundaries['E_boundary']).max():.2g} of E at "
                f"most) by kind, beside the static regime-I upper edge (solid black) and II/III edge (dashed)."))
+
+
+def dynamic_regime_map(table, regime_map, equilibria, out_stem, *, boundaries=None, edges=None,
+                       formats=("png", "pdf"), dpi=150):
+    """Four panels on the map's (E, B) range: the static regimes (the Fig. 2 map) with the static edges, the
+    final regime of each run with the points where dynamics and statics differ marked and the traced dynamic
+    boundaries as curves beside the static edges, t*/tau_ve and tau_wait. Returns the caption."""
+    at_rest = table["run_status"].isin(["equilibrium", "filled"])
+    finals = table["final_regime"].fillna("failed").astype(str).where(at_rest, "failed")
+    E, B, _ = _grid(table, np.zeros(len(table)))
+    E_lo, E_hi = _log_edges(E)[[0, -1]]
+    B_lo, B_hi = _log_edges(B)[[0, -1]]
+    inside = regime_map["E"].between(E_lo, E_hi) & regime_map["B"].between(B_lo, B_hi)
+    with style.context():
+        fig = style.figure((11.0, 8.2))
+        axes = fig.subplots(2, 2)
+        _static_panel(axes[0, 0], regime_map[inside], equilibria, edges, E, B)
+        _final_panel(axes[0, 1], table, finals, E, B, boundaries, edges)
+        _time_panel(fig, axes[1, 0], table, "t_star_over_tau_ve", f"{sym('tstar')} / {sym('tau_ve')}", E, B)
+        _time_panel(fig, axes[1, 1], table, "tau_wait", r"$\tau_{wait}$ / " + sym("tau_ve"), E, B)
+        style.save(fig, out_stem, formats, dpi)
+    return _caption(table, E, B, boundaries)

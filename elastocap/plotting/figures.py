@@ -117,77 +117,67 @@ def _fold_overlay(ax, fold_curves, fold_points):
     return handles
 
 
-def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=None, stable_only=False,
-                    examples=paper.EXAMPLES, boundaries=paper.BOUNDARIES, fold_curves=None, fold_points=None,
-                    formats=("png", "pdf"), dpi=150):
-    """Paper Fig. 2: the static regimes and their coexistence in the (E, B) plane, on log axes.
-
-    ``dynamic_finals`` (optional; columns E, B, final_regime, optionally run_status) overlays the final
-    states of dynamic runs, one marker per final regime, white when the run came to rest at an equilibrium
-    and hollow magenta when it stopped otherwise: the 'regime map with dynamic final states'.
-    ``examples``: (E, B, regime) markers, the paper's regime of each (None: a configured point the paper does
-    not place; ``paper.example_regimes``).
-    ``fold_curves``, ``fold_points`` (optional; results/tables/fold_curves.csv and fold_points.csv): the
-    exact fold curves, admissibility edges, cusps and lowest coexistence B drawn over the pixels.
-    """
-    labels = regime_labels(regime_map, equilibria, stable_only)
-    cats = sorted(labels.unique(), key=_order_key)
+def _regime_pixels(ax, regime_map, labels, cats, E_vals, B_vals):
+    """Each point of ``regime_map`` shaded by its label: pixels where the points fill a grid, else squares;
+    the points with an unverified branch crossed. Returns whether the points were drawn as a grid."""
     code = {c: i for i, c in enumerate(cats)}
-    E_vals = np.unique(regime_map["E"].to_numpy(float))
-    B_vals = np.unique(regime_map["B"].to_numpy(float))
-    n = len(regime_map)
-    with style.context():
-        fig = style.figure("map")
-        ax = fig.add_subplot()
-        cmap = ListedColormap([style.regime_colour(c) for c in cats])
-        norm = BoundaryNorm(np.arange(len(cats) + 1) - 0.5, len(cats))
-        gridded = E_vals.size * B_vals.size <= 4 * n
-        if gridded:
-            grid = np.full((B_vals.size, E_vals.size), np.nan)
-            iE = np.searchsorted(E_vals, regime_map["E"].to_numpy(float))
-            iB = np.searchsorted(B_vals, regime_map["B"].to_numpy(float))
-            grid[iB, iE] = [code[c] for c in labels]
-            ax.pcolormesh(_log_edges(E_vals), _log_edges(B_vals), np.ma.masked_invalid(grid),
-                          cmap=cmap, norm=norm, shading="flat", rasterized=True)
-        else:
-            ax.scatter(regime_map["E"], regime_map["B"], c=[code[c] for c in labels], cmap=cmap,
-                       norm=norm, marker="s", s=12, linewidths=0)
-        if "status" in regime_map.columns:
-            bad = regime_map["status"].astype(str).isin(["unverified"]).to_numpy()
-            if bad.any():
-                ax.plot(regime_map["E"][bad], regime_map["B"][bad], "x", color="k", ms=3, mew=0.6,
-                        label=CAPTION + "x marks points with an unverified branch")
-        for E in boundaries:
-            ax.axvline(E, color="k", ls="--", lw=1.0)
-        for E, B, regime in examples:
-            ax.plot(E, B, _marker(regime), color="k", ms=7, mec="w", mew=0.8)
-        handles = [Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=c) for c in cats]
-        handles.append(Line2D([], [], color="k", ls="--", lw=1.0,
-                              label=r"paper: $\mathcal{E}$ = " + ", ".join(f"{b:g}" for b in boundaries)))
-        handles += [Line2D([], [], ls="", marker=_marker(r), color="k", mec="w",
-                           label=f"paper example {r} ({E:g}, {B:g})" if r else f"example ({E:g}, {B:g})")
-                    for E, B, r in examples]
-        if fold_curves is not None:
-            handles += _fold_overlay(ax, fold_curves, fold_points)
-        n_dyn = 0
-        if dynamic_finals is not None and len(dynamic_finals):
-            finals = dynamic_finals.assign(
-                settled=(dynamic_finals["run_status"] == "equilibrium") if "run_status" in dynamic_finals
-                else True)
-            for (regime, settled), group in finals.groupby(["final_regime", "settled"], sort=True):
-                look = dict(mfc="w", mec="k") if settled else dict(mfc="none", mec="m")
-                ax.plot(group["E"], group["B"], _marker(str(regime)), ls="", ms=8, mew=1.4, **look)
-                label = f"dynamics ends in {regime}" + (", at rest" if settled else ", not at rest")
-                handles.append(Line2D([], [], ls="", marker=_marker(str(regime)), mew=1.4, ms=8, label=label,
-                                      **look))
-                n_dyn += len(group)
-        ax.set(xscale="log", yscale="log", xlabel=f"elastocapillary number {sym('E')}",
-               ylabel=f"Bond number {sym('B')}")
-        ax.set_xlim(_log_edges(E_vals)[[0, -1]])
-        ax.set_ylim(_log_edges(B_vals)[[0, -1]])
-        fig.legend(handles=handles, loc="outside right upper", fontsize=7.5)
-        style.save(fig, out_stem, formats, dpi)
+    cmap = ListedColormap([style.regime_colour(c) for c in cats])
+    norm = BoundaryNorm(np.arange(len(cats) + 1) - 0.5, len(cats))
+    gridded = E_vals.size * B_vals.size <= 4 * len(regime_map)
+    if gridded:
+        grid = np.full((B_vals.size, E_vals.size), np.nan)
+        iE = np.searchsorted(E_vals, regime_map["E"].to_numpy(float))
+        iB = np.searchsorted(B_vals, regime_map["B"].to_numpy(float))
+        grid[iB, iE] = [code[c] for c in labels]
+        ax.pcolormesh(_log_edges(E_vals), _log_edges(B_vals), np.ma.masked_invalid(grid),
+                      cmap=cmap, norm=norm, shading="flat", rasterized=True)
+    else:
+        ax.scatter(regime_map["E"], regime_map["B"], c=[code[c] for c in labels], cmap=cmap,
+                   norm=norm, marker="s", s=12, linewidths=0)
+    if "status" in regime_map.columns:
+        bad = regime_map["status"].astype(str).isin(["unverified"]).to_numpy()
+        if bad.any():
+            ax.plot(regime_map["E"][bad], regime_map["B"][bad], "x", color="k", ms=3, mew=0.6,
+                    label=CAPTION + "x marks points with an unverified branch")
+    return gridded
 
+
+def _paper_marks(ax, cats, boundaries, examples):
+    """The paper's stated boundaries (dashed verticals) and example points. Returns the legend handles of the
+    regimes ``cats`` and of these marks."""
+    for E in boundaries:
+        ax.axvline(E, color="k", ls="--", lw=1.0)
+    for E, B, regime in examples:
+        ax.plot(E, B, _marker(regime), color="k", ms=7, mec="w", mew=0.8)
+    handles = [Patch(facecolor=style.regime_colour(c), edgecolor="0.4", lw=0.4, label=c) for c in cats]
+    handles.append(Line2D([], [], color="k", ls="--", lw=1.0,
+                          label=r"paper: $\mathcal{E}$ = " + ", ".join(f"{b:g}" for b in boundaries)))
+    handles += [Line2D([], [], ls="", marker=_marker(r), color="k", mec="w",
+                       label=f"paper example {r} ({E:g}, {B:g})" if r else f"example ({E:g}, {B:g})")
+                for E, B, r in examples]
+    return handles
+
+
+def _dynamic_finals_overlay(ax, dynamic_finals):
+    """One marker per run's final state, by final regime, white at rest and hollow magenta otherwise. Returns
+    the legend handles and the number of runs drawn."""
+    handles, n_dyn = [], 0
+    if dynamic_finals is None or not len(dynamic_finals):
+        return handles, n_dyn
+    finals = dynamic_finals.assign(
+        settled=(dynamic_finals["run_status"] == "equilibrium") if "run_status" in dynamic_finals else True)
+    for (regime, settled), group in finals.groupby(["final_regime", "settled"], sort=True):
+        look = dict(mfc="w", mec="k") if settled else dict(mfc="none", mec="m")
+        ax.plot(group["E"], group["B"], _marker(str(regime)), ls="", ms=8, mew=1.4, **look)
+        label = f"dynamics ends in {regime}" + (", at rest" if settled else ", not at rest")
+        handles.append(Line2D([], [], ls="", marker=_marker(str(regime)), mew=1.4, ms=8, label=label, **look))
+        n_dyn += len(group)
+    return handles, n_dyn
+
+
+def _fig2_caption(regime_map, labels, cats, E_vals, B_vals, gridded, stable_only, boundaries, examples,
+                  fold_curves, n_dyn):
+    n = len(regime_map)
     share = labels.value_counts()
     parts = ", ".join(f"{c}: {share[c]} ({100 * share[c] / n:.1f} %)" for c in cats)
     caption = (f"Static regime map on {n} (E, B) points"
@@ -210,6 +200,42 @@ def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=Non
     if n_dyn:
         caption += f" Open markers: final states of {n_dyn} dynamic runs, by final regime."
     return caption
+
+
+def fig2_regime_map(regime_map, out_stem, *, equilibria=None, dynamic_finals=None, stable_only=False,
+                    examples=paper.EXAMPLES, boundaries=paper.BOUNDARIES, fold_curves=None, fold_points=None,
+                    formats=("png", "pdf"), dpi=150):
+    """Paper Fig. 2: the static regimes and their coexistence in the (E, B) plane, on log axes.
+
+    ``dynamic_finals`` (optional; columns E, B, final_regime, optionally run_status) overlays the final
+    states of dynamic runs, one marker per final regime, white when the run came to rest at an equilibrium
+    and hollow magenta when it stopped otherwise: the 'regime map with dynamic final states'.
+    ``examples``: (E, B, regime) markers, the paper's regime of each (None: a configured point the paper does
+    not place; ``paper.example_regimes``).
+    ``fold_curves``, ``fold_points`` (optional; results/tables/fold_curves.csv and fold_points.csv): the
+    exact fold curves, admissibility edges, cusps and lowest coexistence B drawn over the pixels.
+    """
+    labels = regime_labels(regime_map, equilibria, stable_only)
+    cats = sorted(labels.unique(), key=_order_key)
+    E_vals = np.unique(regime_map["E"].to_numpy(float))
+    B_vals = np.unique(regime_map["B"].to_numpy(float))
+    with style.context():
+        fig = style.figure("map")
+        ax = fig.add_subplot()
+        gridded = _regime_pixels(ax, regime_map, labels, cats, E_vals, B_vals)
+        handles = _paper_marks(ax, cats, boundaries, examples)
+        if fold_curves is not None:
+            handles += _fold_overlay(ax, fold_curves, fold_points)
+        dynamic_handles, n_dyn = _dynamic_finals_overlay(ax, dynamic_finals)
+        handles += dynamic_handles
+        ax.set(xscale="log", yscale="log", xlabel=f"elastocapillary number {sym('E')}",
+               ylabel=f"Bond number {sym('B')}")
+        ax.set_xlim(_log_edges(E_vals)[[0, -1]])
+        ax.set_ylim(_log_edges(B_vals)[[0, -1]])
+        fig.legend(handles=handles, loc="outside right upper", fontsize=7.5)
+        style.save(fig, out_stem, formats, dpi)
+    return _fig2_caption(regime_map, labels, cats, E_vals, B_vals, gridded, stable_only, boundaries, examples,
+                         fold_curves, n_dyn)
 
 
 def _split_wet(profile):
