@@ -32,6 +32,78 @@ RUN_COLOURS = "in (a) and (b) each run's line is coloured by its E (colour bar)"
 LEAVES = "circles: where each run leaves the collapse"
 
 
+def _fig5_runs(ax_a, ax_n, trajectories, keys, Es, leave, colour, run_label):
+    """Each run's Zm / sqrt(2 E T) against t' on ``ax_a``, where it leaves the collapse circled, and its n(T)
+    on ``ax_n``, coloured by ``colour(E)``."""
+    for i, (case, E) in enumerate(zip(keys, Es)):
+        traj, params = trajectories[case]
+        k = float(params["k"])
+        t = traj[(traj["T"] > 0) & (traj["zm"] > 0)]
+        tp = t["T"] / (k * k * E)
+        ax_a.plot(tp, t["zm"] / np.sqrt(2 * E * t["T"]), color=colour(E), lw=1.0, label=run_label(E, i == 0))
+        if case in getattr(leave, "index", []) and math.isfinite(float(leave.loc[case, "T_leave"])):
+            T_l = float(leave.loc[case, "T_leave"])
+            ax_a.plot(float(leave.loc[case, COLLAPSE_TIME_COLUMN]),
+                      float(leave.loc[case, "zm"]) / math.sqrt(2 * E * T_l),
+                      "o", mfc="none", color=colour(E), ms=4, label=CAPTION + LEAVES)
+        Tn, n = exponent_samples(traj)
+        ax_n.plot(Tn, n, color=colour(E), lw=0.9, label=run_label(E, i == 0))
+
+
+def _fig5_references(ax_a, ax_n, alpha_curve):
+    """The exact alpha(t') and the paper's alpha on ``ax_a``, the paper's stage exponents on ``ax_n``, with
+    the two panels' axes and legends."""
+    ax_a.plot(alpha_curve[COLLAPSE_TIME_COLUMN], alpha_curve["alpha"], "-", color="k", lw=1.8,
+              label=r"exact $\alpha(t')$, gravity-free rigid rise")
+    ax_a.axhline(paper.ALPHA, color="k", ls=":", lw=1.0, label=rf"paper $\alpha$ = {paper.ALPHA:g}")
+    ax_a.set(xscale="log", yscale="log", xlabel=r"$t' = T/(k^2\mathcal{E})$",
+             ylabel=r"$Z_m/\sqrt{2\mathcal{E}T}$", title="(a) early collapse (circles: where a run leaves it)")
+    ax_a.legend(loc="lower right", fontsize=7.5)
+    for stage, (n, _) in paper.STAGES.items():
+        ax_n.axhline(n, color=STAGE_COLOURS[stage], ls="--", lw=0.8,
+                     label=f"paper, {STAGE_WORDS[stage]}: n = {PAPER_EXPONENTS.get(stage, f'{n:.3g}')}")
+    ax_n.set(xscale="log", xlabel=r"$T = t/\tau_{ve}$", ylabel=r"$n = d\ln Z_m/d\ln T$",
+             title="(b) local exponent of every run", ylim=(-0.1, 1.1))
+    ax_n.legend(loc="upper right", fontsize=7)
+
+
+def _fig5_crossover(ax_t, thresholds, t_prime_fits):
+    """T' against E at each departure threshold with its fitted c E^(-3/2) and the paper's 0.25 E^(-3/2)."""
+    markers = {0.01: "+", 0.05: "x", 0.1: "1"}
+    for departure, group in thresholds.groupby("departure", sort=True):
+        g = group[np.isfinite(group["T_prime"].astype(float))]
+        m = markers.get(round(float(departure), 4), ".")
+        ax_t.plot(g["E"], g["T_prime"], m, ls="", ms=6, label=f"{100 * departure:g} % departure")
+        fit = t_prime_fits[np.isclose(t_prime_fits["departure"], departure)]
+        if len(fit) and len(g):
+            c = float(fit["prefactor"].iloc[0])
+            xe = np.geomspace(g["E"].min() / 1.3, g["E"].max() * 1.3, 20)
+            ax_t.plot(xe, c * xe**-1.5, "-", lw=0.8, color=ax_t.lines[-1].get_color(),
+                      label=rf"fit ${c:.2g}\,\mathcal{{E}}^{{-3/2}}$ at {100 * departure:g} %")
+    if len(thresholds):
+        xe = np.geomspace(thresholds["E"].min() / 1.3, thresholds["E"].max() * 1.3, 20)
+        ax_t.plot(xe, paper.T_PRIME_PREFACTOR * xe**-1.5, "k:", lw=1.2, label=r"paper $0.25\,\mathcal{E}^{-3/2}$")
+    ax_t.set(xscale="log", yscale="log", xlabel=sym("E"), ylabel=r"$T'$", title="(c) crossover time T'")
+    ax_t.legend(loc="lower left", fontsize=7)
+    style.plain_log_ticks(ax_t)
+
+
+def _fig5_caption(keys, Es, ranged, alpha_curve, collapse, t_prime_fits):
+    parts = []
+    for _, f in t_prime_fits.iterrows():
+        parts.append(f"c = {f['prefactor']:.3g} [{f['ci_low']:.3g}, {f['ci_high']:.3g}] at {100 * f['departure']:g} %")
+    marked = alpha_curve[alpha_curve["at_paper_alpha"]] if "at_paper_alpha" in alpha_curve else alpha_curve.iloc[:0]
+    at_paper = (f"alpha = {paper.ALPHA:g} at t' = {float(marked[COLLAPSE_TIME_COLUMN].iloc[0]):.4g}" if len(marked)
+                else "alpha_curve.csv does not mark the paper's alpha")
+    left = collapse[np.isfinite(collapse["T_leave"].astype(float))] if len(collapse) else collapse
+    causes = left["cause"].astype("str").fillna("").value_counts().to_dict() if len(left) else {}  # all-NaN: float
+    return (f"(a) Zm / sqrt(2ET) of {len(keys)} runs with Tanner's law against t' = T/(k^2 E), on the exact "
+            f"alpha(t') of the gravity-free rigid rise ({at_paper}); {LEAVES}, by "
+            f"{', '.join(f'{v} {k}' for k, v in causes.items() if k) or 'none'}. (b) n(T)"
+            + (f"; {RUN_COLOURS}. " if ranged else f" (one run, E = {Es[0]:.3g}). " if Es.size else ". ")
+            + f"(c) T' at each departure threshold with c E^(-3/2) fitted: " + "; ".join(parts) + " (paper 0.25).")
+
+
 def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits, out_stem, *,
                   formats=("png", "pdf"), dpi=150):
     """Three panels. (a) every run's Zm / sqrt(2 E T) against t' = T / (k^2 E) on the exact early prefactor
@@ -58,48 +130,9 @@ def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits,
     with style.context():
         fig = style.figure((13.0, 4.2))
         ax_a, ax_n, ax_t = fig.subplots(1, 3)
-        for i, (case, E) in enumerate(zip(keys, Es)):
-            traj, params = trajectories[case]
-            k = float(params["k"])
-            t = traj[(traj["T"] > 0) & (traj["zm"] > 0)]
-            tp = t["T"] / (k * k * E)
-            ax_a.plot(tp, t["zm"] / np.sqrt(2 * E * t["T"]), color=colour(E), lw=1.0, label=run_label(E, i == 0))
-            if case in getattr(leave, "index", []) and math.isfinite(float(leave.loc[case, "T_leave"])):
-                T_l = float(leave.loc[case, "T_leave"])
-                ax_a.plot(float(leave.loc[case, COLLAPSE_TIME_COLUMN]),
-                          float(leave.loc[case, "zm"]) / math.sqrt(2 * E * T_l),
-                          "o", mfc="none", color=colour(E), ms=4, label=CAPTION + LEAVES)
-            Tn, n = exponent_samples(traj)
-            ax_n.plot(Tn, n, color=colour(E), lw=0.9, label=run_label(E, i == 0))
-        ax_a.plot(alpha_curve[COLLAPSE_TIME_COLUMN], alpha_curve["alpha"], "-", color="k", lw=1.8,
-                  label=r"exact $\alpha(t')$, gravity-free rigid rise")
-        ax_a.axhline(paper.ALPHA, color="k", ls=":", lw=1.0, label=rf"paper $\alpha$ = {paper.ALPHA:g}")
-        ax_a.set(xscale="log", yscale="log", xlabel=r"$t' = T/(k^2\mathcal{E})$",
-                 ylabel=r"$Z_m/\sqrt{2\mathcal{E}T}$", title="(a) early collapse (circles: where a run leaves it)")
-        ax_a.legend(loc="lower right", fontsize=7.5)
-        for stage, (n, _) in paper.STAGES.items():
-            ax_n.axhline(n, color=STAGE_COLOURS[stage], ls="--", lw=0.8,
-                         label=f"paper, {STAGE_WORDS[stage]}: n = {PAPER_EXPONENTS.get(stage, f'{n:.3g}')}")
-        ax_n.set(xscale="log", xlabel=r"$T = t/\tau_{ve}$", ylabel=r"$n = d\ln Z_m/d\ln T$",
-                 title="(b) local exponent of every run", ylim=(-0.1, 1.1))
-        ax_n.legend(loc="upper right", fontsize=7)
-        markers = {0.01: "+", 0.05: "x", 0.1: "1"}
-        for departure, group in thresholds.groupby("departure", sort=True):
-            g = group[np.isfinite(group["T_prime"].astype(float))]
-            m = markers.get(round(float(departure), 4), ".")
-            ax_t.plot(g["E"], g["T_prime"], m, ls="", ms=6, label=f"{100 * departure:g} % departure")
-            fit = t_prime_fits[np.isclose(t_prime_fits["departure"], departure)]
-            if len(fit) and len(g):
-                c = float(fit["prefactor"].iloc[0])
-                xe = np.geomspace(g["E"].min() / 1.3, g["E"].max() * 1.3, 20)
-                ax_t.plot(xe, c * xe**-1.5, "-", lw=0.8, color=ax_t.lines[-1].get_color(),
-                          label=rf"fit ${c:.2g}\,\mathcal{{E}}^{{-3/2}}$ at {100 * departure:g} %")
-        if len(thresholds):
-            xe = np.geomspace(thresholds["E"].min() / 1.3, thresholds["E"].max() * 1.3, 20)
-            ax_t.plot(xe, paper.T_PRIME_PREFACTOR * xe**-1.5, "k:", lw=1.2, label=r"paper $0.25\,\mathcal{E}^{-3/2}$")
-        ax_t.set(xscale="log", yscale="log", xlabel=sym("E"), ylabel=r"$T'$", title="(c) crossover time T'")
-        ax_t.legend(loc="lower left", fontsize=7)
-        style.plain_log_ticks(ax_t)
+        _fig5_runs(ax_a, ax_n, trajectories, keys, Es, leave, colour, run_label)
+        _fig5_references(ax_a, ax_n, alpha_curve)
+        _fig5_crossover(ax_t, thresholds, t_prime_fits)
         if ranged:
             bar = fig.colorbar(ScalarMappable(norm=norm, cmap=cmap), ax=[ax_a, ax_n],
                                label=f"elastocapillary number {sym('E')} of the run (lines of (a), (b))")
@@ -108,19 +141,7 @@ def fig5_collapse(trajectories, alpha_curve, collapse, thresholds, t_prime_fits,
             for ax in (ax_a, ax_n):
                 ax.legend(loc=ax.get_legend()._loc if ax.get_legend() else "best", fontsize=7)
         style.save(fig, out_stem, formats, dpi)
-    parts = []
-    for _, f in t_prime_fits.iterrows():
-        parts.append(f"c = {f['prefactor']:.3g} [{f['ci_low']:.3g}, {f['ci_high']:.3g}] at {100 * f['departure']:g} %")
-    marked = alpha_curve[alpha_curve["at_paper_alpha"]] if "at_paper_alpha" in alpha_curve else alpha_curve.iloc[:0]
-    at_paper = (f"alpha = {paper.ALPHA:g} at t' = {float(marked[COLLAPSE_TIME_COLUMN].iloc[0]):.4g}" if len(marked)
-                else "alpha_curve.csv does not mark the paper's alpha")
-    left = collapse[np.isfinite(collapse["T_leave"].astype(float))] if len(collapse) else collapse
-    causes = left["cause"].astype("str").fillna("").value_counts().to_dict() if len(left) else {}  # all-NaN: float
-    return (f"(a) Zm / sqrt(2ET) of {len(keys)} runs with Tanner's law against t' = T/(k^2 E), on the exact "
-            f"alpha(t') of the gravity-free rigid rise ({at_paper}); {LEAVES}, by "
-            f"{', '.join(f'{v} {k}' for k, v in causes.items() if k) or 'none'}. (b) n(T)"
-            + (f"; {RUN_COLOURS}. " if ranged else f" (one run, E = {Es[0]:.3g}). " if Es.size else ". ")
-            + f"(c) T' at each departure threshold with c E^(-3/2) fitted: " + "; ".join(parts) + " (paper 0.25).")
+    return _fig5_caption(keys, Es, ranged, alpha_curve, collapse, t_prime_fits)
 
 
 def case_in_paper(name):
