@@ -38,6 +38,46 @@ def nearest_map_row(dynamic_map, B):
     return rows_at_nearest_B(dynamic_map, B)
 
 
+def _branch_column(ax_zm, ax_tip, at, folds):
+    """The static branches of one B (``at``) and their folds (``folds``): Zm on ``ax_zm``, H(0) of regime I
+    on ``ax_tip``."""
+    for (regime, _), branch in at.groupby(["regime", "branch"], sort=True):
+        branch = branch.sort_values("zm")
+        _draw(ax_zm, branch, "zm")
+        if regime == "I":
+            _draw(ax_tip, branch, "h_tip")
+    for row in folds.itertuples():
+        look = dict(mfc="k" if row.admissible else "w", mec="k")
+        ax_zm.plot(row.E, row.zm, "X", ms=7, zorder=5, **look)
+        if row.regime == "I":
+            ax_tip.plot(row.E, row.h_tip, "X", ms=7, zorder=5, **look)
+
+
+def _dynamic_ends(ax_zm, ax_tip, rows):
+    """The end states of the dynamic map's ``rows``: one marker per final regime, white at rest, magenta not."""
+    for regime, group in rows.groupby("final_regime", sort=True):
+        settled = group["run_status"] == "equilibrium"
+        for mask, look in ((settled, dict(mfc="w")), (~settled, dict(mfc="m"))):
+            g = group[mask]
+            m = style.REGIME_MARKERS.get(str(regime), "v")
+            ax_zm.plot(g["E"], g["zm_end"], m, ms=5, mec="k", mew=0.8, zorder=6, ls="", **look)
+            ax_tip.plot(g["E"], g["h_tip_end"], m, ms=5, mec="k", mew=0.8, zorder=6, ls="", **look)
+
+
+def _legend_handles(with_dynamics):
+    handles = [Line2D([], [], color=style.regime_colour(r), lw=1.8, label=f"regime {r}") for r in REGIMES]
+    handles += [Line2D([], [], color="k", ls="-", label="stable"), Line2D([], [], color="k", ls="--",
+                                                                           label="unstable"),
+                Line2D([], [], color="0.65", lw=0.9, label="inadmissible"),
+                Line2D([], [], ls="", marker="X", mfc="k", mec="k", label="fold (admissible)"),
+                Line2D([], [], ls="", marker="X", mfc="w", mec="k", label="fold (inadmissible)")]
+    if with_dynamics:
+        handles += [Line2D([], [], ls="", marker=style.REGIME_MARKERS[r], mfc="w", mec="k",
+                           label=f"dynamics ends in {r}, at rest") for r in REGIMES]
+        handles.append(Line2D([], [], ls="", marker="o", mfc="m", mec="k", label="dynamics not at rest"))
+    return handles
+
+
 def branch_diagrams(diagrams, fold_table, out_stem, *, dynamic_map=None, formats=("png", "pdf"), dpi=150):
     """Zm (top) and H(0) (bottom) against E at each B of ``diagrams``; returns the caption."""
     Bs = sorted(diagrams["B"].unique())
@@ -47,31 +87,13 @@ def branch_diagrams(diagrams, fold_table, out_stem, *, dynamic_map=None, formats
         axes = fig.subplots(2, len(Bs), sharex=True, squeeze=False)
         for j, B in enumerate(Bs):
             at = diagrams[diagrams["B"] == B]
-            for (regime, _), branch in at.groupby(["regime", "branch"], sort=True):
-                branch = branch.sort_values("zm")
-                _draw(axes[0, j], branch, "zm")
-                if regime == "I":
-                    _draw(axes[1, j], branch, "h_tip")
-            f = fold_table[np.isclose(fold_table["B"], B, rtol=1e-12)]
-            for row in f.itertuples():
-                look = dict(mfc="k" if row.admissible else "w", mec="k")
-                axes[0, j].plot(row.E, row.zm, "X", ms=7, zorder=5, **look)
-                if row.regime == "I":
-                    axes[1, j].plot(row.E, row.h_tip, "X", ms=7, zorder=5, **look)
+            _branch_column(axes[0, j], axes[1, j], at, fold_table[np.isclose(fold_table["B"], B, rtol=1e-12)])
             title = f"{sym('B')} = {B:g}"
             if dynamic_map is not None and len(dynamic_map):
                 rows, B_map = nearest_map_row(dynamic_map, B)
                 used.append((B, B_map, len(rows)))
                 E_lo, E_hi = at["E"].min(), at["E"].max()
-                rows = rows[(rows["E"] >= E_lo) & (rows["E"] <= E_hi)]
-                for regime, group in rows.groupby("final_regime", sort=True):
-                    settled = group["run_status"] == "equilibrium"
-                    for mask, look in ((settled, dict(mfc="w")), (~settled, dict(mfc="m"))):
-                        g = group[mask]
-                        m = style.REGIME_MARKERS.get(str(regime), "v")
-                        axes[0, j].plot(g["E"], g["zm_end"], m, ms=5, mec="k", mew=0.8, zorder=6, ls="", **look)
-                        axes[1, j].plot(g["E"], g["h_tip_end"], m, ms=5, mec="k", mew=0.8, zorder=6, ls="",
-                                        **look)
+                _dynamic_ends(axes[0, j], axes[1, j], rows[(rows["E"] >= E_lo) & (rows["E"] <= E_hi)])
                 title += f"   (dynamics at {sym('B')} = {B_map:.3g})"
             axes[0, j].set_title(title, fontsize=9)
             axes[0, j].set(xscale="log", ylim=(0, 1))
@@ -79,17 +101,7 @@ def branch_diagrams(diagrams, fold_table, out_stem, *, dynamic_map=None, formats
             axes[1, j].axhline(0.0, color="k", lw=0.6)
         axes[0, 0].set_ylabel(sym("Zm"))
         axes[1, 0].set_ylabel(r"$H(0)$ (regime I; II, III touch: 0)")
-        handles = [Line2D([], [], color=style.regime_colour(r), lw=1.8, label=f"regime {r}") for r in REGIMES]
-        handles += [Line2D([], [], color="k", ls="-", label="stable"), Line2D([], [], color="k", ls="--",
-                                                                               label="unstable"),
-                    Line2D([], [], color="0.65", lw=0.9, label="inadmissible"),
-                    Line2D([], [], ls="", marker="X", mfc="k", mec="k", label="fold (admissible)"),
-                    Line2D([], [], ls="", marker="X", mfc="w", mec="k", label="fold (inadmissible)")]
-        if used:
-            handles += [Line2D([], [], ls="", marker=style.REGIME_MARKERS[r], mfc="w", mec="k",
-                               label=f"dynamics ends in {r}, at rest") for r in REGIMES]
-            handles.append(Line2D([], [], ls="", marker="o", mfc="m", mec="k", label="dynamics not at rest"))
-        fig.legend(handles=handles, loc="outside right upper", fontsize=7.5)
+        fig.legend(handles=_legend_handles(bool(used)), loc="outside right upper", fontsize=7.5)
         style.save(fig, out_stem, formats, dpi)
     n_folds = int(np.isin(fold_table["B"], Bs).sum())
     caption = (f"Branch diagrams at B = {', '.join(f'{b:g}' for b in Bs)}: the meniscus height Zm (top) and the "
