@@ -221,15 +221,9 @@ def _domain_table(domains) -> str:
     return "\n".join(f"  {name:<20} {allowed:<24} {meaning}" for name, allowed, meaning in inputs.table(domains))
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = _Parser(prog="elastocap", description="Elastocapillary rise between two flexible sheets clamped at "
-                     "their tops (Duprat, Aristoff & Stone 2011): dimensionless numbers, static equilibria and "
-                     "dynamic runs. The equations are in docs/model.md.")
-    parser.add_argument("--version", action="version", version=_version())
-    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    S, D, P = inputs.SETUP, inputs.STATICS, inputs.DYNAMICS
-    raw = argparse.RawDescriptionHelpFormatter
-
+def _add_params(sub, raw):
+    """The ``params`` command: dimensionless numbers of a dimensional set-up."""
+    S = inputs.SETUP
     p = sub.add_parser("params", help="dimensionless numbers for a dimensional set-up", formatter_class=raw,
                        description=_described("Dimensionless numbers and scales (SI inputs) of model.md section 1.", S))
     p.add_argument("--length", type=checked(S["length"]), required=True, help="sheet length l in m")
@@ -245,6 +239,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON instead of a table")
     p.set_defaults(func=_cmd_params, prog="elastocap params")
 
+
+def _add_equilibria(sub, raw):
+    """The ``equilibria`` command: the static branches at one (E, B)."""
+    D = inputs.STATICS
     q = sub.add_parser("equilibria", help="every admissible static equilibrium at one (E, B)", formatter_class=raw,
                        description=_described("Every admissible static equilibrium (regimes I, II, III, filled) at "
                                                        "one (E, B): exact polynomial roots verified by CasADi "
@@ -259,6 +257,10 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--n-nodes", type=checked(D["n_nodes"]), default=None, help="collocation nodes per region")
     q.set_defaults(func=_cmd_equilibria, prog="elastocap equilibria")
 
+
+def _add_simulate(sub, raw):
+    """The ``simulate`` command: one dynamic run."""
+    S, P = inputs.SETUP, inputs.DYNAMICS
     r = sub.add_parser(
         "simulate", help="one dynamic run of the free-boundary problem", formatter_class=raw,
         description=_described("Integrate the dynamic free-boundary problem (model.md section 3) from the early-time state "
@@ -301,6 +303,18 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--quiet", action="store_true", help="no progress line (none is shown off a terminal either)")
     r.add_argument("--out", required=True, help="trajectory file (.csv or .parquet)")
     r.set_defaults(func=_cmd_simulate, prog="elastocap simulate")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="elastocap", description="Elastocapillary rise between two flexible sheets clamped at "
+                     "their tops (Duprat, Aristoff & Stone 2011): dimensionless numbers, static equilibria and "
+                     "dynamic runs. The equations are in docs/model.md.")
+    parser.add_argument("--version", action="version", version=_version())
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    raw = argparse.RawDescriptionHelpFormatter
+    _add_params(sub, raw)
+    _add_equilibria(sub, raw)
+    _add_simulate(sub, raw)
     return parser
 
 
