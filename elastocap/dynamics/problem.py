@@ -94,6 +94,48 @@ def _row_order(N, regime):
     return [name for name, _, _ in groups] + border, rows, np.concatenate([order, start + np.arange(len(border))])
 
 
+def _plate_rows(H, sl, M, V, q, h):
+    """The plate equation ``H'''' = q`` integrated exactly over each cell for a load linear in the cell: the
+    jumps of V, M, slope and H from one node to the next."""
+    qa, qb = q[:-1], q[1:]
+    Va, Ma, sa = V[:-1], M[:-1], sl[:-1]
+    h2 = h * h
+    return {"plate_V": V[1:] - Va - h * (qa + qb) / 2,
+            "plate_M": M[1:] - Ma - h * Va - h2 * (qa / 3 + qb / 6),
+            "plate_T": sl[1:] - sa - h * Ma - h2 * (Va / 2 + h * (qa / 8 + qb / 24)),
+            "plate_H": H[1:] - H[:-1] - h * sa - h2 * (Ma / 2 + h * (Va / 6 + h * (qa / 30 + qb / 120)))}
+
+
+def _contact_line_rows(P_m, H_m, E, k, theta_sq, zmdot):
+    """The Laplace condition at the meniscus and Tanner's law, for theta_d^2 = ``theta_sq``."""
+    # a receding meniscus (theta_sq < 0) has theta_d = 0; the switch is smoothed over RECEDING_WIDTH
+    x = theta_sq / RECEDING_WIDTH
+    advancing = ca.if_else(x > 40, theta_sq, ca.if_else(x < -40, 0.0, RECEDING_WIDTH * ca.log1p(ca.exp(x))))
+    cos_theta = ca.if_else(advancing < THETA_SERIES, 1 - advancing / 2 + advancing**2 / 24,
+                           ca.cos(ca.sqrt(advancing)))
+    laplace = P_m + E * cos_theta / H_m
+    phi = ca.if_else(theta_sq >= TANNER_LINEAR_BELOW, theta_sq**1.5,
+                     TANNER_LINEAR_BELOW**1.5 + 1.5 * TANNER_LINEAR_BELOW**0.5 * (theta_sq - TANNER_LINEAR_BELOW))
+    return laplace, ca.if_else(k > 0, phi - k * zmdot, theta_sq)
+
+
+def _mass_rows(lay: StateLayout, H, P, h, E, Bo, gdot, sealed):
+    """The mass balance of each cell on the moving grid, and the flux from the bath into the wet region."""
+    N = lay.N
+    zmdot = gdot[N]
+    zcdot = gdot[N + 1] if lay.izc is not None else 0.0
+    S_face = 0.5 * (lay.S[:-1] + lay.S[1:])
+    Ha, Hb = H[:-1], H[1:]
+    mobility = 2.0 * Ha**2 * Hb**2 / (Ha + Hb)
+    face_speed = zcdot + S_face * (zmdot - zcdot)
+    F = -mobility * ((P[1:] - P[:-1]) / h + E * Bo) - face_speed * 0.5 * (Ha + Hb)
+    # the half cell at the tip belongs to cell 1, so its lower face is the end of the wet region itself: the
+    # flux from the bath through the neck (at rest: the tips do not move) while open, none once sealed
+    tip_flux = 0.0 if sealed else -mobility[0] * ((P[1] - P[0]) / h[0] + E * Bo)
+    # cell i = 1..N: dg/dT + F(above) - F(below); the face above cell N is the meniscus (F = 0)
+    return gdot[:N] + ca.vertcat(F[1:], 0.0) - ca.vertcat(tip_flux, F[1:]), tip_flux
+
+
 def _equations(lay: StateLayout, film: bool, y, gdot, p):
     """Residual groups (name -> column expression), the conserved quantities g, and diagnostics.
 
@@ -107,9 +149,7 @@ def _equations(lay: StateLayout, film: bool, y, gdot, p):
     H, sl, M, V, P = (nodes[:, i] for i in range(N_FIELDS))
     zm = y[lay.izm]
     zc = y[lay.izc] if lay.izc is not None else 0.0
-    theta_sq = y[lay.itheta]
     dS = lay.dS
-    S_face = 0.5 * (lay.S[:-1] + lay.S[1:])
     weights = np.zeros(n)
     weights[:-1] += 0.5 * dS
     weights[1:] += 0.5 * dS
@@ -119,41 +159,17 @@ def _equations(lay: StateLayout, film: bool, y, gdot, p):
     tip_pressure = P[1] - r * (P[2] - P[1])
     P_load = ca.vertcat(tip_pressure, P[1:])
     q = P_load + disjoining_pressure(H, delta, amp) if film else P_load
-    qa, qb = q[:-1], q[1:]
-    Va, Ma, sa = V[:-1], M[:-1], sl[:-1]
-    h2 = h * h
-    R = {"plate_V": V[1:] - Va - h * (qa + qb) / 2,
-         "plate_M": M[1:] - Ma - h * Va - h2 * (qa / 3 + qb / 6),
-         "plate_T": sl[1:] - sa - h * Ma - h2 * (Va / 2 + h * (qa / 8 + qb / 24)),
-         "plate_H": H[1:] - H[:-1] - h * sa - h2 * (Ma / 2 + h * (Va / 6 + h * (qa / 30 + qb / 120))),
-         "moment0": M[0],
-         "tip": V[0] if regime == "I" else H[0]}
+    R = _plate_rows(H, sl, M, V, q, h)
+    R["moment0"] = M[0]
+    R["tip"] = V[0] if regime == "I" else H[0]
     R["pressure0"] = P[0] - tip_pressure if sealed else P[0]
     Lc = 1.0 - zm
     R["match_H"] = H[N] - 1.0 - V[N] * Lc**3 / 3 - M[N] * Lc**2 / 2
     R["match_slope"] = sl[N] + V[N] * Lc**2 / 2 + M[N] * Lc
-    # a receding meniscus (theta_sq < 0) has theta_d = 0; the switch is smoothed over RECEDING_WIDTH
-    x = theta_sq / RECEDING_WIDTH
-    advancing = ca.if_else(x > 40, theta_sq, ca.if_else(x < -40, 0.0, RECEDING_WIDTH * ca.log1p(ca.exp(x))))
-    cos_theta = ca.if_else(advancing < THETA_SERIES, 1 - advancing / 2 + advancing**2 / 24,
-                           ca.cos(ca.sqrt(advancing)))
-    R["laplace"] = P[N] + E * cos_theta / H[N]
-    zmdot = gdot[N]
-    zcdot = gdot[N + 1] if lay.izc is not None else 0.0
-    phi = ca.if_else(theta_sq >= TANNER_LINEAR_BELOW, theta_sq**1.5,
-                     TANNER_LINEAR_BELOW**1.5 + 1.5 * TANNER_LINEAR_BELOW**0.5 * (theta_sq - TANNER_LINEAR_BELOW))
-    R["tanner"] = ca.if_else(k > 0, phi - k * zmdot, theta_sq)
+    R["laplace"], R["tanner"] = _contact_line_rows(P[N], H[N], E, k, y[lay.itheta], gdot[N])
     if regime == "III":
         R["slope0"] = sl[0]
-    Ha, Hb = H[:-1], H[1:]
-    mobility = 2.0 * Ha**2 * Hb**2 / (Ha + Hb)
-    face_speed = zcdot + S_face * (zmdot - zcdot)
-    F = -mobility * ((P[1:] - P[:-1]) / h + E * Bo) - face_speed * 0.5 * (Ha + Hb)
-    # the half cell at the tip belongs to cell 1, so its lower face is the end of the wet region itself: the
-    # flux from the bath through the neck (at rest: the tips do not move) while open, none once sealed
-    tip_flux = 0.0 if sealed else -mobility[0] * ((P[1] - P[0]) / h[0] + E * Bo)
-    # cell i = 1..N: dg/dT + F(above) - F(below); the face above cell N is the meniscus (F = 0)
-    R["mass"] = gdot[:N] + ca.vertcat(F[1:], 0.0) - ca.vertcat(tip_flux, F[1:])
+    R["mass"], tip_flux = _mass_rows(lay, H, P, h, E, Bo, gdot, sealed)
     content = L * weights[1:] * H[1:]
     content[0] += L * dS[0] * (3.0 * H[0] + H[1]) / 8.0
     g = ca.vertcat(content, zm, *([zc] if lay.izc is not None else []))
