@@ -6,7 +6,7 @@ import sys
 from snakemake.utils import min_version, validate
 
 # One BLAS thread per job: the jobs are the parallelism (-j), and the solvers' small systems gain nothing from
-# threads; with two jobs of two BLAS threads each on two cores a 204 x 204 dense solve took 100 ms, not 1.5 ms.
+# threads (docs/decisions/measured-choices.md).
 for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_threads, "1")
 

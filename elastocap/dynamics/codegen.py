@@ -38,21 +38,20 @@ from pathlib import Path
 import casadi as ca
 
 CFLAGS = ("-O1", "-shared", "-fPIC", "-ffp-contract=off")
-"""-O1: the calls as fast as at -O2 (within the machine's noise) at less than half the compile (every function
-of the film set: 7.2 vs 15.5 s at 41 nodes, 18 vs 40 s at 81; -O0: 2.4 s, the Jacobian 3x slower);
--ffp-contract=off: no fused multiply-add, so the doubles are the interpreter's."""
+"""-O1: the calls as fast as at -O2 for less than half the compile (-O0 compiles faster but slows the
+Jacobian; docs/decisions/codegen.md); -ffp-contract=off: no fused multiply-add, so the doubles are the
+interpreter's."""
 ENV_SWITCH = "ELASTOCAP_CODEGEN"
 ENV_CACHE = "ELASTOCAP_CACHE"
 HOT = ("bdf_residual", "diagnostics")
-"""The functions called several times per step: the residual of every Newton iteration (about 6 calls per map
-step, 22 -> 7 us at 41 nodes) and the diagnostics of every row (3.5 per step, 6 -> 4 us): 1.5-2.2 s CPU to
-compile at 41 nodes, 3-4 s at 81. The Jacobian ``linearise`` (one call per two steps, 63 -> 13 us) alone
-takes 6.7 s and 13-15 s (benchmarks/bench_codegen.py, docs/decisions/codegen.md)."""
+"""The functions called several times per step: the residual of every Newton iteration and the diagnostics of
+every row. The Jacobian ``linearise``, called about once per two steps, is most of a full compile, so it is
+left out (docs/decisions/codegen.md has the measurements; benchmarks/bench_codegen.py repeats them)."""
 HOT_FROM_RUNS = 100
-"""Runs of one set from which ``HOT`` pays for its cold compile (measured at 41 nodes: after 30-95 map points)."""
+"""Runs of one set from which ``HOT`` pays for its cold compile (docs/decisions/codegen.md)."""
 ALL_FROM_RUNS = 1000
-"""Runs of one set from which compiling every function pays for the Jacobian's extra compile (8.4 s at 41
-nodes for 0.01-0.016 s a map point: after 500-850 points)."""
+"""Runs of one set from which compiling every function pays for the Jacobian's extra compile
+(docs/decisions/codegen.md)."""
 ALL = "all"
 
 _chosen: tuple[str, ...] | str = ()

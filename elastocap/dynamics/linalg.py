@@ -17,8 +17,8 @@ import numpy as np
 
 
 def _lapack():
-    """scipy's LAPACK wrappers (dgbtrf, dgbtrs), imported on first use: scipy.linalg costs a process 0.3-0.45 s
-    to import, and runs whose factorisations are compiled (``native.NativeLU``) never need it."""
+    """scipy's LAPACK wrappers (dgbtrf, dgbtrs), imported on first use: scipy.linalg is slow to import, and runs
+    whose factorisations are compiled (``native.NativeLU``) never need it (docs/decisions/measured-choices.md)."""
     from scipy.linalg.lapack import dgbtrf, dgbtrs
 
     return dgbtrf, dgbtrs

@@ -37,9 +37,9 @@ of ``elastocap.dynamics.stepper``:
     is the edge force and ``Zc`` an unknown.
 
 The equations are written once, as CasADi expressions (``_equations``); residuals and exact sparse Jacobians
-(automatic differentiation) are evaluated through CasADi's buffer interface, a few tens of microseconds per
-call. The compiled functions depend only on the regime, the node count and the contact model and are cached;
-E, B, k and the film parameters are inputs.
+(automatic differentiation) are evaluated through CasADi's buffer interface on preallocated arrays. The
+compiled functions depend only on the regime, the node count and the contact model and are cached; E, B, k
+and the film parameters are inputs.
 """
 
 from __future__ import annotations
@@ -439,8 +439,7 @@ class ElastocapillaryProblem:
 def solve_banded_dense(J, rhs, entries=None):
     """x with J x = rhs for a square J whose nonzeros lie in a narrow band (the plate block in the rows' banded
     order): LAPACK's banded LU (``scipy.linalg.solve_banded``), unblocked at this bandwidth, so no BLAS threads
-    contend (a dense solve of this size took 100 ms with two busy cores against 1.5 ms on one thread);
-    ``entries`` as ``linalg.band_storage``'s."""
+    contend with the other jobs (docs/decisions/measured-choices.md); ``entries`` as ``linalg.band_storage``'s."""
     from scipy.linalg import solve_banded
 
     ab, kl, ku = band_storage(J, entries=entries)

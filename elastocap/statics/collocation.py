@@ -21,8 +21,8 @@ at n = 48 on a problem whose exact solution it represents). The sharp load is li
 reproduces the sharp solution (a quintic) up to rounding.
 
 The nonlinear system is solved by ``casadi.rootfinder`` with the ``fast_newton`` plugin (plain Newton on the
-AD Jacobian; measured 13 us per regime-I branch against 34-70 us for the ``newton`` plugin with the qr or
-csparse linear solvers), batched with ``Function.map(..., "thread", threads)``; the sharp regimes get their
+AD Jacobian; cheaper than the ``newton`` plugin with the qr or csparse linear solvers,
+docs/decisions/measured-choices.md), batched with ``Function.map(..., "thread", threads)``; the sharp regimes get their
 initial shape from an expanded-QR solve of the linear problem at the guessed zm inside the same call. CasADi's Newton stops on a small step whatever the residual, so the
 scaled residual is recomputed here and decides ``converged``; a failed point gets a status string and is
 never an exception.

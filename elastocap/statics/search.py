@@ -39,7 +39,7 @@ def _gap_positive(res: collocation.CollocationResult, i: int) -> bool:
 def _admissible_distinct(res: collocation.CollocationResult, allow_tensile: bool, dedupe: float) -> list[int]:
     """The admissible candidates, in order, each not within ``dedupe`` in both zm and zc of an earlier kept one.
 
-    The profile (the costly test: 0.004 s a candidate) is evaluated only on converged candidates that pass the
+    The profile (the costly test) is evaluated only on converged candidates that pass the
     tip conditions and do not repeat a kept branch: the same branches as testing every candidate first (a repeat
     of a kept branch is dropped either way), without profiling the hundreds of unconverged guesses of the
     regime-III sweep, whose NaN shapes also raised RuntimeWarnings."""

@@ -158,10 +158,8 @@ class ContactThresholdOptions:
     first row's bracket), each next row from the extrapolated curve times (1 + ``bracket_width``)^(-1, +1);
     Tanner with ``tanner_gamma`` and ``aspect`` = h0 / l; runs at ``n_nodes``, ``rtol`` and steps up to
     ``h_max_rel`` T (the rest of the solver options from ``dynamics.solver``); ``check`` for the second
-    resolution. ``h_max_rel`` stays 0.05 here: near the threshold the closest approach is H(0) ~ 2e-5, and at
-    rtol 1e-6 with steps up to T the run at E = 11.8533, B = 2 (41 nodes) touched at T = 8.38 while the same run
-    converged in time (rtol 1e-8, either step cap) and the 0.05 run at rtol 1e-6 do not (min H(0) 3.4e-5,
-    2.1e-5): a time error, which moved E_c at B = 2 by one bracket."""
+    resolution. ``h_max_rel`` is 0.05: near the threshold the closest approach is H(0) ~ 2e-5, and longer steps
+    let a time error decide whether a run touches (docs/decisions/measured-choices.md)."""
 
     enabled: bool = True
     extra_B: tuple[float, ...] = (2.0, 4.0)
