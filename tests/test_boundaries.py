@@ -188,7 +188,8 @@ def test_a_map_chunk_killed_mid_run_reruns_to_the_same_table(tmp_path):
 
 
 WORST_POINT_CPU_S = 2.0
-"""Above the costliest point of the default map measured (README: 0.26 to 1.94 s CPU a point at 41 nodes)."""
+"""A CPU bound per map point at 41 nodes, above the costliest point of the default map (the README's
+measurements)."""
 BISECTION_RUNS_PER_ROW = 40
 """Above the bisection runs of one B row (about five crossings of five or six runs each)."""
 

@@ -1,4 +1,4 @@
-"""The paper's remaining claims (issue 16): Gamma sensitivity, the oils' collapse, the free T' exponent, on
+"""The paper's remaining claims: Gamma sensitivity, the oils' collapse, the free T' exponent, on
 manufactured trajectories whose answers are known in closed form."""
 
 import math

@@ -1,6 +1,6 @@
-"""After contact: the statuses and event times of the sharp model converge with the grid (issue: contact
-dynamics that converge). Each case is run at 41, 81 and 161 nodes; a status or an event sequence that changed
-with the grid would be an artefact, and the event times must converge at second order.
+"""After contact: the statuses and event times of the sharp model converge with the grid. Each case is run
+at 41, 81 and 161 nodes; a status or an event sequence that changed with the grid would be an artefact, and
+the event times must converge at second order.
 
 Measured (README, results table "Contact in the sharp model"): observed orders 1.92 to 2.19; at 81 nodes the
 first contacts are within 0.13-0.31 % of the Richardson limit, II -> I within 1.6 %, the interior contact

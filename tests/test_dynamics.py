@@ -298,7 +298,7 @@ def test_rest_is_reached_past_the_seepage_plateau():
     """README: E = 83.46, B = 1.84, delta = 1e-3 (Tanner, h0/l = 0.0072) rests at Zm = 0.7315, its film statics
     (collocation, 0.73148); the previous rule, |dZm/dT| < 1e-6 while T doubles, applied to the same
     trajectory stops inside the seepage plateau at Zm = 0.61 (81 nodes, the default: 0.612 at T = 8.8e4 on the
-    BDF2 steps of f352d25, 0.615 at T = 9.2e4 on today's variable-order steps, the rule reading whichever steps
+    steps of plain BDF2 (max_order 2), 0.615 at T = 9.2e4 on the variable-order steps, the rule reading whichever steps
     were taken), where T |dZm/dT| < 1e-6 (today's rule, the run's own stop) does not hold."""
     from elastocap.statics.collocation import solve_film_continued
 

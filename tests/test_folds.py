@@ -13,7 +13,7 @@ from elastocap.statics import derivation as d
 from elastocap.statics import exact, folds
 
 FOLD_TOL = 1e-10
-"""The issue's accuracy for a fold: |p| and |dp/ds| at the fold, and its zm."""
+"""The accuracy required of a fold: |p| and |dp/ds| at the fold, and its zm."""
 SIDE = 1e-6
 """Relative step in E (or B) to either side of a curve at which the branch counts are compared."""
 README_LOWEST_B = 6.728228
@@ -152,7 +152,7 @@ def test_lowest_coexistence_B_bisected_and_solved_agree(lowest):
 
 
 def test_readme_coexistence_statement_against_the_independent_enumeration(lowest):
-    """Issue 18: the README's coexistence statement, now its lowest B, at the quoted figure; independent
+    """The README's coexistence statement, now its lowest B, at the quoted figure; independent
     enumeration: coexistence just above it (inside the exact interval), none just below (across the whole
     wedge of three I roots between the two I folds), and the old "B >~ 6.9" contradicted at B = 6.8."""
     assert abs(lowest["B"] - README_LOWEST_B) < 5e-7

@@ -104,7 +104,7 @@ def test_an_invalid_input_is_refused_naming_it_within_a_second(case):
     ("E", "11", TypeError), ("E", True, TypeError), ("E", None, TypeError), ("k", "0.01", TypeError),
     ("n_nodes", 81.0, TypeError), ("E", math.inf, ValueError), ("E", -1.0, ValueError), ("E", math.nan, ValueError),
     ("k", -1.0, ValueError), ("rtol", 0.0, ValueError), ("n_nodes", 3, ValueError), ("B", 0.0, ValueError)])
-def test_the_issues_examples_are_refused_by_the_api(name, value, error):
+def test_mistyped_and_out_of_domain_arguments_are_refused_by_the_api(name, value, error):
     kwargs = {**BASE, name: value}
     with pytest.raises(error, match=rf"\b{name}\b"):
         elastocap.simulate(**kwargs)

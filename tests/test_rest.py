@@ -12,7 +12,8 @@ from elastocap.dynamics.status import RunStatus
 from elastocap.statics.collocation import solve_film_continued
 
 THIN_FILMS = {
-    # (E, B, k, delta): the issue's example, and thin films elsewhere in (E, B); k = 60 (h0/l = 0.0072) / (3 E)
+    # (E, B, k, delta): fig4c's (E, B) with a thin film, and thin films elsewhere in (E, B);
+    # k = 60 (h0/l = 0.0072) / (3 E)
     "E44_B2.8_d1e-4": (44.0, 2.8, 0.0023, 1e-4),
     "E20_B2.5_d1e-4": (20.0, 2.5, 0.0072, 1e-4),
     "E100_B4_d3e-5": (100.0, 4.0, 0.00144, 3e-5),
@@ -44,9 +45,10 @@ def test_thin_films_end_on_the_collocation_film_statics_at_two_resolutions(thin_
 
 
 def test_the_film_wait_after_contact_is_not_a_rest():
-    """The issue's example stopped "at rest" at T = 125 with Zm = 0.4595 under the slow-motion test alone: there the
-    liquid is far from hydrostatic (residual 0.63) and no static state is reached from it. Stopped there by t_end
-    the run is not a success and records its residual; run on, it rests at T ~ 1e8 on the film statics."""
+    """Under the slow-motion test alone the first thin film would stop "at rest" at T = 125 with Zm = 0.4595:
+    there the liquid is far from hydrostatic (residual 0.63) and no static state is reached from it. Stopped
+    there by t_end the run is not a success and records its residual; run on, it rests at T ~ 1e8 on the film
+    statics."""
     E, B, k, delta = THIN_FILMS["E44_B2.8_d1e-4"]
     stopped = simulate(E, B, k=k, contact="film", delta=delta, t_end=125.0, profile_times=[])
     assert stopped.status == RunStatus.T_END and not stopped.success

@@ -65,7 +65,7 @@ def test_early_prefactor_time_is_where_the_closed_form_gives_that_alpha():
         return zeta / math.sqrt(2 * tau)
     theta = brentq(lambda th: alpha_of_theta(th) - 0.65, 0.05, 1.5, xtol=1e-15)
     assert rigid.early_prefactor_time(0.65) == pytest.approx(float(rigid.gravity_free_rise(theta)[1]), rel=1e-9)
-    assert round(rigid.early_prefactor_time(0.65), 4) == 0.3731      # the issue quotes 0.373
+    assert round(rigid.early_prefactor_time(0.65), 4) == 0.3731      # the README quotes 0.373
     with pytest.raises(ValueError):
         rigid.early_prefactor_time(1.0)
 

@@ -1,4 +1,4 @@
-"""The fast paths of issue 17 against what they replace or against exact values: the start time of the rigid rise,
+"""The fast paths against what they replace or against exact values: the start time of the rigid rise,
 the variable-order BDF formulas, and the solver at order 5 against plain BDF2."""
 
 import math
@@ -62,7 +62,7 @@ def test_higher_order_takes_fewer_steps_at_the_same_accuracy(A, exact, t_end):
 
 
 def test_film_run_at_order_five_settles_where_bdf2_does(monkeypatch):
-    """Fig. 4(a), film, 41 nodes: the variable-order stepper and plain BDF2 (max_order 2, the solver of f352d25)
+    """Fig. 4(a), film, 41 nodes: the variable-order stepper and plain BDF2 (max_order 2)
     end at the same Zm to 1e-8 (measured 1.2e-9), in fewer steps."""
     case = dict(E=6.90148148148148, B=1.7814399428571428, k=0.023710324236244605, contact="film", delta=0.01,
                 n_nodes=41, profile_times=[])

@@ -1,5 +1,5 @@
 """Branch diagrams: Zm and H(0) of every static branch against E at fixed B, with the folds and the
-dynamic end states (issue 16, item 5). Tables in, figure out (results/statics/branch_diagrams.parquet,
+dynamic end states. Tables in, figure out (results/statics/branch_diagrams.parquet,
 results/tables/folds.csv, results/dynamics/map.parquet)."""
 
 from __future__ import annotations

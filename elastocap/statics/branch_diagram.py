@@ -1,5 +1,5 @@
 """Every static branch of regimes I, II and III at a fixed Bond number, admissible or not, against E: the
-data of the branch diagrams (issue 16, item 5).
+data of the branch diagrams.
 
 I and II: the equilibrium polynomial p = B r(s) + B^2 E q(s) - 1 (:mod:`elastocap.statics.folds`) is
 linear in E, so each branch family at fixed B is the graph E(s) = (1 - B r(s)) / (B^2 q(s)) over the

@@ -1,5 +1,5 @@
 """The paper's Fig. 2 under every admissibility convention its wording allows, and which of them reproduce
-its three statements about the map (issue 10, item 6).
+its three statements about the map.
 
 The paper (section 2.2 and Table 1) states the boundary conditions of each regime but no inequality, so a
 reader solving Table 1 had to choose what to admit. The choices, each an option of
