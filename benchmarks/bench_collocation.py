@@ -1,21 +1,32 @@
-"""Time per branch of the collocation polish, and its accuracy against the node count.
+"""Time per branch of the collocation polish, and its accuracy against the node count, beside a baseline's.
 
-Run: .venv/bin/python benchmarks/bench_collocation.py [n_branches]
+Run: .venv/bin/python benchmarks/bench_collocation.py [n_branches] [--baseline REV] [--rounds N]
 
 Batches of regime-I branches (E in [0.1, 8], B in [1.2, 6]) and regime-II branches (E in [12, 40],
 B in [1.8, 3]), started from the simple guess zm = min(1/B, 0.95) (the rigid Jurin height), solved with 1
 and 2 threads. Accuracy: for regime I the hand closed form f(s) = B s H(s) - 1 (see tests/test_collocation.py)
 gives the error estimate |f(zm)/f'(zm)|; for all regimes the spread of zm over n_nodes = 2, 4, 8.
+
+Against ``--baseline`` (``benchmarks/_baseline.py``): the CPU per branch of every (regime, nodes, threads)
+polish, and the whole command ``python -m elastocap equilibria --collocation-only`` at two points.
 """
 
 from __future__ import annotations
 
+import argparse
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-from elastocap.statics import collocation as col
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+import _baseline  # noqa: E402
+from elastocap.statics import collocation as col  # noqa: E402
+
+COMMANDS = [(f"equilibria --collocation-only --E {E} --B {B}",
+             ["equilibria", "--collocation-only", "--E", E, "--B", B], None) for E, B in (("5", "2"), ("20", "2.5"))]
 
 
 def closed_form_error(E, B, s):
@@ -49,7 +60,9 @@ def timed(regime, E, B, zm0, threads, n_nodes, repeats=3):
     return r, best, cpu
 
 
-def main(n=10_000):
+def measure(n=10_000):
+    """Prints the report; returns the CPU microseconds per branch of each polish."""
+    costs = {}
     rng = np.random.default_rng(20110101)
     print(f"{'regime':6} {'nodes':5} {'threads':7} {'wall us/br':>10} {'cpu us/br':>9} {'converged':>9} "
           f"{'max resid':>9}")
@@ -60,6 +73,7 @@ def main(n=10_000):
             for threads in (1, 2):
                 r, dt, cpu = timed(regime, E, B, zm0, threads, n_nodes)
                 results[regime, n_nodes] = r
+                costs[f"polish {regime}, {n_nodes} nodes, {threads} threads: CPU us a branch"] = cpu / n * 1e6
                 print(f"{regime:6} {n_nodes:5d} {threads:7d} {dt / n * 1e6:10.1f} {cpu / n * 1e6:9.1f} "
                       f"{r.converged.mean():9.4f} "
                       f"{np.nanmax(r.residual[r.converged]):9.1e}")
@@ -76,7 +90,20 @@ def main(n=10_000):
         print(f"regime {regime} status counts (n=4): {dict(zip(reasons, counts.tolist()))}")
         print(f"regime {regime} admissible-looking roots (n=4): h_min>0 {np.mean(failed.h_min > 0):.3f}, "
               f"tip force>=0 {np.mean(failed.tip_force >= 0):.3f}")
+    return costs
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("n_branches", type=int, nargs="?", default=10_000)
+    _baseline.add_arguments(parser)
+    args = parser.parse_args(argv)
+    if args.worker:
+        _baseline.emit(measure(args.n_branches))
+        return 0
+    return _baseline.compare(__file__, argv, args, COMMANDS)
 
 
 if __name__ == "__main__":
-    main(int(sys.argv[1]) if len(sys.argv) > 1 else 10_000)
+    sys.exit(main())
