@@ -1,7 +1,8 @@
 """Time the static regime-map chain (exact enumeration + collocation verification) against the exact
 enumeration alone and against per-point scipy solve_bvp.
 
-Run: .venv/bin/python benchmarks/bench_statics_map.py [--quick] [--sample N] [--no-large]
+Run: .venv/bin/python benchmarks/bench_statics_map.py [--quick] [--sample N] [--no-large] [--baseline REV]
+     [--rounds N]
 
 Grid and solver settings: ``config/config.yaml`` checked against the workflow schema (defaults filled in, as
 the Snakefile does): 400 x 300 = 120,000 (E, B) points, E log-spaced in [0.1, 1000], B in [1, 10]; the
@@ -24,6 +25,9 @@ call), single-threaded (BLAS/OpenMP threads 1):
     ``elastocap.grids.chunk_bounds``, one fresh process per chunk, time and peak memory each.
 Also printed: the steps of the chain timed one by one (enumeration; verification cold, i.e. with the CasADi
 build, and warm; the map). --quick: an 80 x 60 grid, 3 sample points, no 1.2-million grid.
+
+Against ``--baseline`` (``benchmarks/_baseline.py``): the CPU of each step above and of the large grid's
+chunks, and the whole command ``python -m elastocap equilibria`` at two points.
 """
 
 from __future__ import annotations
@@ -48,12 +52,15 @@ import yaml  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
-sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
 
+import _baseline  # noqa: E402
 from elastocap.grids import chunk_bounds, grid_points  # noqa: E402
 
 N_LARGE = (1200, 1000)
 CHUNKS_LARGE = 16
+COMMANDS = [(f"equilibria --E {E} --B {B}", ["equilibria", "--E", E, "--B", B], None)
+            for E, B in (("12", "2"), ("200", "4"))]
 
 
 def load_config():
@@ -180,11 +187,21 @@ def line(name, r):
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="80 x 60 grid, 3 sample points, no large grid")
     ap.add_argument("--sample", type=int, help="solve_bvp sample points (default 24, quick 3)")
     ap.add_argument("--no-large", action="store_true", help="skip the 1.2-million-point grid")
+    _baseline.add_arguments(ap)
     a = ap.parse_args(argv)
+    if a.worker:
+        _baseline.emit(measure(a))
+        return 0
+    return _baseline.compare(__file__, argv, a, COMMANDS)
+
+
+def measure(a):
+    """Prints the report; returns the CPU seconds of each step, of solve_bvp a point and of the large grid."""
     warnings.filterwarnings("ignore")
     config = load_config()
     statics = config["statics"]
@@ -220,16 +237,18 @@ def main(argv=None):
           f"{extrap:.0f} s ({extrap / 3600:.2f} h)")
 
     print("\nratios (CPU time)")
-    r1 = extrap / ch["cpu"]
-    r2 = ch["cpu"] / ex["cpu"]
-    print(f"  solve_bvp extrapolated / full chain = {r1:.0f}   (target >= 100: {'met' if r1 >= 100 else 'NOT met'})")
-    print(f"  full chain / exact alone            = {r2:.2f}  (target <= 3: {'met' if r2 <= 3 else 'NOT met'})")
+    print(f"  solve_bvp extrapolated / full chain = {extrap / ch['cpu']:.0f}")
+    print(f"  full chain / exact alone            = {ch['cpu'] / ex['cpu']:.2f}")
     print(f"  (wall: full chain / exact alone = {ch['wall'] / ex['wall']:.2f}; "
           f"per point: exact {1e6 * ex['cpu'] / n_points:.1f} us, chain {1e6 * ch['cpu'] / n_points:.1f} us, "
           f"solve_bvp {1e6 * per_point:.0f} us)")
 
+    costs = {"exact enumeration alone, CPU s": ex["cpu"], "full chain, CPU s": ch["cpu"],
+             "full chain, wall s": ch["wall"], "full chain, peak MiB": ch["rss_peak"],
+             **{f"chain step {k}, CPU s": v for k, v in parts.items()},
+             "solve_bvp, 3 regimes, CPU s a point": per_point}
     if a.quick or a.no_large:
-        return 0
+        return costs
     big = copy.deepcopy(grid)
     big["E"]["n"], big["B"]["n"] = N_LARGE
     n_big = N_LARGE[0] * N_LARGE[1]
@@ -245,7 +264,8 @@ def main(argv=None):
     print(f"total: {tot['points']} points, {tot['wall']:.1f} s wall, {tot['cpu']:.1f} s CPU "
           f"({1e6 * tot['cpu'] / tot['points']:.1f} us/point), {tot['branches']} branches, "
           f"{tot['unverified']} unverified; largest chunk peak RSS {max(r['rss_peak'] for r in rows):.0f} MiB")
-    return 0
+    return {**costs, f"{n_big} points in {CHUNKS_LARGE} chunks, CPU s": tot["cpu"],
+            "largest chunk, peak MiB": max(r["rss_peak"] for r in rows)}
 
 
 if __name__ == "__main__":
