@@ -112,12 +112,22 @@ def _least(store, key, value):
     store[key] = min(store.get(key, math.inf), value)
 
 
-def compare(script, argv, args, commands=(), title=None):
+def _placed(values, scratch):
+    return [str(v).replace("{tmp}", scratch) for v in values]
+
+
+def compare(script, argv, args, commands=(), warm_up=(), title=None):
     """The bench ``script`` on each tree (``args.baseline``, the working tree), ``args.rounds`` rounds
-    alternating, and each whole command of ``commands`` ((label, argv, extra environment)); prints the
-    working tree's report and the side-by-side tables. Returns 0, or 1 if the working tree failed."""
+    alternating, and each whole command of ``commands`` ((label, argv, extra environment); ``{tmp}`` in an
+    argument or a value stands for a scratch directory shared by the run); the commands of ``warm_up`` (same
+    form) run once on each tree before any timing. Prints the working tree's report and the side-by-side
+    tables. Returns 0, or 1 if the working tree failed."""
     argv = forwarded(argv)
     with tempfile.TemporaryDirectory(prefix="elastocap_bench_") as scratch, trees(args.baseline) as found:
+        for _, cmd, extra in warm_up:
+            for _, tree in found:
+                command(tree, _placed(cmd, scratch), dict(zip(extra or {}, _placed((extra or {}).values(), scratch))),
+                        cwd=scratch)
         labels = [label for label, _ in found]
         kernel = {label: {} for label in labels}
         wall = {label: {} for label in labels}
@@ -135,7 +145,8 @@ def compare(script, argv, args, commands=(), title=None):
                 for name, value in quantities.items():
                     _least(kernel[label], name, value)
                 for name, cmd, extra in commands:
-                    w, c = command(tree, [a.replace("{tmp}", scratch) for a in cmd], extra, cwd=scratch)
+                    w, c = command(tree, _placed(cmd, scratch),
+                                   dict(zip(extra or {}, _placed((extra or {}).values(), scratch))), cwd=scratch)
                     _least(wall[label], name, w)
                     _least(cpu[label], name, c)
     print(title or Path(script).name, "|", " vs ".join(labels), f"| least over {max(1, args.rounds)} round(s)")

@@ -1,7 +1,7 @@
 """Generated C (``elastocap.dynamics.codegen``) against CasADi's interpreter, measured in the same run.
 
 Run: .venv/bin/python benchmarks/bench_codegen.py [--repeats R] [--map-points M] [--nodes 41 81] [--sharp]
-     [--cflags ...] [--quick]
+     [--cflags ...] [--quick] [--baseline REV] [--rounds N]
 
 Both evaluations run in this one process (one BLAS thread); every CPU time is ``time.process_time`` (the
 compiler's own CPU from ``os.times`` of the children) and the minimum over ``--repeats`` repetitions, the
@@ -21,6 +21,10 @@ temporary directory, so every compile below is cold.
    functions built) and the ratio to the interpreter, then the ratio with the set's compile
    charged once to those runs (a cold cache), the number of runs that pay for one compile, and the largest
    |dZm| of the final states against the interpreter's (the same expression graph: rounding).
+
+Against ``--baseline`` (``benchmarks/_baseline.py``): every cost above of both trees, and the whole command
+``python -m elastocap simulate`` of fig4c interpreted and with ``ELASTOCAP_CODEGEN=1`` (on a cache warmed by
+one untimed run of each tree).
 """
 
 from __future__ import annotations
@@ -35,10 +39,12 @@ from pathlib import Path
 os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
+
+import _baseline  # noqa: E402
 
 from elastocap.config import resolve_case  # noqa: E402
 from elastocap.dynamics import codegen  # noqa: E402
@@ -48,6 +54,14 @@ from elastocap.studies.dynamic_map import map_points, run_point  # noqa: E402
 from elastocap.studies.options import MapOptions  # noqa: E402
 
 FUNCTIONS = ("residual", "linearise", "g", "bdf_residual", "diagnostics")
+FIG4C = ["--E", "44.21033249158251", "--B", "2.834109", "--k", "0.0023265408120765993", "--contact", "film",
+         "--delta", "0.01", "--out", "{tmp}/fig4c.csv", "--quiet"]
+"""The fig4c case of config/config.yaml on the command line (its E, B and k; film, delta 0.01, 81 nodes)."""
+CACHE = {"ELASTOCAP_CACHE": "{tmp}/casadi"}
+COMMANDS = [("simulate fig4c, interpreted", ["simulate", *FIG4C], {**CACHE, "ELASTOCAP_CODEGEN": "0"}),
+            ("simulate fig4c, ELASTOCAP_CODEGEN=1", ["simulate", *FIG4C], {**CACHE, "ELASTOCAP_CODEGEN": "1"})]
+"""The whole commands; the compiled one on a cache warmed by ``WARM_UP`` (each tree its own libraries)."""
+WARM_UP = COMMANDS[1:]
 
 
 def _cpu_with_children():
@@ -108,7 +122,8 @@ def whole_runs(points, map_options, case, case_options, modes, repeats):
                        case_status=final[mode][-1][1], steps=final[mode][-1][2]) for mode in modes}
 
 
-def main():
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--calls", type=int, default=2000)
@@ -117,12 +132,22 @@ def main():
     parser.add_argument("--cflags", nargs="+", default=None, help=f"compiler flags (default {codegen.CFLAGS})")
     parser.add_argument("--sharp", action="store_true", help="also the compile CPU of the sharp sets (I, II, III)")
     parser.add_argument("--quick", action="store_true", help="41 nodes, one repeat, 4 map points")
-    args = parser.parse_args()
+    _baseline.add_arguments(parser)
+    args = parser.parse_args(argv)
+    if args.worker:
+        _baseline.emit(measure(args))
+        return 0
+    return _baseline.compare(__file__, argv, args, COMMANDS, WARM_UP)
+
+
+def measure(args):
+    """Prints the report; returns every cost: per call (us), per compile and per whole run (CPU s)."""
+    costs = {}
     if args.quick:
         args.nodes, args.repeats, args.map_points, args.calls = [41], 1, 4, 500
     if codegen.compiler() is None:
         print("no C compiler ($CC, cc, gcc): nothing to compare")
-        return
+        return costs
     if args.cflags:
         codegen.CFLAGS = tuple(args.cflags)
     cfg = yaml.safe_load(open(ROOT / "config" / "config.yaml"))
@@ -147,8 +172,12 @@ def main():
                     for name, us in per_call(fns, n, args.calls).items():
                         best[name] = min(best.get(name, np.inf), us)
             for name in FUNCTIONS:
+                costs[f"{n} nodes, {name}: interpreted us a call"] = best_i[name]
+                costs[f"{n} nodes, {name}: compiled us a call"] = best_c[name]
                 print(f"{n} | {name} | {best_i[name]:.1f} | {best_c[name]:.1f} | {best_i[name] / best_c[name]:.1f} | "
                       f"{alone[name]:.2f}")
+            costs.update({f"{n} nodes, build interpreted s": build_i, f"{n} nodes, compile hot s": compile_s[n]["hot"],
+                          f"{n} nodes, compile all s": compile_s[n]["all"]})
             print(f"2. {n} nodes, build CPU s: interpreted {build_i:.2f}; generated, compiled and loaded: hot "
                   f"{compile_s[n]['hot']:.2f}, all {compile_s[n]['all']:.2f}")
             if args.sharp:
@@ -157,7 +186,7 @@ def main():
                 print(f"2. {n} nodes, sharp, compile CPU s hot / all: "
                       + ", ".join(f"{r} {v['hot']:.2f} / {v['all']:.2f}" for r, v in sharp.items()))
         if not args.map_points:
-            return
+            return costs
         section = MapOptions.from_section(cfg["dynamics"]["map"])
         map_options = section.solver_options(cfg["dynamics"]["solver"])
         points = map_points(section)
@@ -177,6 +206,9 @@ def main():
         print(f"map, {len(sample)} points at {n_map} nodes, interpreted {i['map']:.2f} s "
               f"({i['map'] / len(sample):.3f} s per point); fig4c film at {n_case} nodes ({i['steps']} steps), "
               f"interpreted {i['case']:.2f} s")
+        for mode, c in results.items():
+            costs[f"map, {len(sample)} points, {mode}: CPU s"] = c["map"]
+            costs[f"fig4c, {mode}: CPU s"] = c["case"]
         for mode in sets:
             c = results[mode]
             saved_point = (i["map"] - c["map"]) / len(sample)
@@ -191,7 +223,8 @@ def main():
                   f"compile paid after {compile_s[n_case][mode] / saved_run if saved_run > 0 else np.inf:.0f} runs; "
                   f"status {c['case_status']} (interpreted {i['case_status']}), "
                   f"|dZm| {abs(i['case_zm'] - c['case_zm']):.1e}")
+    return costs
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
