@@ -28,7 +28,11 @@ lint: $(STAMP)
 	$(BIN)/snakemake --lint
 
 bench: $(STAMP)
-	for b in benchmarks/bench_*.py; do echo "== $$b"; $(BIN)/python $$b || exit 1; done
+	for b in $(filter-out benchmarks/bench_reproduction.py,$(wildcard benchmarks/bench_*.py)); do echo "== $$b"; $(BIN)/python $$b $(ARGS) || exit 1; done
+
+.PHONY: bench-reproduction
+bench-reproduction: $(STAMP)
+	$(BIN)/python benchmarks/bench_reproduction.py $(ARGS)
 
 docs: $(STAMP)
 	$(BIN)/snakemake -j$(JOBS) docs
