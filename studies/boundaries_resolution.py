@@ -1,6 +1,6 @@
 """The dynamic map's boundaries on chosen B rows at two resolutions (n_nodes), side by side.
 
-    PYTHONPATH=. python benchmarks/boundaries_resolution.py --B 1.2 2 4 8 --nodes 41 81 --out boundaries_41_81.csv
+    PYTHONPATH=. python studies/boundaries_resolution.py --B 1.2 2 4 8 --nodes 41 81 --out boundaries_41_81.csv
 
 Each row runs the map's E axis (config/config.yaml ``dynamics.map``) and traces its crossings
 (``elastocap.studies.boundaries``) at each n_nodes; the crossings are paired by kind and order on the row, and
