@@ -15,6 +15,7 @@ import argparse
 import fnmatch
 import json
 import math
+import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,9 +36,10 @@ class Tolerance:
         """Per element, |a - b| over what the tolerance allows (0 where equal, > 1 where it fails)."""
         a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
         same = (a == b) | (np.isnan(a) & np.isnan(b))
-        allowed = self.abs + self.rel * np.maximum(np.abs(a), np.abs(b))
+        a_fin, b_fin = np.where(np.isfinite(a), a, 0.0), np.where(np.isfinite(b), b, 0.0)
+        allowed = self.abs + self.rel * np.maximum(np.abs(a_fin), np.abs(b_fin))
         with np.errstate(invalid="ignore", divide="ignore"):
-            ratio = np.where(allowed > 0, np.abs(a - b) / np.where(allowed > 0, allowed, 1.0), np.inf)
+            ratio = np.where(allowed > 0, np.abs(a_fin - b_fin) / np.where(allowed > 0, allowed, 1.0), np.inf)
         ratio = np.where(np.isfinite(a) & np.isfinite(b), ratio, np.inf)
         return np.where(same, 0.0, ratio)
 
@@ -68,6 +70,18 @@ RULES = (
     Rule("*", "newton_residual", None, "Newton's final residual is below its tolerance, its digits are rounding"),
     Rule("*", "static_residual", Tolerance(abs=1e-6), "a residual below 1e-6 is rounding (verified below 1e-4)"),
     Rule("*", "static_distance", Tolerance(abs=1e-6), "a distance below 1e-6 is rounding (verified below 1e-4)"),
+    Rule("*", "T_h_tip_min", Tolerance(rel=0.05), "the time of the sampled minimum of H(0), on rows 5 % of T apart"),
+    Rule("*", "final_exponent", Tolerance(abs=1e-6), "the local exponent of a run at rest: a plateau at zero"),
+    Rule("*power_laws*", "exponent", Tolerance(abs=0.025),
+         "a plateau is n(T) within 0.025 of one level, so its level is defined to 0.025"),
+    Rule("*power_laws*", "T_from", Tolerance(rel=0.1), "a fit window's end, picked by a threshold on n(T)"),
+    Rule("*power_laws*", "T_to", Tolerance(rel=0.1), "a fit window's end, picked by a threshold on n(T)"),
+    Rule("*power_laws*", "prefactor", Tolerance(rel=0.03), "fitted on a window picked by a threshold"),
+    Rule("*trajectory*", "inflow", Tolerance(rel=1e-3, abs=1e-7), "the inflow at rest is the film's seepage"),
+    Rule("*trajectory*", "dzm_dT", Tolerance(rel=1e-3, abs=1e-8), "the speed at rest: rounding of Zm over a step"),
+    Rule("*trajectory*", "theta_d", Tolerance(rel=1e-3, abs=1e-6), "(k dZm/dT)^(1/3) of a speed near zero"),
+    Rule("*", "T_end*", Tolerance(rel=1e-4), "the time a rest is verified, after a doubling of T"),
+    Rule("*", "reason", EXACT, "a sentence, compared with its numbers masked (they are columns of their own)"),
     Rule("*", "*", Tolerance(rel=1e-6, abs=1e-12), "a computed number, to the solvers' tolerances"),
 )
 
@@ -98,13 +112,16 @@ def _flatten(record, prefix=""):
 
 
 def _read(path: Path):
-    """A table as {column: array}."""
+    """A table as {column: array}; a summary table of (quantity, value) rows as one column per quantity, so
+    that each quantity meets its own rule."""
     if path.suffix == ".json":
         flat = _flatten(json.loads(path.read_text()))
         return {key: np.array([value], dtype=object) for key, value in flat.items()}
     from elastocap.io import read_table
 
     frame = read_table(path)
+    if list(frame.columns) == ["quantity", "value"]:
+        return {str(q): np.array([v]) for q, v in zip(frame["quantity"], frame["value"])}
     return {column: frame[column].to_numpy() for column in frame.columns}
 
 
@@ -160,12 +177,40 @@ def compare_table(name: str, a: dict, b: dict) -> list[Finding]:
             worst = float(excess[i]) if len(excess) else 0.0
             detail = f"row {i}: {x[i]!r} vs {y[i]!r}" if worst > 0 else "equal"
         else:
-            differ = [i for i, (p, q) in enumerate(zip(x, y)) if not (p == q or (_isnan(p) and _isnan(q)))]
+            if column == "reason":
+                x, y = [_masked(v) for v in x], [_masked(v) for v in y]
+            differ = [i for i, (p, q) in enumerate(zip(x, y)) if not _same_value(p, q, rule.tolerance)]
             worst = math.inf if differ else 0.0
             detail = f"row {differ[0]}: {x[differ[0]]!r} vs {y[differ[0]]!r} ({len(differ)} rows)" if differ \
                 else "identical"
         out.append(Finding(name, column, worst, detail, rule.reason if rule.column != "*" or worst else "exact"))
     return out
+
+
+def _as_number(v):
+    """A string that spells a number, as that number; None otherwise."""
+    if isinstance(v, str):
+        try:
+            return float(v)
+        except ValueError:
+            return None
+    return None
+
+
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+
+
+def _masked(text):
+    """A sentence with its numbers replaced by '#': what it says, not the digits it quotes (those are columns)."""
+    return _NUMBER.sub("#", text) if isinstance(text, str) else text
+
+
+def _same_value(p, q, tolerance: Tolerance) -> bool:
+    """Equal, both NaN, or both spelling numbers within ``tolerance`` (a column of mixed text and numbers)."""
+    if p == q or (_isnan(p) and _isnan(q)):
+        return True
+    a, b = _as_number(p), _as_number(q)
+    return a is not None and b is not None and float(tolerance.excess([a], [b])[0]) <= 1.0
 
 
 def _isnan(v):

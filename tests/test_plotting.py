@@ -386,7 +386,7 @@ def demo_figures(tmp_path):
     """Every figure function of elastocap.plotting on small inputs: name -> a call returning its caption."""
     from elastocap.analysis.collapse import alpha_curve
     from elastocap.analysis.film_thickness import effective_thickness
-    from elastocap.plotting import branch_diagrams, cases, dynamic_map, film, power_laws, threshold
+    from elastocap.plotting import branch_diagrams, cases, dynamic_map, film, power_laws, robustness, threshold
 
     rmap, eq = demo_regime_map()
     finals = pd.DataFrame({"E": [5.0, 12.0, 200.0], "B": [2.0, 2.0, 3.0], "final_regime": ["I", "II", "III"],
@@ -457,6 +457,11 @@ def demo_figures(tmp_path):
                                  "exponent_min": [-0.5], "exponent_max": [-0.4], "verdict": ["power law"],
                                  "law": ["t* ~ |eps|^-0.45"], "eps_from": [0.01], "eps_to": [0.3]})
     case_table = pd.DataFrame({"case": ["fig4a", "rigid"], "E": [6.8, 0.001], "B": [1.8, 2.0]})
+    sweep = pd.DataFrame({"E": [1.0, 10.0, 100.0, 1.0, 10.0, 100.0], "B": [2.0, 0.5, 5.0, 2.0, 0.5, 5.0],
+                          "k": 0.01, "delta": [0.01, 0.01, 1e-4, np.nan, np.nan, np.nan],
+                          "contact": ["film"] * 3 + ["sharp"] * 3,
+                          "status": ["equilibrium", "filled", "max_cpu", "equilibrium", "filled", "interior_contact"],
+                          "verified": [True, False, False, True, False, False]})
     png = dict(formats=("png",), dpi=60)
     return {
         "fig2_regime_map": lambda: figures.fig2_regime_map(rmap, tmp_path / "fig2", equilibria=eq,
@@ -474,24 +479,30 @@ def demo_figures(tmp_path):
         "dynamic_regime_map": lambda: dynamic_map.dynamic_regime_map(dmap, map_statics, eq, tmp_path / "dmap",
                                                                      boundaries=bounds, edges=edges, **png),
         "threshold_scaling": lambda: threshold.threshold_scaling(scaling, scaling_laws, tmp_path / "ts", **png),
+        "robustness_map": lambda: robustness.robustness_map(sweep, tmp_path / "robust", **png),
     }
 
 
 FIGURE_CALLS = ["fig2_regime_map", "fig2_profiles", "fig3", "fig4", "fig5_collapse", "fig5_collapse, one case",
                 "fig6_power_laws", "film_thickness", "cases_plane", "branch_diagrams", "dynamic_regime_map",
-                "threshold_scaling"]
+                "threshold_scaling", "robustness_map"]
 
 
 def test_every_figure_function_is_exercised():
     import inspect
 
-    from elastocap.plotting import branch_diagrams, cases, dynamic_map, film, power_laws, threshold
+    import importlib
+    import pkgutil
 
-    public = {name for module in (figures, power_laws, film, cases, dynamic_map, branch_diagrams, threshold)
+    import elastocap.plotting
+
+    modules = [importlib.import_module(f"elastocap.plotting.{m.name}")
+               for m in pkgutil.iter_modules(elastocap.plotting.__path__)]
+    public = {name for module in modules
               for name, f in vars(module).items()
               if inspect.isfunction(f) and f.__module__ == module.__name__ and not name.startswith("_")
               and ("out_stem" in inspect.signature(f).parameters or "outputs" in inspect.signature(f).parameters)}
-    assert len(public) == 11, public
+    assert len(public) == 12, public
     assert public <= {c.split(",")[0] for c in FIGURE_CALLS}, public
 
 

@@ -151,6 +151,19 @@ def film_regime(state: State, delta: float, factor: float):
     return RegimeLabel(label, zc)
 
 
+def contact_length(state: State, delta: float, factor: float) -> float:
+    """Where H first exceeds ``factor * delta`` (linear between nodes): the length of the zone in film contact
+    (0 with open tips, the whole wet region if it all touches)."""
+    gap = factor * delta
+    H, Z = state.H, state.Z
+    if H[0] > gap:
+        return 0.0
+    i = int(np.argmax(H > gap))
+    if not H[i] > gap:
+        return float(Z[-1])
+    return float(Z[i - 1] + (gap - H[i - 1]) * (Z[i] - Z[i - 1]) / (H[i] - H[i - 1]))
+
+
 def film_zone(state: State, delta: float, factor: float):
     """``film_regime``'s (label, zc) and the zone criterion as a continuous value whose zero is the II/III
     label change: (mean - edge/2) / (|mean| + |edge|) of the slopes above, negative in III (1 with open tips,
@@ -159,10 +172,9 @@ def film_zone(state: State, delta: float, factor: float):
     H, Z, slope = state.H, state.Z, state.slope
     if H[0] > gap:
         return "I", 0.0, 1.0
-    i = int(np.argmax(H > gap))
-    if not H[i] > gap:
-        return "III", float(Z[-1]), -1.0
-    zc = float(Z[i - 1] + (gap - H[i - 1]) * (Z[i] - Z[i - 1]) / (H[i] - H[i - 1]))
+    zc = contact_length(state, delta, factor)
+    if not np.any(H > gap):
+        return "III", zc, -1.0
     edge_slope = float(np.interp(zc, Z, slope))
     mean_slope = (gap - H[0]) / max(zc - float(Z[0]), 1e-300)
     zone = (mean_slope - 0.5 * edge_slope) / max(abs(mean_slope) + abs(edge_slope), 1e-300)
@@ -213,4 +225,6 @@ class FilmLabels:
         label, zc = film_regime(state, self.delta, self.factor)
         if label == "I":
             return RegimeLabel(label, zc)
-        return RegimeLabel("III", zc) if value_before > 0 else RegimeLabel("II", 0.0)
+        if value_before > 0:  # the zone's length whichever side of the zero the located state sits
+            return RegimeLabel("III", contact_length(state, self.delta, self.factor))
+        return RegimeLabel("II", 0.0)

@@ -13,6 +13,8 @@ _MARKERS = "osD^v<>phX*"
 def robustness_map(table, out_stem, *, formats=("png", "pdf"), dpi=150):
     """``table``: robustness.csv (E, B, k, delta, contact, status, verified). Returns the caption."""
     statuses = sorted(table["status"].astype(str).unique())
+    counts = table["status"].astype(str).value_counts()
+    names = {st: f"{st} ({counts[st]} runs)" for st in statuses}
     marker = {s: _MARKERS[i % len(_MARKERS)] for i, s in enumerate(statuses)}
     colour = {s: f"C{i % 10}" for i, s in enumerate(statuses)}
     with style.context():
@@ -24,7 +26,7 @@ def robustness_map(table, out_stem, *, formats=("png", "pdf"), dpi=150):
                 at = runs[runs["status"].astype(str) == s]
                 if not len(at):
                     continue
-                label = f"{s} ({len(at)})"
+                label = names[s]
                 axes[row, 0].scatter(at["E"], at["B"], s=12, marker=marker[s], color=colour[s], label=label)
                 if contact == "film":
                     axes[row, 1].scatter(at["k"], at["delta"], s=12, marker=marker[s], color=colour[s],
@@ -38,9 +40,12 @@ def robustness_map(table, out_stem, *, formats=("png", "pdf"), dpi=150):
                              "elastocapillary number E",
                              title=f"{contact} model: end status over (k, " + (r"$\delta$)" if contact == "film"
                                                                                 else "E)"))
-            axes[row, 0].legend(fontsize=6, loc="best", title="status (runs)", title_fontsize=6)
+        handles = [axes[0, 0].scatter([], [], s=12, marker=marker[st], color=colour[st], label=names[st])
+                   for st in statuses]
+        fig.legend(handles=handles, loc="outside lower center", ncol=min(5, len(handles)), fontsize=7,
+                   title="end status (both models)", title_fontsize=7)
         style.save(fig, out_stem, formats, dpi)
     n_verified = int(np.sum(table["verified"].astype(bool)))
     return (f"End status of each of the {len(table)} robustness runs (scrambled Sobol points, log-uniform in E, B, k "
-            f"and delta; film and sharp models alternating) at the default numerics; {n_verified} end states are "
+            f"and delta; each point with the film and the sharp model) at the default numerics; {n_verified} end states are "
             "verified static equilibria of their model (robustness.csv).")
