@@ -143,3 +143,54 @@ def test_equilibria_table_fits_100_columns():
     assert float(equilibria_table(rows).splitlines()[1].split()[1]) == pytest.approx(rows[0]["zm"], rel=1e-9)
     with_unknown = equilibria_table([*rows, wide]).splitlines()
     assert with_unknown[-2].split()[5] == "unknown" and with_unknown[-1].startswith("stable unknown:")
+
+
+LONG_RUN = ["simulate", "--E", "44", "--B", "2.8", "--k", "0.0023", "--delta", "1e-4", "--n-nodes", "401",
+            "--rtol", "1e-10"]
+"""A run of several seconds (a thin film at 401 nodes and rtol 1e-10), to be interrupted."""
+
+
+@pytest.mark.parametrize("signum", ["SIGINT", "SIGTERM"])
+def test_an_interrupted_run_writes_its_rows_and_exits_130(tmp_path, signum):
+    import signal
+    import time
+
+    out = tmp_path / "run.csv"
+    proc = subprocess.Popen([sys.executable, "-m", "elastocap", *LONG_RUN, "--out", str(out)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, env=subprocess_env())
+    time.sleep(3.0)
+    proc.send_signal(getattr(signal, signum))
+    stdout, stderr = proc.communicate(timeout=120)
+    assert proc.returncode == 130, stdout + stderr
+    assert stdout.startswith("interrupted: interrupted at T=") and "Traceback" not in stderr, stdout + stderr
+    import pandas as pd
+
+    rows = pd.read_csv(out)
+    assert len(rows) > 10 and rows["status"].iloc[-1] == "interrupted"
+    assert (tmp_path / "run.profiles.csv").exists() and (tmp_path / "run.events.csv").exists()
+
+
+def test_progress_is_shown_on_a_terminal_only(tmp_path):
+    import os
+    import pty
+
+    master, slave = pty.openpty()
+    args = [sys.executable, "-m", "elastocap", "simulate", "--E", "11.4", "--B", "2", "--k", "0.0126", "--n-nodes",
+            "401", "--rtol", "1e-9"]
+    proc = subprocess.run([*args, "--out", str(tmp_path / "a.csv")], stderr=slave, stdout=subprocess.PIPE,
+                          text=True, env=subprocess_env(), timeout=300)
+    os.close(slave)
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(master, 65536)
+        except OSError:
+            break
+        if not chunk:
+            break
+        shown += chunk
+    os.close(master)
+    assert proc.returncode == 0 and b"T = " in shown and b"steps" in shown and b"regime I" in shown, shown[-300:]
+    quiet = subprocess.run([*args, "--out", str(tmp_path / "b.csv")], capture_output=True, text=True,
+                           env=subprocess_env(), timeout=300)
+    assert quiet.returncode == 0 and quiet.stderr == ""
