@@ -183,7 +183,7 @@ def compare_table(name: str, a: dict, b: dict) -> list[Finding]:
             worst = math.inf if differ else 0.0
             detail = f"row {differ[0]}: {x[differ[0]]!r} vs {y[differ[0]]!r} ({len(differ)} rows)" if differ \
                 else "identical"
-        out.append(Finding(name, column, worst, detail, rule.reason if rule.column != "*" or worst else "exact"))
+        out.append(Finding(name, column, worst, detail, rule.reason))
     return out
 
 

@@ -136,15 +136,12 @@ def check_run(E, B, k, contact, delta, film_amplitude, settings: dict) -> dict:
     if delta is not None:
         out["delta"] = DYNAMICS["delta"].check(delta)
     if film_amplitude is not None:
-        if isinstance(film_amplitude, bool) or not isinstance(film_amplitude, Real):
-            raise TypeError(f"film_amplitude must be a real number, got {film_amplitude!r} of type "
-                            f"{type(film_amplitude).__name__}")
         ratio = DYNAMICS["film_amplitude/E"]
-        if not (math.isfinite(film_amplitude) and ratio.lo <= film_amplitude / out["E"] <= ratio.hi):
-            raise ValueError(f"film_amplitude must be in [{ratio.lo:g} E, {ratio.hi:g} E] "
-                             f"(= [{ratio.lo * out['E']:g}, {ratio.hi * out['E']:g}] at E = {out['E']:g}), "
-                             f"got {film_amplitude!r}")
-        out["film_amplitude"] = float(film_amplitude)
+        E = out["E"]
+        at_E = Domain("film_amplitude", ratio.lo * E, ratio.hi * E,
+                      f"film amplitude A, {ratio.lo:g} E to {ratio.hi:g} E at E = {E:g}")
+        film_amplitude = at_E.check(film_amplitude)
+        out["film_amplitude"] = film_amplitude
     for name, value in settings.items():
         if value is None:
             continue

@@ -165,3 +165,19 @@ def test_the_domain_table_of_model_md_is_the_code_s():
     for domains in (inputs.DYNAMICS, inputs.STATICS, inputs.SETUP):
         for name, allowed, meaning in inputs.table(domains):
             assert f"| `{name}` | {allowed} | {meaning} |" in text, name
+
+
+@pytest.mark.parametrize("amplitude, error", [(0.05 * 11.4, ValueError), (20 * 11.4, ValueError),
+                                              (math.nan, ValueError), ("11.4", TypeError), (True, TypeError)])
+def test_the_film_amplitude_is_refused_outside_a_tenth_to_ten_times_E(amplitude, error):
+    with pytest.raises(error, match=r"\bfilm_amplitude\b"):
+        elastocap.simulate(11.4, 2.0, k=0.0126, film_amplitude=amplitude)
+    assert api_refusal_with_amplitude(11.4 * 0.1) is None and api_refusal_with_amplitude(11.4 * 10) is None
+
+
+def api_refusal_with_amplitude(amplitude):
+    try:
+        inputs.check_run(11.4, 2.0, 0.0126, "film", None, amplitude, {})
+    except (TypeError, ValueError) as exc:
+        return str(exc)
+    return None

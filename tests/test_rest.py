@@ -75,7 +75,8 @@ def test_every_limit_is_its_own_status_and_never_a_success():
         run = simulate(11.4, 2.0, k=0.0126, n_nodes=21, profile_times=[], **settings)
         assert run.status == status and not run.success, (settings, run.status)
         assert not run.rest.verified and math.isfinite(run.rest.residual)
-        assert run.trajectory["status"].iloc[-1] in (status.value, "ok")
+        # the last row carries the run's status, but for t_end (model.md section 3.4; README's trajectory table)
+        assert run.trajectory["status"].iloc[-1] == ("ok" if status == RunStatus.T_END else status.value)
 
 
 def test_a_monitor_interrupts_a_run_with_its_rows():

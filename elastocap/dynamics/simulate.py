@@ -37,8 +37,8 @@ from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.rest import UNCHECKED, RestCheck, check_rest
 from elastocap.dynamics.rows import InterpolatedRow, PendingRow, complete
 from elastocap.dynamics.status import RunStatus
-from elastocap.inputs import check_run
 from elastocap.dynamics.stepper import EventSet, VariableOrderBDF, interpolate_event
+from elastocap.inputs import check_run
 from elastocap.model import early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
 
