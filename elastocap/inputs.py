@@ -53,6 +53,29 @@ class Domain:
         return value
 
 
+@dataclass(frozen=True)
+class Flag:
+    """An input that is true or false."""
+
+    name: str
+    meaning: str
+    integer = False
+    zero = False
+
+    def interval(self) -> str:
+        return "true or false"
+
+    def describe(self) -> str:
+        return "true or false"
+
+    def check(self, value):
+        """``value`` if it is a bool, else TypeError naming ``name``."""
+        if not isinstance(value, bool):
+            raise TypeError(f"{self.name} must be true or false ({self.meaning}), got {value!r} of type "
+                            f"{type(value).__name__}")
+        return value
+
+
 def _domains(*items):
     return {d.name: d for d in items}
 
@@ -78,6 +101,7 @@ DYNAMICS = _domains(
     Domain("atol_rel", 0.0, 1.0, "absolute error tolerance of the stepper as a fraction of rtol", lo_open=True),
     Domain("max_order", 2, 5, "highest order of the variable-order BDF stepper", integer=True),
     Domain("newton_tol", 1e-14, 1e-6, "Newton: every row's residual below this relative to its terms' sizes"),
+    Flag("stop_at_contact", "end the run at the first contact of the sheets"),
 )
 """The dynamics' domain (``simulate``; the CLI's ``simulate``): the documented input space, every point of which
 ends in a verified equilibrium, filled, or a named status with its reason (the robustness sweep,

@@ -9,6 +9,8 @@ from __future__ import annotations
 import numpy as np
 
 REGIMES = ("I", "II", "III")
+CONTACT_REGIMES = ("II", "III")
+"""The regimes in which the sheets touch (the tips in II, a coalesced zone in III)."""
 FILLED = "filled"
 
 

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 from elastocap.model import tanner_angle
-from elastocap.roots import bracketed_root
+from elastocap.numerics.roots import bracketed_root
 
 HALF_PI = 0.5 * math.pi
 

@@ -1,11 +1,11 @@
-"""The one bisection in ln E (elastocap.bisection) against known thresholds."""
+"""The one bisection in ln E (elastocap.numerics.bisection) against known thresholds."""
 
 import math
 
 import numpy as np
 import pytest
 
-from elastocap.bisection import arithmetic, bisect, steps_to
+from elastocap.numerics.bisection import arithmetic, bisect, steps_to
 
 
 def test_scalar_bracket_in_E_closes_on_a_known_threshold():

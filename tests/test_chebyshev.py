@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from elastocap.discretization import chebyshev as cheb
+from elastocap.numerics import chebyshev as cheb
 
 
 @pytest.mark.parametrize("n", [2, 3, 6, 11])

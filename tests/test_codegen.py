@@ -6,7 +6,7 @@ import pytest
 
 from elastocap.dynamics import codegen
 from elastocap.dynamics.contact_model import FilmParameters
-from elastocap.dynamics.linalg import BorderedBandedLU, SingularMatrix
+from elastocap.numerics.linalg import BorderedBandedLU, SingularMatrix
 from elastocap.dynamics.native import NativeLU, NativeNewton
 from elastocap.dynamics.problem import ElastocapillaryProblem, _Compiled
 from elastocap.dynamics.simulate import simulate

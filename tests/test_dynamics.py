@@ -17,7 +17,7 @@ from elastocap.dynamics.layout import StateLayout, tip_graded_nodes
 from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
-from elastocap.dynamics.stepper import bdf_weights, integrate
+from elastocap.numerics.bdf import bdf_weights, integrate
 from elastocap.model import early_profile, rigid_rise_time_hat
 from elastocap.rigid import time_to_reach
 from elastocap.statics.search import equilibria_at
@@ -395,6 +395,25 @@ def test_the_switch_cap_stops_a_run_as_chattering():
     assert run.trajectory["status"].iloc[-1] == "chattering"
 
 
+@pytest.mark.parametrize("contact, delta", [("sharp", None), ("film", 1e-2)])
+def test_stop_at_contact_ends_the_run_at_the_first_contact_of_the_full_run(contact, delta):
+    """Fig. 4(c) touches on the way up: with ``stop_at_contact`` the run ends ``contact_reached`` (not a success,
+    no rest claimed) at the end of the step that holds the first contact of the same run without it (a film
+    label's change is located inside its step), its rows up to there the same."""
+    from elastocap.analysis.measures import t_contact
+
+    full = simulate(**FIG4C, contact=contact, delta=delta, n_nodes=41, t_end=0.05)
+    stopped = simulate(**FIG4C, contact=contact, delta=delta, n_nodes=41, t_end=0.05, stop_at_contact=True)
+    assert stopped.status == RunStatus.CONTACT_REACHED and not stopped.success and not stopped.rest.verified
+    first = t_contact(full.trajectory)
+    assert first.ok and t_contact(stopped.trajectory).value == first.value
+    after = stopped.trajectory["T"] > first.value
+    assert after.sum() <= 1
+    assert stopped.trajectory["regime"].iloc[-1] in ("II", "III")
+    n = len(stopped.trajectory)
+    assert stopped.trajectory["zm"].tolist() == full.trajectory["zm"].iloc[:n].tolist()
+
+
 def test_four_switches_within_1e_4_T_are_chattering():
     from elastocap.dynamics.simulate import rapid_switching
 
@@ -411,7 +430,7 @@ def test_edge_released_is_the_zero_of_the_regime_III_edge_force():
     H'''(Zc+) (the contact reaction) crossing zero downwards, and it ends the run as EDGE_RELEASED, not a
     success."""
     from elastocap.dynamics.contact import reaction, regime_events
-    from elastocap.dynamics.stepper import crossed
+    from elastocap.numerics.bdf import crossed
 
     problem = ElastocapillaryProblem(192.0, 3.9, k=0.00075, n_nodes=12, regime="III")
     (event, target), = [(e, t) for e, t in regime_events(problem) if e.name == "edge_released"]

@@ -410,7 +410,7 @@ def test_code_hash_follows_file_contents_not_location(tmp_path):
     first, second = tmp_path / "a", tmp_path / "b"
     for dest in (first, second):
         shutil.copytree(package, dest, ignore=shutil.ignore_patterns("__pycache__"))
-    parts = ("statics", "discretization", "model.py")
+    parts = ("statics", "numerics", "model.py")
     original = code_hash(*(package / p for p in parts))
     assert code_hash(*(first / p for p in parts)) == original == code_hash(*(second / p for p in parts))
     target = sorted((second / "statics").rglob("*.py"))[-1]

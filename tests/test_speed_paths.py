@@ -8,7 +8,7 @@ import pytest
 from scipy.integrate import quad
 
 import elastocap.dynamics.simulate as dyn
-from elastocap.dynamics.stepper import bdf_coefficients, bdf_weights, high_order_error, integrate
+from elastocap.numerics.bdf import bdf_coefficients, bdf_weights, high_order_error, integrate
 from elastocap.rigid import meniscus_speed, time_to_reach
 
 from test_stepper import Linear
@@ -82,7 +82,7 @@ def test_bracketed_root_agrees_with_brentq(f, a, b, root):
     """The root finder of the run path against scipy's brentq (and the exact root where known), to 4 eps."""
     from scipy.optimize import brentq
 
-    from elastocap.roots import bracketed_root
+    from elastocap.numerics.roots import bracketed_root
 
     x = bracketed_root(f, a, b, xtol=1e-300)
     reference = brentq(f, a, b, xtol=1e-300, rtol=4 * np.finfo(float).eps) if root is None else root

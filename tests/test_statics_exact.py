@@ -11,7 +11,8 @@ from scipy.optimize import brentq, newton
 
 from helpers import static_bvp
 from elastocap.statics import exact as ex
-from elastocap.statics import roots, search
+from elastocap.numerics import roots
+from elastocap.statics import search
 from elastocap.statics.branch import Branches
 
 

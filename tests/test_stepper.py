@@ -3,7 +3,7 @@
 import numpy as np
 import scipy.sparse as sp
 
-from elastocap.dynamics.stepper import DAEProblem, Event, integrate, lagrange_derivative_weights, lagrange_weights, \
+from elastocap.numerics.bdf import DAEProblem, Event, integrate, lagrange_derivative_weights, lagrange_weights, \
     lagrange_weights_many
 
 

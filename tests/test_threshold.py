@@ -57,14 +57,19 @@ def test_a_run_that_decides_nothing_stops_the_row_with_its_status():
 
 
 def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():
-    """The 0.1 % bracket found at 41 nodes, every run to rest, holds at 81 nodes (check_status "same")."""
+    """The 0.1 % bracket found at 41 nodes holds at 81 nodes (check_status "same"); every run ends at rest without
+    contact or at its first contact, which it reports as the trajectory's first row in II or III."""
     threshold = ContactThresholdOptions(aspect=0.0072, tanner_gamma=60.0, E_range=(11.5, 12.5), rel_tol=1e-3,
                                         check=ThresholdCheck(B=(2.0,), n_nodes=81))
     table, runs = contact_threshold_curve([2.0], threshold, DEFAULT_SOLVER.updated(n_nodes=41, rtol=1e-6))
     row = table.iloc[0]
     assert row["status"] == "ok" and row["E_above"] / row["E_below"] <= 1.001
     assert row["check_status"] == "same", row["check_reason"]
-    assert set(runs["run_status"]) <= {"equilibrium", "stalled_sealed", "interior_contact"}
+    assert set(runs["run_status"]) <= {"equilibrium", "contact_reached", "interior_contact"}
+    touched = runs[runs["touched"]]
+    assert len(touched) and (touched["run_status"] == "contact_reached").all()
+    assert (touched["T_end"] == touched["t_contact"]).all()
+    assert runs.loc[~runs["touched"], "verified"].all()
     assert set(runs["n_nodes"]) == {41, 81}
 
 

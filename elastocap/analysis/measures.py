@@ -18,9 +18,9 @@ import pandas as pd
 from elastocap.analysis.primitives import Measure, fail, final_exponent, first_crossing, trajectory_arrays, \
     trajectory_exponent
 from elastocap.analysis.options import DEFAULT_ANALYSIS
+from elastocap.model import CONTACT_REGIMES
 from elastocap.rigid import rigid_rise
 
-CONTACT_REGIMES = ("II", "III")
 
 
 def t_star(trajectory, *, fraction=DEFAULT_ANALYSIS.t_star_fraction, zm_final=None,

@@ -37,7 +37,7 @@ from elastocap.dynamics.contact_model import FilmParameters
 from elastocap.dynamics.layout import State
 from elastocap.dynamics.problem import ElastocapillaryProblem
 from elastocap.dynamics.status import RunStatus
-from elastocap.dynamics.stepper import Event
+from elastocap.numerics.bdf import Event
 
 FILL_LEVEL = 1.0 - 1e-4
 INTERIOR_CONTACT_GAP = 1e-4

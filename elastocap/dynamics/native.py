@@ -3,7 +3,7 @@
 ``codegen.compile_functions`` builds them beside the generated residual; ``NativeNewton`` passes the problem's
 sizes, layout and parameters, the stepper's kept factorisation (a ``NativeLU``, made by ``newton.c`` too), the
 magnitudes of the last linearisation (for the row scale) and one step's BDF
-terms through one ``ctypes`` call per Newton solve. It is ``stepper.VariableOrderBDF._iterate`` with the same
+terms through one ``ctypes`` call per Newton solve. It is ``numerics.bdf.VariableOrderBDF._iterate`` with the same
 iteration and tests, and results equal to rounding.
 """
 
@@ -14,7 +14,7 @@ import ctypes
 import numpy as np
 
 from elastocap.dynamics.layout import N_FIELDS
-from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix, band_storage
+from elastocap.numerics.linalg import BorderedBandedLayout, BorderedBandedLU, SingularMatrix, band_storage
 
 _SIZES = ("n", "nb", "k", "kl", "ku", "ldab", "m", "izm", "izc", "n_nodes", "n_fields", "with_film", "max_newton",
           "n_groups", "n_rg")

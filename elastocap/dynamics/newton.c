@@ -1,7 +1,7 @@
 /* The simplified Newton iterations of one BDF step, compiled beside the generated residual.
 
-   The same iteration as elastocap/dynamics/stepper.py (VariableOrderBDF._iterate), for problems
-   whose Newton matrix is factored by elastocap/dynamics/linalg.py (BorderedBandedLU, without refinement):
+   The same iteration as elastocap/numerics/bdf.py (VariableOrderBDF._iterate), for problems
+   whose Newton matrix is factored by elastocap/numerics/linalg.py (BorderedBandedLU, without refinement):
    correction dy = damping A^-1 R with the kept factors, y <- y - dy, the iterate rejected when dy is not finite
    or the state is not admissible (ElastocapillaryProblem.admissible), the residual of
    docs/model.md section 3 evaluated by the generated function ELASTOCAP_RESIDUAL (bdf_residual:

@@ -36,7 +36,10 @@ class SolverOptions(SectionOptions):
     * ``max_order``: highest order of the variable-order BDF stepper (``stepper.VariableOrderBDF``; 2 is plain
       BDF2, 5 the highest it has);
     * ``newton_tol``: a Newton iterate is accepted when every row's residual is below this relative to the sum
-      of the magnitudes of that row's terms.
+      of the magnitudes of that row's terms;
+    * ``stop_at_contact``: end the run at the first contact of the sheets (a sharp run's switch to II or III, a
+      film run's label II or III) with status ``contact_reached``: what the contact threshold needs, and no
+      more.
     """
 
     SECTION = "dynamics.solver"
@@ -56,6 +59,7 @@ class SolverOptions(SectionOptions):
     atol_rel: float = 1e-3
     max_order: int = 5
     newton_tol: float = 1e-10
+    stop_at_contact: bool = False
 
     @classmethod
     def from_section(cls, section=None, where=None, **overrides) -> "SolverOptions":

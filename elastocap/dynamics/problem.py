@@ -2,7 +2,7 @@
 
 Unknowns and grid: ``elastocap.dynamics.layout`` (five fields per node on the tip-graded grid of the wet region
 ``Zc <= Z <= Zm``, then Zm, theta_d^2 and, in III, Zc). The equations, in the DAE form ``R(T, y, dg(y)/dT) = 0``
-of ``elastocap.dynamics.stepper``:
+of ``elastocap.numerics.bdf``:
 
 * plate ``H'''' = q`` (``q = P`` sharp, ``q = P + Pi(H)`` with the film of ``model.disjoining_pressure``),
   integrated exactly across each interval for a load linear between its nodes: four Taylor rows per interval
@@ -53,10 +53,10 @@ import numpy as np
 from elastocap.dynamics import codegen
 from elastocap.dynamics.contact_model import FilmParameters
 from elastocap.dynamics.layout import N_FIELDS, StateLayout
-from elastocap.dynamics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern, band_storage
+from elastocap.numerics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern, band_storage
 from elastocap.dynamics.native import NativeNewton
 from elastocap.model import disjoining_pressure
-from elastocap.roots import bracketed_root
+from elastocap.numerics.roots import bracketed_root
 
 N_GROUPS = N_FIELDS + 3
 """Unknowns grouped by size: the five node fields, Zm, theta_d^2, Zc."""

@@ -17,7 +17,7 @@ import math
 import numpy as np
 
 from elastocap.dynamics.contact import reaction
-from elastocap.dynamics.stepper import lagrange_weights_many
+from elastocap.numerics.bdf import lagrange_weights_many
 
 
 class PendingRow:

@@ -37,9 +37,9 @@ from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.rest import UNCHECKED, RestCheck, check_rest
 from elastocap.dynamics.rows import InterpolatedRow, PendingRow, complete
 from elastocap.dynamics.status import RunStatus
-from elastocap.dynamics.stepper import EventSet, VariableOrderBDF, interpolate_event
+from elastocap.numerics.bdf import EventSet, VariableOrderBDF, interpolate_event
 from elastocap.inputs import check_run
-from elastocap.model import early_profile, tanner_angle
+from elastocap.model import CONTACT_REGIMES, early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
 
 CHATTER_SWITCHES, CHATTER_SPAN = 4, 1e-4
@@ -293,7 +293,7 @@ class Run:
         self.last_state = (problem, y, T0)
         status, message = self._integrate(problem, y, T0, self._profile_schedule(T0))
         if self.rest is UNCHECKED and status not in (RunStatus.FILLED, RunStatus.INITIALISATION_FAILED,
-                                                     RunStatus.INTERRUPTED):
+                                                     RunStatus.INTERRUPTED, RunStatus.CONTACT_REACHED):
             self.rest = check_rest(*self.last_state)
             message = f"{message}; end state: {self._rest_summary()}"
         if status not in (RunStatus.T_END, RunStatus.EQUILIBRIUM):
@@ -327,6 +327,8 @@ class Run:
                 return outcome, message
             T = stepper.t
             problem, y = self._switch(problem, stepper.y, outcome.regime)
+            if self.options.stop_at_contact and problem.regime in CONTACT_REGIMES:
+                return RunStatus.CONTACT_REACHED, f"{message}: the sheets touch (stop_at_contact)"
             h0 = max(1e-8 * T, 1e-14)
 
     def _watch(self, problem, T, y):
@@ -360,6 +362,8 @@ class Run:
             events.disarm(fired if crossings else [])
             zmdot = self._record_step(problem, stepper, pending)
             self.last_state = (problem, stepper.y, stepper.t)
+            if o.stop_at_contact and self.label in CONTACT_REGIMES:
+                return RunStatus.CONTACT_REACHED, f"film label {self.label} at T={stepper.t:.6g} (stop_at_contact)"
             if self.monitor is not None and self.monitor(stepper.t, self.counters["n_steps"] + stepper.n_steps,
                                                          self.label if self.film is not None else problem.regime):
                 return RunStatus.INTERRUPTED, f"interrupted at T={stepper.t:.6g}"

@@ -24,6 +24,7 @@ class RunStatus(str, Enum):
     EVENT_LOCATION_FAILED = "event_location_failed"
     INITIALISATION_FAILED = "initialisation_failed"
     INTERRUPTED = "interrupted"
+    CONTACT_REACHED = "contact_reached"
 
     @property
     def is_success(self) -> bool:
@@ -61,6 +62,8 @@ _DESCRIPTIONS = {
     RunStatus.EVENT_LOCATION_FAILED: "an event could not be located in time",
     RunStatus.INITIALISATION_FAILED: "no consistent initial state",
     RunStatus.INTERRUPTED: "stopped on request (Ctrl-C or SIGTERM on the command line, or the caller's monitor)",
+    RunStatus.CONTACT_REACHED: "the sheets touched, and the run stopped there as asked (stop_at_contact: the "
+                               "contact threshold needs the first contact only)",
 }
 
 SUCCESS = tuple(s.value for s in RunStatus if s.is_success)

@@ -15,7 +15,9 @@ import numpy as np
 import pandas as pd
 from numpy.polynomial import polynomial as npoly
 
-from . import exact, folds, roots
+from elastocap.numerics import roots
+
+from . import exact, folds
 
 COLUMNS = ["B", "regime", "branch", "zm", "zc", "E", "h_tip", "tip_force", "slope_tip", "stable", "admissible"]
 

@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 import casadi as ca
 import numpy as np
 
-from elastocap.discretization import chebyshev as cheb
+from elastocap.numerics import chebyshev as cheb
 from elastocap.model import REGIMES, disjoining_pressure
 
 REGIMES_AND_FILM = REGIMES + ("film",)

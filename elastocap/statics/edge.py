@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from elastocap.bisection import arithmetic, bisect, steps_to
+from elastocap.numerics.bisection import arithmetic, bisect, steps_to
 
 from . import exact
 

@@ -38,13 +38,13 @@ follows P1 at fixed G, dzc/dzm = -p_zm / p_zc. A filled branch is stable when R(
 dR/dzm(1-) < 0.
 
 Root finding, vectorised over the points (no Python loop over points):
-  I, II  :func:`elastocap.statics.roots.bracketed_roots_in`: sign changes of the polynomial on a grid of
+  I, II  :func:`elastocap.numerics.roots.bracketed_roots_in`: sign changes of the polynomial on a grid of
          zm, every cell where its derivative changes sign split at the interior extremum, then bisection
          and Newton inside each bracket.
   III    P1 and P2 give the explicit map (zc, zm) -> (G, B) = (360/p, (1-zc)^2 p/u), u = 360 zm W. It is
          tabulated once on a triangle mesh of the (zc, zm) domain (with a margin), every point
          (log G, log B) is located in every image triangle containing it (folds give several;
-         :func:`elastocap.statics.triangles.points_in_triangles`), and each hit is polished by Newton on
+         :func:`elastocap.numerics.triangles.points_in_triangles`), and each hit is polished by Newton on
          (P1, P2). Two roots closer than the mesh spacing near a fold can be merged or missed.
 """
 
@@ -57,8 +57,8 @@ import numpy as np
 from numpy.polynomial import polynomial as npoly
 
 from .branch import Branches
-from .roots import DEDUP_TOL, RESIDUAL_TOL, bracketed_roots_in, companion_roots_in, horner
-from .triangles import points_in_triangles
+from elastocap.numerics.roots import DEDUP_TOL, RESIDUAL_TOL, bracketed_roots_in, companion_roots_in, horner
+from elastocap.numerics.triangles import points_in_triangles
 
 # (denominator, {powers: integer numerator}); variables in the order given in the comment.
 TABLES = {

@@ -32,7 +32,7 @@ import math
 import numpy as np
 import pandas as pd
 
-from elastocap.bisection import arithmetic, bisect, steps_to
+from elastocap.numerics.bisection import arithmetic, bisect, steps_to
 from elastocap.statics import exact
 from elastocap.statics.branch import REGIME_ORDER
 from elastocap.statics.edge import regime_I_upper_edge

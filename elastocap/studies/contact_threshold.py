@@ -5,9 +5,11 @@ as k = Gamma (h0/l) / (3 E) (paper eq. 3.4, ``params.tanner_constant``). A run *
 reaches a contact regime (II or III: the sharp model's I -> II switch, or the film's labels,
 ``contact.film_regime``) or ends in an interior contact (docs/model.md section 3).
 
-Near the threshold the contact comes late (at B = 2 the sharp run at E = 11.87 touches at T = 0.67), so every run
-goes to rest (``SolverOptions.t_end`` is only a safety bound): "no contact" is decided by a run at rest without
-contact, never by an end time. A run that ends otherwise without touching (a solver failure, the step budget, the
+Near the threshold the contact comes late (at B = 2 the sharp run at E = 11.87 touches at T = 0.67), so a run
+without contact goes to rest (``SolverOptions.t_end`` is only a safety bound): "no contact" is decided by a run at
+rest without contact, never by an end time. A run ends at its first contact (``stop_at_contact``, status
+``contact_reached``): what happens after it (a sealed rest, reopening, chattering) decides nothing here, and above
+E_c at large B it is where two roundings part. A run that ends otherwise without touching (a solver failure, the step budget, the
 safety bound) decides nothing: the bisection of its row stops there, with the run's status as the reason.
 
 Each B row is bisected in ln E until E_above / E_below <= 1 + rel_tol. The first row starts from the configured
@@ -32,7 +34,7 @@ import numpy as np
 import pandas as pd
 
 from elastocap.analysis.measures import closest_approach, t_contact
-from elastocap.bisection import bisect
+from elastocap.numerics.bisection import bisect
 from elastocap.dynamics.options import SolverOptions
 from elastocap.dynamics.simulate import simulate
 from elastocap.dynamics.status import RunStatus
@@ -236,6 +238,7 @@ def contact_threshold_curve(B_rows, threshold: ContactThresholdOptions, options:
     sources = list(sources) if sources is not None else ["map"] * len(B_rows)
     order = sorted(range(len(B_rows)), key=lambda i: B_rows[i])
     checked = {order[j] for j in _check_rows([B_rows[i] for i in order], check_B)} if check_B else set()
+    options = options.updated(stop_at_contact=True)
     check_options = options.updated(n_nodes=threshold.check.n_nodes)
     rows, runs, done = [], [], []
     for i in order:

@@ -188,6 +188,8 @@ properties:
           newton_tol: {type: number, minimum: 1.0e-14, maximum: 1.0e-6, default: 1.0e-10,
                        description: "a Newton iterate is accepted when every row's residual is below this relative
                          to the sum of the magnitudes of that row's terms"}
+          stop_at_contact: {type: boolean, default: false,
+                            description: "end a run at the first contact of the sheets (status contact_reached)"}
       contact_threshold:
         type: object
         additionalProperties: false

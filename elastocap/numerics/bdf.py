@@ -32,8 +32,8 @@ from typing import NamedTuple
 
 import numpy as np
 
-from elastocap.dynamics.linalg import Pattern, SingularMatrix, SparseLU
-from elastocap.roots import bracketed_root
+from elastocap.numerics.linalg import Pattern, SingularMatrix, SparseLU
+from elastocap.numerics.roots import bracketed_root
 
 MAX_ORDER = 5
 STEP_RATIO = {1: (1 + math.sqrt(2)) * 0.98, 2: (1 + math.sqrt(2)) * 0.98, 3: 1.5, 4: 1.3, 5: 1.2}

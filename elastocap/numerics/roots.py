@@ -1,5 +1,8 @@
-"""Real roots in an interval of many polynomials at once, vectorised over the polynomials (no Python loop
-over them). Generic: nothing here knows about the elastocapillary problem.
+"""Roots (no physics here): the zero of one continuous function on a bracket, and the real roots in an interval
+of many polynomials at once.
+
+``bracketed_root`` (Illinois regula falsi) serves every dynamic run (the rigid-rise speed, the early state, event
+times); it is written here so that a run does not import ``scipy.optimize``.
 
 A batch of polynomials is a 2-D array ``coefs`` with one polynomial per row, coefficients in ascending
 powers. The finders return ``(row, root)``: the row of each root found and the root, sorted by row then
@@ -16,7 +19,48 @@ scale of the rounding error of p near |x| <= 1).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+EPS = 2.220446049250313e-16
+
+
+def bracketed_root(f, a, b, xtol=0.0, rtol=4.0 * EPS, maxiter=400):
+    """x in [a, b] with f(x) = 0 to ``xtol + rtol |x|``, for f(a) and f(b) of opposite signs.
+
+    Regula falsi with the Illinois modification (the end kept twice in a row has its value halved), which
+    converges superlinearly, and a bisection whenever a step after the first has not halved the bracket, which
+    bounds the iterations by twice those of bisection. Raises ``ValueError`` if f(a) and f(b) have the same sign.
+    """
+    fa, fb = f(a), f(b)
+    if fa == 0.0:
+        return a
+    if fb == 0.0:
+        return b
+    if (fa > 0) == (fb > 0):
+        raise ValueError(f"f(a) and f(b) must have different signs (f({a!r}) = {fa!r}, f({b!r}) = {fb!r})")
+    width, count = abs(b - a), 0
+    for _ in range(maxiter):
+        count += 1
+        if count > 1 and abs(b - a) > 0.5 * width:
+            c = 0.5 * (a + b)
+            width, count = abs(b - a), 0
+        else:
+            c = b - fb * (b - a) / (fb - fa)
+            if not (min(a, b) < c < max(a, b)):
+                c = 0.5 * (a + b)
+        fc = f(c)
+        if fc == 0.0 or not math.isfinite(fc):
+            return c
+        if (fc > 0) != (fb > 0):
+            a, fa = b, fb
+        else:
+            fa *= 0.5
+        b, fb = c, fc
+        if abs(b - a) <= xtol + rtol * abs(b):
+            return b
+    return b
 
 IMAG_TOL = 1e-5
 RESIDUAL_TOL = 1e-9

@@ -1,0 +1,9 @@
+"""Numerics that know no physics, each idea once (the floor every other package imports from, never the reverse):
+
+  roots       the zero of a function on a bracket; real roots of many polynomials at once
+  bisection   a threshold bracketed in ln E
+  chebyshev   Chebyshev-Gauss-Lobatto nodes, interpolation and integration matrices
+  triangles   which triangles of a planar mesh hold which points
+  linalg      sparsity patterns and the sparse and bordered-banded LU of Newton matrices
+  bdf         the variable-order BDF integrator of implicit DAEs in conservation form
+"""
