@@ -56,6 +56,20 @@ def test_a_run_that_decides_nothing_stops_the_row_with_its_status():
     assert (b.E_below, b.E_above) == (5.0, 40.0)
 
 
+@pytest.mark.parametrize("E_c_second, status", [(10.0 * (1 - 1e-5), "same"), (10.005, "same"),
+                                                 (10.0 * (1 - 2e-3), "differs"), (10.01 * (1 + 2e-3), "differs")])
+def test_the_resolution_check_asks_agreement_to_the_bracket_s_precision(E_c_second, status):
+    """A second resolution's threshold 1e-5 below the bracket [10, 10.01] (what moves it at B = 2) or inside it is
+    the same E_c to the bracket's precision; twice the bracket's width outside it is not."""
+    from elastocap.studies.contact_threshold import _check
+
+    second = fake(E_c_second)
+    runs = []
+    out = _check(lambda E, opts=None: second(E), 10.0, 10.01, DEFAULT_SOLVER.updated(n_nodes=81), runs)
+    assert out["check_status"] == status, out
+    assert len(runs) == 2 and all(r["role"] == "check" for r in runs)
+
+
 def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():
     """The 0.1 % bracket found at 41 nodes holds at 81 nodes (check_status "same"); every run ends at rest without
     contact or at its first contact, which it reports as the trajectory's first row in II or III."""

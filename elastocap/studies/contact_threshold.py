@@ -15,8 +15,10 @@ safety bound) decides nothing: the bisection of its row stops there, with the ru
 Each B row is bisected in ln E until E_above / E_below <= 1 + rel_tol. The first row starts from the configured
 bracket; each next row from a narrow bracket around the curve extrapolated from the rows already done (widened
 until it holds, within the configured bracket), which is what makes a fine curve affordable. On the check rows
-the final bracket is run again at a second resolution (``check.n_nodes``): the threshold counts as found only
-where both resolutions give the same bracket.
+the threshold is bracketed again at a second resolution (``check.n_nodes``), by the final bracket widened by its
+own ratio on each side: ``check_status`` is ``same`` where E_c at the second resolution lies within one bracket
+width of the first's bracket, the precision E_c is stated to (the ends of the bracket itself would test whether
+a threshold that moves by less than the bracket sits on their side of it).
 
 Where E_c(B) lies above the static regime-I edge (large B), the run just below E_c does not come to rest open:
 its tip gap closes like H(0) ~ 1/T towards the static regime-II state and the run stops by the rest test with
@@ -274,9 +276,10 @@ def contact_threshold_curve(B_rows, threshold: ContactThresholdOptions, options:
 
 
 def _check(probe, lo, hi, options, runs):
-    """The bracket [lo, hi] run again with ``options``: ``same`` when lo does not touch and hi does."""
+    """The threshold of bracket [lo, hi] at ``options``' resolution, to the bracket's precision: ``same`` when
+    E = lo^2/hi does not touch and E = hi^2/lo does (the bracket widened by its ratio hi/lo on each side)."""
     ends = []
-    for E in (lo, hi):
+    for E in (lo * lo / hi, hi * hi / lo):
         start = time.process_time()
         ends.append(probe(E, opts=options))
         _log_run(f"check ({options.n_nodes} nodes)", ends[-1], time.process_time() - start)
@@ -288,6 +291,6 @@ def _check(probe, lo, hi, options, runs):
         return out | dict(check_status="run_failed", check_reason=f"E = {bad.E:.8g}: {bad.run_status}")
     if not below.touched and above.touched:
         return out | dict(check_status="same", check_reason="")
-    said = f"at {options.n_nodes} nodes E = {lo:.8g} {'touches' if below.touched else 'does not touch'}, " \
-           f"E = {hi:.8g} {'touches' if above.touched else 'does not touch'}"
+    said = f"at {options.n_nodes} nodes E = {below.E:.8g} {'touches' if below.touched else 'does not touch'}, " \
+           f"E = {above.E:.8g} {'touches' if above.touched else 'does not touch'}"
     return out | dict(check_status="differs", check_reason=said)

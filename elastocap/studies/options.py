@@ -136,7 +136,8 @@ DEFAULT_MAP = MapOptions()
 
 @dataclass(frozen=True)
 class ThresholdCheck(SectionOptions):
-    """The final bracket of the rows nearest each ``B`` run again at ``n_nodes`` (the check_status column)."""
+    """The threshold of the rows nearest each ``B`` bracketed again at ``n_nodes``, to the first bracket's
+    precision (the check_status column, ``contact_threshold._check``)."""
 
     SECTION = "dynamics.contact_threshold.check"
 
