@@ -178,3 +178,12 @@ def test_the_package_data_is_installed():
         for data in (declared(path) if path.suffix == ".py" else []):
             package = ".".join(data.parent.relative_to(ROOT).parts)
             assert any(data.match(p) for p in patterns.get(package, [])), data
+
+
+def test_the_closure_table_of_development_md_is_the_workflow_s():
+    """docs/development.md's table of every rule's closure is what the code finds today (on failure, the table to
+    paste is the assertion's message)."""
+    from code_closure import closure_table
+
+    table = closure_table(rule_scripts(), SCRIPTS, PACKAGE)
+    assert table in (ROOT / "docs" / "development.md").read_text(), "\n" + table

@@ -204,3 +204,23 @@ def script_closure(script, package_dir) -> Closure:
         digest.update(len(label).to_bytes(8, "little") + label + len(content).to_bytes(8, "little") + content)
     return Closure(script=script, modules=tuple(sorted(modules)), files=tuple(files),
                    data_files=tuple(sorted(data, key=resolver.label)), digest=digest.hexdigest()[:16])
+
+
+def closure_table(rule_scripts: dict, scripts_dir: Path, package_dir: Path) -> str:
+    """The markdown table of docs/development.md: for each script the rules that run it (``rule_scripts``: rule ->
+    script file name), its package and workflow modules, the files hashed and the data files, largest first."""
+    rules_of: dict[str, list[str]] = {}
+    for rule, script in rule_scripts.items():
+        rules_of.setdefault(script, []).append(rule)
+    rows = []
+    for script, rules in rules_of.items():
+        c = script_closure(scripts_dir / script, package_dir)
+        ours = [m for m in c.modules if m.split(".")[0] == package_dir.name]
+        data = ", ".join(p.name for p in c.data_files) or "—"
+        rows.append((len(c.files), script, ", ".join(f"`{r}`" for r in sorted(rules)), len(ours),
+                     len(c.modules) - len(ours), data))
+    lines = ["| rules | script | package modules | workflow modules | files hashed | data files |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    for files, script, rules, ours, theirs, data in sorted(rows, key=lambda r: (-r[0], r[1])):
+        lines.append(f"| {rules} | `{script}` | {ours} | {theirs} | {files} | {data} |")
+    return "\n".join(lines)
