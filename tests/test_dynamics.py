@@ -430,7 +430,7 @@ def test_edge_released_is_the_zero_of_the_regime_III_edge_force():
     H'''(Zc+) (the contact reaction) crossing zero downwards, and it ends the run as EDGE_RELEASED, not a
     success."""
     from elastocap.dynamics.contact import reaction, regime_events
-    from elastocap.numerics.bdf import crossed
+    from elastocap.numerics.ivp import crossed
 
     problem = ElastocapillaryProblem(192.0, 3.9, k=0.00075, n_nodes=12, regime="III")
     (event, target), = [(e, t) for e, t in regime_events(problem) if e.name == "edge_released"]

@@ -3,8 +3,9 @@
 import numpy as np
 import scipy.sparse as sp
 
-from elastocap.numerics.bdf import DAEProblem, Event, integrate, lagrange_derivative_weights, lagrange_weights, \
+from elastocap.numerics.bdf import DAEProblem, integrate, lagrange_derivative_weights, lagrange_weights, \
     lagrange_weights_many
+from elastocap.numerics.ivp import Event
 
 
 class Linear(DAEProblem):

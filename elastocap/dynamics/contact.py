@@ -37,7 +37,7 @@ from elastocap.dynamics.contact_model import FilmParameters
 from elastocap.dynamics.layout import State
 from elastocap.dynamics.problem import ElastocapillaryProblem
 from elastocap.dynamics.status import RunStatus
-from elastocap.numerics.bdf import Event
+from elastocap.numerics.ivp import Event
 
 FILL_LEVEL = 1.0 - 1e-4
 INTERIOR_CONTACT_GAP = 1e-4
@@ -211,9 +211,11 @@ class FilmLabels:
         return self._evaluate(y)[2]
 
     def events(self):
-        """The label-change events: the tip gap at the film (``film_tip``) and the zone criterion (``film_zone``)."""
-        return [Event(lambda t, y: self._evaluate(y)[0], direction=0.0, name="film_tip", tol=1e-13 * self.gap),
-                Event(lambda t, y: self._evaluate(y)[1], direction=0.0, name="film_zone", tol=1e-12)]
+        """The label-change events: the tip gap at the film (``film_tip``) and the zone criterion (``film_zone``),
+        records (not terminal: a label changes no equation)."""
+        return [Event(lambda t, y: self._evaluate(y)[0], direction=0.0, name="film_tip", tol=1e-13 * self.gap,
+                      terminal=False),
+                Event(lambda t, y: self._evaluate(y)[1], direction=0.0, name="film_zone", tol=1e-12, terminal=False)]
 
     def across(self, name, value_before, state: State):
         """The ``RegimeLabel`` just past a located zero of the label event ``name`` (the located state may sit a

@@ -36,10 +36,10 @@ class PendingRow:
 
 
 class InterpolatedRow(PendingRow):
-    """A row on the row grid inside a step: the points of the stepper's interpolant (``VariableOrderBDF.interpolant``,
-    shared by the step's rows) and its time, strictly between the step's ends (``simulate.Run._row_times``), so
-    never on a node. Its state, gdot (dZm/dT at the meniscus entry, zero elsewhere) and dZm/dT are evaluated by
-    ``interpolate`` when the rows are completed."""
+    """A row on the row grid inside a step: the points of the stepper's dense output (``bdf.LagrangeDenseOutput``'s
+    ``nodes`` and ``states``, shared by the step's rows) and its time, strictly between the step's ends
+    (``simulate.Run._row_times``), so never on a node. Its state, gdot (dZm/dT at the meniscus entry, zero
+    elsewhere) and dZm/dT are evaluated by ``interpolate`` when the rows are completed."""
 
     __slots__ = ("nodes", "states")
 
@@ -50,8 +50,8 @@ class InterpolatedRow(PendingRow):
 
 def interpolate(rows):
     """The state, gdot and dZm/dT of every ``InterpolatedRow`` of ``rows`` not yet evaluated: the weights of the
-    rows of a problem and order at once (``stepper.lagrange_weights_many``), then each row's state and rate as
-    ``VariableOrderBDF.dense_output_with_rate`` gives them (the same doubles)."""
+    rows of a problem and order at once (``bdf.lagrange_weights_many``), then each row's state and rate as
+    ``bdf.LagrangeDenseOutput.with_rate`` gives them (the same doubles)."""
     groups = {}
     for r in rows:
         if isinstance(r, InterpolatedRow) and r.y is None:

@@ -37,7 +37,8 @@ from elastocap.dynamics.problem import ElastocapillaryProblem, early_state
 from elastocap.dynamics.rest import UNCHECKED, RestCheck, check_rest
 from elastocap.dynamics.rows import InterpolatedRow, PendingRow, complete
 from elastocap.dynamics.status import RunStatus
-from elastocap.numerics.bdf import EventSet, VariableOrderBDF, interpolate_event
+from elastocap.numerics.bdf import VariableOrderBDF
+from elastocap.numerics.ivp import EventSet, interpolate_event
 from elastocap.inputs import check_run
 from elastocap.model import CONTACT_REGIMES, early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
@@ -444,15 +445,13 @@ class Run:
         marks = [m for m in marks if m.T < T]
         if not marks:
             return
-        nodes, states = stepper.interpolant()
-        dense = None
+        dense = stepper.dense_output()
         for te, kind, crossing in sorted(marks, key=lambda m: (m.T, m.kind)):
             if kind == _ROW:
                 if self._last_T() != te:
-                    self._append(InterpolatedRow(problem, nodes, states, te))
+                    self._append(InterpolatedRow(problem, dense.nodes, dense.states, te))
                 continue
-            dense = dense or stepper.dense_output_with_rate(problem.layout.izm)
-            ye, rate = dense(te)
+            ye, rate = dense.with_rate(te, problem.layout.izm)
             gdot = np.zeros(problem.m)
             gdot[problem.ig_zm] = rate
             if kind == _PROFILE:

@@ -5,5 +5,6 @@
   chebyshev   Chebyshev-Gauss-Lobatto nodes, interpolation and integration matrices
   triangles   which triangles of a planar mesh hold which points
   linalg      sparsity patterns and the sparse and bordered-banded LU of Newton matrices
-  bdf         the variable-order BDF integrator of implicit DAEs in conservation form
+  ivp         the contract of a DAE solver and of its dense output, events, and the one loop that drives a solver
+  bdf         the variable-order BDF integrator of implicit DAEs in conservation form (an ivp solver)
 """

@@ -22,18 +22,21 @@ of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of
 optionally ``iterations`` (None, or a callable that does ``VariableOrderBDF._iterate`` and returns
 ``(converged, y, g, relative residual, iterations, solves, first relative residual)``, or None where it cannot;
 compiled code).
+
+``VariableOrderBDF`` is an ``ivp.DAESolver``; its dense output is ``LagrangeDenseOutput``. ``integrate`` drives it
+with ``ivp.event_loop``, the loop every dynamic run drives it with.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import NamedTuple
 
 import numpy as np
 
+from elastocap.numerics.ivp import DAESolver, DenseOutput, event_loop
 from elastocap.numerics.linalg import Pattern, SingularMatrix, SparseLU
-from elastocap.numerics.roots import bracketed_root
 
 MAX_ORDER = 5
 STEP_RATIO = {1: (1 + math.sqrt(2)) * 0.98, 2: (1 + math.sqrt(2)) * 0.98, 3: 1.5, 4: 1.3, 5: 1.2}
@@ -45,8 +48,8 @@ REFRESH_RATE = 0.1
 """A kept Newton matrix is relinearised at the next step when it contracted the residual by less than this
 factor per iteration."""
 
-__all__ = ["DAEProblem", "VariableOrderBDF", "Event", "EventSet", "IntegrationResult", "integrate", "bdf_coefficients",
-           "locate_event", "interpolate_event", "crossed", "lagrange_weights_many"]
+__all__ = ["DAEProblem", "VariableOrderBDF", "LagrangeDenseOutput", "IntegrationResult", "integrate",
+           "bdf_coefficients", "lagrange_weights_many"]
 
 
 class DAEProblem:
@@ -89,16 +92,6 @@ class DAEProblem:
 
     def admissible(self, t, y):
         return True
-
-
-@dataclass
-class Event:
-    """A scalar function of (t, y) whose zero stops the integration (located to ``tol`` in its value)."""
-
-    function: object
-    direction: float = 0.0
-    name: str = "event"
-    tol: float = 1e-12
 
 
 def bdf_coefficients(h, hp=None):
@@ -236,17 +229,35 @@ class NewtonResult(NamedTuple):
     residual: float
 
 
-class VariableOrderBDF:
-    """One integration of a DAE problem, advanced by ``step()``.
+class LagrangeDenseOutput(DenseOutput):
+    """The dense output of a BDF step: the polynomial through the ``nodes`` (the last order + 1 accepted times,
+    oldest first; ``t_old`` and ``t`` the last two) and their ``states`` (rows). ``dense(s)`` is the state at s
+    (``lagrange_weights``); ``with_rate(s, component)`` that state and the derivative of one of its components at
+    s, from one set of weights (``lagrange_derivative_weights``)."""
+
+    def __init__(self, nodes, states):
+        super().__init__(nodes[-2], nodes[-1])
+        self.nodes, self.states = nodes, states
+
+    def __call__(self, t):
+        return np.dot(lagrange_weights(self.nodes, t), self.states)
+
+    def with_rate(self, t, component):
+        w = lagrange_weights(self.nodes, t)
+        return np.dot(w, self.states), np.dot(lagrange_derivative_weights(self.nodes, t, w), self.states[:, component])
+
+
+class VariableOrderBDF(DAESolver):
+    """One integration of a DAE problem, advanced by ``step()`` (the ``ivp.DAESolver`` contract).
 
     ``step(t_bound)`` tries steps (shrinking on rejection; a step that fails the error test is retried at its
     own order, as scipy's BDF does, one whose Newton iteration fails at the order below) until one is accepted or
-    the step falls below
-    ``h_min``; it returns ``(True, "")`` or ``(False, message)`` and then ``status`` is ``"newton_failed"`` or
-    ``"step_too_small"``. After an accepted step: ``t``, ``y``, ``gdot``, ``newton_residual``, ``h_last``,
-    ``order``; ``dense_output()`` interpolates the last step; ``redo_last_step(t)`` replaces it by a step to an
-    earlier ``t`` (used to stop exactly at an event). Counters: ``n_steps``, ``n_rejected``, ``n_newton``
-    (iterations), ``n_jacobians`` (linearisations), ``n_factorisations``.
+    the step falls below ``h_min``; it returns ``(True, "")`` or ``(False, message)`` and then ``status`` is
+    ``"newton_failed"`` or ``"step_too_small"``. After an accepted step: ``t``, ``y``, ``t_old``, ``gdot``,
+    ``newton_residual``, ``h_last``, ``order``; ``dense_output()`` interpolates the last step
+    (``LagrangeDenseOutput``); ``redo_last_step(t)`` replaces it by a step to an earlier ``t`` (used to stop
+    exactly at an event). Counters: ``n_steps``, ``n_rejected``, ``n_newton`` (iterations), ``n_jacobians``
+    (linearisations), ``n_factorisations``.
     """
 
     def __init__(self, problem, t0, y0, *, rtol=1e-6, atol=1e-9, error_mask=None, error_groups=None, h0=None,
@@ -292,6 +303,10 @@ class VariableOrderBDF:
     @property
     def y(self):
         return self._pts[-1][1]
+
+    @property
+    def t_old(self):
+        return self._previous[0][-1][0] if self._previous is not None else None
 
     @property
     def history(self):
@@ -522,28 +537,12 @@ class VariableOrderBDF:
         self._order, self._at_order = best, 0
         return best_fac
 
-    def interpolant(self):
-        """The points of the last step's interpolant: (their times, their states as rows of an array), the
-        order + 1 last accepted points."""
+    def dense_output(self) -> "LagrangeDenseOutput":
+        """The polynomial through the last step's order + 1 points (``LagrangeDenseOutput``)."""
+        if self.t_old is None:
+            raise RuntimeError("no step to interpolate")
         pts = self._pts[-(self.order + 1):]
-        return [q[0] for q in pts], np.array([q[1] for q in pts])
-
-    def dense_output(self):
-        """The interpolant of the last step (through its order + 1 points)."""
-        ts, ys = self.interpolant()
-        return lambda t: np.dot(lagrange_weights(ts, t), ys)
-
-    def dense_output_with_rate(self, component):
-        """t -> (the interpolant of the last step at t, the derivative of its ``component`` at t), from one set of
-        weights."""
-        ts, ys = self.interpolant()
-        yc = ys[:, component]
-
-        def evaluate(t):
-            w = lagrange_weights(ts, t)
-            return np.dot(w, ys), np.dot(lagrange_derivative_weights(ts, t, w), yc)
-
-        return evaluate
+        return LagrangeDenseOutput([q[0] for q in pts], np.array([q[1] for q in pts]))
 
     def redo_last_step(self, t_target):
         """Replace the last accepted step by one from its start to ``t_target`` (not later); (ok, y)."""
@@ -561,6 +560,10 @@ class VariableOrderBDF:
 
 @dataclass
 class IntegrationResult:
+    """The end of ``integrate``: ``event_loop``'s status and message, the last point, the counters, the terminal
+    event it ended on (``event``, its name, or None) and the record events met on the way (``crossings``: (name,
+    time) pairs in time order)."""
+
     status: str
     message: str
     t: float
@@ -568,126 +571,26 @@ class IntegrationResult:
     n_steps: int
     n_rejected: int
     event: str | None = None
-
-
-def locate_event(stepper: VariableOrderBDF, event: Event, t0, v0):
-    """Stop ``stepper`` exactly at the zero of ``event`` inside its last step (which started at t0 with value
-    v0): the root of the dense output, then steps redone to it and refined by secant updates."""
-    t1 = stepper.t
-    v1 = float(event.function(t1, stepper.y))
-    dense = stepper.dense_output()
-    f = lambda s: float(event.function(s, dense(s)))
-    try:
-        te = bracketed_root(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1))) if v0 * v1 < 0 else t1
-    except ValueError:
-        te = t1
-    ta, va = t0, v0
-    shortest = max(1e-9 * (t1 - t0), 64 * np.finfo(float).eps * max(abs(t0), 1e-300))
-    if t1 - t0 <= shortest:
-        return True
-    for _ in range(8):
-        te = min(max(te, t0 + shortest), t1)
-        ok, ye = stepper.redo_last_step(te)
-        if not ok:
-            return False
-        v = float(event.function(te, ye))
-        if abs(v) <= event.tol or abs(te - ta) < 1e-15 * max(1.0, abs(te)) or v == va:
-            return True
-        te, ta, va = te - v * (te - ta) / (v - va), te, v
-    return True
-
-
-def interpolate_event(stepper: VariableOrderBDF, event: Event, t0, v0):
-    """Time of the zero of ``event`` inside the last step (which started at t0 with value v0), on the dense output,
-    leaving the step as it is (for events that change no equation: a record, not a restart)."""
-    t1 = stepper.t
-    dense = stepper.dense_output()
-    f = lambda s: float(event.function(s, dense(s)))
-    if v0 * f(t1) >= 0:
-        return t1
-    return bracketed_root(f, t0, t1, xtol=1e-14 * max(1.0, abs(t1)))
-
-
-def crossed(event: Event, v0, v, armed):
-    """Whether ``event`` fired between values v0 and v; an event not armed (it started on its zero) fires only
-    when it moves clearly to the far side."""
-    if armed:
-        if event.direction < 0:
-            return v0 > 0 >= v
-        if event.direction > 0:
-            return v0 < 0 <= v
-        return v0 * v <= 0 and v0 != 0
-    return (v < -event.tol) if event.direction < 0 else (v > event.tol) if event.direction > 0 else False
-
-
-class EventSet:
-    """The events watched over a run, written once for every caller: each event's value at the last accepted
-    point (``values``) and at the one before (``before``), and whether it is armed. An event that starts on its
-    zero (within ``tol``) is not armed: it fires only when it moves clearly to the far side (``crossed``), and
-    it arms once it has left its zero."""
-
-    def __init__(self, events, t, y):
-        self.events = list(events)
-        self.values = self._evaluate(t, y)
-        self.before = list(self.values)
-        self.armed = [abs(v) > e.tol for v, e in zip(self.values, self.events)]
-
-    def _evaluate(self, t, y):
-        return [float(e.function(t, y)) for e in self.events]
-
-    def update(self, t, y):
-        """Values at the accepted point (t, y); the indices, in order, of the events that fired since the last."""
-        self.before, self.values, fired = self.values, [], []
-        for j, e in enumerate(self.events):
-            v = float(e.function(t, y))
-            self.values.append(v)
-            if crossed(e, self.before[j], v, self.armed[j]):
-                fired.append(j)
-            if not self.armed[j]:
-                self.armed[j] = abs(v) > e.tol
-        return fired
-
-    def locate(self, stepper: VariableOrderBDF, j, t0):
-        """Stop ``stepper`` at the zero of event j inside its last step (from t0); the values are then those at
-        the located point, and event j, on its zero, is disarmed. False if the zero could not be reached."""
-        if not locate_event(stepper, self.events[j], t0, self.before[j]):
-            return False
-        self.values = self._evaluate(stepper.t, stepper.y)
-        self.armed[j] = False
-        return True
-
-    def disarm(self, indices):
-        for j in indices:
-            self.armed[j] = False
+    crossings: list = field(default_factory=list)
 
 
 def integrate(problem, t0, y0, t_end, *, events=(), callback=None, **options):
-    """Integrate from (t0, y0) (consistent) to t_end; stop at the first event or a callback's string.
+    """``ivp.event_loop`` on a ``VariableOrderBDF`` of ``problem`` from (t0, y0) (consistent) to t_end: an
+    ``IntegrationResult``. ``options`` go to ``VariableOrderBDF``; ``events`` are ``ivp.Event``;
+    ``callback(solver)``, called on every accepted point, stops the integration by returning a string (the
+    status then)."""
+    solver = VariableOrderBDF(problem, t0, y0, **options)
+    events = list(events)
+    crossings = []
 
-    ``options`` go to ``VariableOrderBDF``. ``callback(stepper)`` is called on every accepted point.
-    """
-    stepper = VariableOrderBDF(problem, t0, y0, **options)
-    watched = EventSet(events, t0, stepper.y)
-    status, message, name = "t_end", "reached t_end", None
-    while stepper.t < t_end * (1 - 1e-15) - 1e-300:
-        t_old = stepper.t
-        ok, message = stepper.step(t_end)
-        if not ok:
-            status = stepper.status
-            break
-        fired = watched.update(stepper.t, stepper.y)
-        if fired:
-            name = watched.events[fired[0]].name
-            if not watched.locate(stepper, fired[0], t_old):
-                status, message, name = "event_location_failed", f"could not locate event {name}", None
-                break
-            if callback is not None:
-                callback(stepper)
-            status, message = "event", f"event {name} at t={stepper.t:.10g}"
-            break
-        if callback is not None:
-            out = callback(stepper)
-            if isinstance(out, str):
-                status, message = out, f"stopped by callback at t={stepper.t:.6g}: {out}"
-                break
-    return IntegrationResult(status, message, stepper.t, stepper.y, stepper.n_steps, stepper.n_rejected, name)
+    def after_step(solver, step):
+        crossings.extend((c.event.name, c.t) for c in step.crossings)
+        out = callback(solver) if callback is not None else None
+        if isinstance(out, str):
+            return out, f"stopped by callback at t={solver.t:.6g}: {out}"
+        return None
+
+    end = event_loop(solver, events, t_end, after_step=after_step)
+    name = events[end.event].name if end.event is not None else None
+    return IntegrationResult(end.status, end.message, solver.t, solver.y, solver.n_steps, solver.n_rejected, name,
+                             crossings)
