@@ -8,11 +8,14 @@ come from that analytic law (column ``source = "analytic"``).
 
 A ``Run`` owns the state of one integration: the rows, profiles and events recorded so far, the counters, the
 rest test and the regime switches. It integrates regime after regime (``_integrate``), each with its own
-problem, stepper and ``stepper.EventSet`` (``_regime``); an accepted step is recorded (``_record_step``), a
-regime event ends the regime (``_regime_end``: a switch, chattering or a terminal status), and rest or ``t_end``
-stop the run (``_stop``). Sharp-model regime switches are events (``contact.py``); film runs never switch, but
-their rows carry the sharp labels of ``contact.FilmLabels`` and its label changes are located as events too, so
-that both models report regimes, events and contact times alike.
+problem, stepper and events, driven by ``numerics.ivp.event_loop`` (``_regime``) with the run's hooks: the
+budgets before a step (``_budget``); after an accepted step its records and stops (``_after_step``: what falls
+inside the step, ``_inside_step``; its row, ``_record_step``; stop_at_contact, the monitor, the rest test
+``_rest``). A regime event ends the regime (``_regime_end``: a switch, chattering or a terminal status), and
+``t_end`` ends the run (``_t_end``). Sharp-model regime switches are terminal events (``contact.py``); film runs
+never switch, but their rows carry the sharp labels of ``contact.FilmLabels``, whose label changes are record
+events (timed inside the step, the step kept), so that both models report regimes, events and contact times
+alike.
 
 Rest: ``T |dZm/dT| < steady_tol`` at every accepted step while T doubles (``options.SolverOptions``). In the
 sealed regimes of the sharp model that is ``stalled_sealed``: no liquid can enter, so a meniscus at rest there
@@ -38,7 +41,7 @@ from elastocap.dynamics.rest import UNCHECKED, RestCheck, check_rest
 from elastocap.dynamics.rows import InterpolatedRow, PendingRow, complete
 from elastocap.dynamics.status import RunStatus
 from elastocap.numerics.bdf import VariableOrderBDF
-from elastocap.numerics.ivp import EventSet, interpolate_event
+from elastocap.numerics.ivp import AcceptedStep, Crossing, event_loop
 from elastocap.inputs import check_run
 from elastocap.model import CONTACT_REGIMES, early_profile, tanner_angle
 from elastocap.rigid import meniscus_speed, time_to_reach
@@ -62,20 +65,13 @@ _LABEL, _ROW, _PROFILE = 0, 1, 2
 """What falls inside a step (``Run._inside_step``), in the order handled at equal times."""
 
 
-class _Crossing(NamedTuple):
-    """A film label event that fired in a step: its ``name`` and its value at the step's start."""
-
-    name: str
-    value_before: float
-
-
 class _Mark(NamedTuple):
     """Something that falls inside a step at ``T``: a ``kind`` (``_LABEL``, ``_ROW``, ``_PROFILE``) and, for a
-    label change, its ``_Crossing``."""
+    label change, its ``ivp.Crossing``."""
 
     T: float
     kind: int
-    crossing: _Crossing | None
+    crossing: Crossing | None
 
 TRAJECTORY_COLUMNS = ["T", "zm", "zc", "h_tip", "h_min", "regime", "tip_force", "theta_d", "volume",
                       "inflow", "cell_volume", "dzm_dT", "newton_residual", "status", "source"]
@@ -322,7 +318,7 @@ class Run:
         h0 = 1e-3 * T
         while True:
             stepper = self._stepper(problem, T, y, h0)
-            outcome, message = self._regime(problem, stepper, self._watch(problem, T, y), pending)
+            outcome, message = self._regime(problem, stepper, self._watch(problem), pending)
             self._count(stepper)
             if isinstance(outcome, RunStatus):
                 return outcome, message
@@ -332,47 +328,50 @@ class Run:
                 return RunStatus.CONTACT_REACHED, f"{message}: the sheets touch (stop_at_contact)"
             h0 = max(1e-8 * T, 1e-14)
 
-    def _watch(self, problem, T, y):
-        """The events of a regime, as an ``EventSet`` at (T, y), and their outcomes: ``contact.regime_events``'
-        (a ``NextRegime`` or a terminal ``RunStatus``), then the film's label events (outcome None)."""
+    def _watch(self, problem):
+        """The events of a regime and their outcomes: ``contact.regime_events``' (terminal; a ``NextRegime`` or a
+        terminal ``RunStatus``), then the film's label events (records; outcome None)."""
         ended = regime_events(problem)
         labels = self.film_labels.events() if self.film is not None else []
-        return EventSet([e for e, _ in ended] + labels, T, y), [o for _, o in ended] + [None] * len(labels)
+        return [e for e, _ in ended] + labels, [o for _, o in ended] + [None] * len(labels)
 
     def _regime(self, problem, stepper, watched, pending):
-        """Accepted steps in one regime until it ends: (outcome, message), the outcome a ``NextRegime`` or the
-        run's final ``RunStatus``. A regime event is located (the step ends on its zero); film label events in
-        a step are records (``_inside_step``)."""
-        o = self.options
+        """Accepted steps in one regime until it ends (``ivp.event_loop`` with the hooks ``_budget`` and
+        ``_after_step``): (outcome, message), the outcome a ``NextRegime`` or the run's final ``RunStatus``."""
         events, outcomes = watched
-        while True:
-            if self.counters["n_steps"] + stepper.n_steps >= o.max_steps:
-                return RunStatus.MAX_STEPS, f"max_steps={o.max_steps} reached at T={stepper.t:.6g}"
-            if time.process_time() - self.cpu_start > o.max_cpu_s:
-                return RunStatus.MAX_CPU, f"max_cpu_s={o.max_cpu_s:g} reached at T={stepper.t:.6g}"
-            t_old = stepper.t
-            ok, message = stepper.step(o.t_end)
-            if not ok:
-                return RunStatus(stepper.status), message
-            fired = events.update(stepper.t, stepper.y)
-            ended = [j for j in fired if outcomes[j] is not None]
-            if ended and not events.locate(stepper, ended[0], t_old):
-                return RunStatus.EVENT_LOCATION_FAILED, f"could not locate event {events.events[ended[0]].name}"
-            crossings = [(events.events[j], events.before[j]) for j in fired] if fired and not ended else []
-            self._inside_step(problem, stepper, t_old, crossings, pending)
-            events.disarm(fired if crossings else [])
-            zmdot = self._record_step(problem, stepper, pending)
-            self.last_state = (problem, stepper.y, stepper.t)
-            if o.stop_at_contact and self.label in CONTACT_REGIMES:
-                return RunStatus.CONTACT_REACHED, f"film label {self.label} at T={stepper.t:.6g} (stop_at_contact)"
-            if self.monitor is not None and self.monitor(stepper.t, self.counters["n_steps"] + stepper.n_steps,
-                                                         self.label if self.film is not None else problem.regime):
-                return RunStatus.INTERRUPTED, f"interrupted at T={stepper.t:.6g}"
-            if ended:
-                return self._regime_end(problem, stepper, events.events[ended[0]], outcomes[ended[0]])
-            stop = self._stop(problem, stepper.t, stepper.y, zmdot)
-            if stop is not None:
-                return stop
+        end = event_loop(stepper, events, self.options.t_end, before_step=self._budget,
+                         after_step=functools.partial(self._after_step, problem, pending))
+        if end.status == "event":
+            return self._regime_end(problem, stepper, events[end.event], outcomes[end.event])
+        if end.status == "t_end":
+            return self._t_end(problem, stepper.t, stepper.y)
+        return RunStatus(end.status), end.message
+
+    def _budget(self, stepper):
+        """The budgets, before a step: (status, message) once ``max_steps`` or ``max_cpu_s`` is spent, else None."""
+        o = self.options
+        if self.counters["n_steps"] + stepper.n_steps >= o.max_steps:
+            return RunStatus.MAX_STEPS, f"max_steps={o.max_steps} reached at T={stepper.t:.6g}"
+        if time.process_time() - self.cpu_start > o.max_cpu_s:
+            return RunStatus.MAX_CPU, f"max_cpu_s={o.max_cpu_s:g} reached at T={stepper.t:.6g}"
+        return None
+
+    def _after_step(self, problem, pending, stepper, step: AcceptedStep):
+        """An accepted step (ended on its regime event if ``step.event``): what falls inside it, its row, then the
+        stops in order: stop_at_contact (film label), the monitor, and, unless a regime event ends the step, the
+        rest test. (status, message) or None."""
+        o = self.options
+        self._inside_step(problem, stepper, step.t_old, step.crossings, pending)
+        zmdot = self._record_step(problem, stepper, pending)
+        self.last_state = (problem, stepper.y, stepper.t)
+        if o.stop_at_contact and self.label in CONTACT_REGIMES:
+            return RunStatus.CONTACT_REACHED, f"film label {self.label} at T={stepper.t:.6g} (stop_at_contact)"
+        if self.monitor is not None and self.monitor(stepper.t, self.counters["n_steps"] + stepper.n_steps,
+                                                     self.label if self.film is not None else problem.regime):
+            return RunStatus.INTERRUPTED, f"interrupted at T={stepper.t:.6g}"
+        if step.event is None:
+            return self._rest(problem, stepper.t, stepper.y, zmdot)
+        return None
 
     def _record_step(self, problem, stepper, pending):
         """The row of an accepted step, the profiles due by then, and the film label change it shows; dZm/dT."""
@@ -408,12 +407,11 @@ class Run:
         self.quiet_since = None
         return new, switch_state(problem, new, y)
 
-    def _stop(self, problem, T, y, zmdot):
-        """The rest test (module docstring) and t_end after an accepted step: (status, message), or None. A run
-        quiet while T doubled is checked against the statics of its model (``rest.check_rest``); one that is
-        not static there goes on (a slow plateau is integrated through)."""
-        o = self.options
-        if not T * abs(zmdot) < o.steady_tol:
+    def _rest(self, problem, T, y, zmdot):
+        """The rest test (module docstring) after an accepted step: (status, message), or None. A run quiet while
+        T doubled is checked against the statics of its model (``rest.check_rest``); one that is not static there
+        goes on (a slow plateau is integrated through)."""
+        if not T * abs(zmdot) < self.options.steady_tol:
             self.quiet_since = None
         elif self.quiet_since is None:
             self.quiet_since = T
@@ -426,19 +424,24 @@ class Run:
                                                       + self._rest_summary())
                 return RunStatus.EQUILIBRIUM, f"at rest at T={T:.6g}; {self._rest_summary()}"
             self.quiet_since = None
-        if T >= o.t_end * (1 - 1e-12):
-            self._profile(problem, y, T)
-            self.rest = check_rest(problem, y, T)
-            return RunStatus.T_END, f"reached t_end = {o.t_end:g} before a verified equilibrium; {self._rest_summary()}"
         return None
 
+    def _t_end(self, problem, T, y):
+        """t_end reached before rest: the end state's profile and its check against the statics; (status,
+        message)."""
+        self._profile(problem, y, T)
+        self.rest = check_rest(problem, y, T)
+        return RunStatus.T_END, (f"reached t_end = {self.options.t_end:g} before a verified equilibrium; "
+                                 + self._rest_summary())
+
     def _inside_step(self, problem, stepper, t_old, crossings, pending):
-        """What falls inside the last step (from t_old), in time order, from the stepper's interpolant (the step is
-        kept): the film label changes of ``crossings`` (events with their values at t_old), each an interpolated
-        row with the label of the side it crossed to and an event; the rows due on the log grid
-        ``(1 + row_spacing_rel)^j``; and the profiles due (popped from ``pending``), each with a row at its time."""
+        """What falls inside the last step (from t_old), in time order, from the stepper's dense output (the step
+        is kept): the film label changes of ``crossings`` (``ivp.Crossing``: the label events timed inside the
+        step), each an interpolated row with the label of the side it crossed to and an event; the rows due on the
+        log grid ``(1 + row_spacing_rel)^j``; and the profiles due (popped from ``pending``), each with a row at
+        its time."""
         T = stepper.t
-        marks = [_Mark(interpolate_event(stepper, e, t_old, v0), _LABEL, _Crossing(e.name, v0)) for e, v0 in crossings]
+        marks = [_Mark(c.t, _LABEL, c) for c in crossings]
         marks += [_Mark(t, _ROW, None) for t in self._row_times(t_old, T)]
         while pending and pending[0] < T:
             marks.append(_Mark(max(pending.pop(0), t_old), _PROFILE, None))
@@ -459,7 +462,7 @@ class Run:
                     self._record(problem, ye, te, gdot, np.nan, source="interpolated")
                 self._profile(problem, ye, te)
                 continue
-            label = self.film_labels.across(crossing.name, crossing.value_before, problem.unpack(ye))
+            label = self.film_labels.across(crossing.event.name, crossing.value_before, problem.unpack(ye))
             if label.regime == self.label:
                 continue
             self._record(problem, ye, te, gdot, np.nan, label, source="interpolated")
