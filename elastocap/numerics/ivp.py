@@ -232,8 +232,9 @@ def _settle(solver: DAESolver, watched: EventSet, t_old):
         if not watched.locate(solver, ended[0], t_old):
             return LoopEnd("event_location_failed", f"could not locate event {watched.events[ended[0]].name}")
         return AcceptedStep(t_old, ended[0], ())
-    crossings = tuple(Crossing(watched.events[j], interpolate_event(solver, watched.events[j], t_old, v0), v0)
-                      for j, v0 in ((j, watched.before[j]) for j in fired))
+    crossings = tuple(Crossing(watched.events[j], interpolate_event(solver, watched.events[j], t_old,
+                                                                    watched.before[j]), watched.before[j])
+                      for j in fired)
     watched.disarm(fired)
     return AcceptedStep(t_old, None, crossings)
 
