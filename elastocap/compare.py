@@ -50,15 +50,29 @@ EXACT = Tolerance()
 @dataclass(frozen=True)
 class Rule:
     """Columns ``column`` (fnmatch) of tables ``table`` (a path pattern relative to the tree) are compared with
-    ``tolerance`` (None: not compared), for the stated ``reason``."""
+    ``tolerance`` (None: not compared), for the stated ``reason``; with ``unless = (name, value)``, except on the
+    rows where column ``name`` is ``value`` in both trees (that column compared by its own rule)."""
 
     table: str
     column: str
     tolerance: Tolerance | None
     reason: str
+    unless: tuple[str, str] | None = None
+
+
+ASYMPTOTIC = ("closure", "asymptotic")
+"""A threshold run whose tips closed only as T -> infinity: its contact's time and state are at the stepper's
+absolute tolerance (``studies.contact_threshold.closure``)."""
 
 
 RULES = (
+    *(Rule("*contact_threshold_runs*", column, tolerance,
+           "as elsewhere; not on an asymptotic closure, which ends at the step where H(0) ~ 1/T crosses zero by "
+           "rounding", unless=ASYMPTOTIC)
+      for column, tolerance in (("T_end", Tolerance(rel=1e-4)), ("T_h_tip_min", Tolerance(rel=0.05)),
+                                ("h_tip_min", Tolerance(rel=1e-6, abs=1e-12)),
+                                ("h_tip_end", Tolerance(rel=1e-6, abs=1e-12)),
+                                ("zm_end", Tolerance(rel=1e-6, abs=1e-12)), ("n_steps", Tolerance(rel=0.1, abs=5)))),
     Rule("*", "cpu_s*", None, "CPU time is measured, not computed"),
     Rule("*", "*cpu*", None, "CPU time is measured, not computed"),
     Rule("*", "wall*", None, "wall time is measured"),
@@ -170,6 +184,9 @@ def compare_table(name: str, a: dict, b: dict) -> list[Finding]:
         if rule.tolerance is None:
             continue
         x, y = a[column], b[column]
+        if rule.unless is not None and rule.unless[0] in a:
+            skip = (a[rule.unless[0]] == rule.unless[1]) & (b[rule.unless[0]] == rule.unless[1])
+            y = np.where(skip, x, y)
         kinds = {_kind(x), _kind(y)}
         if kinds == {"float"} or kinds <= {"float", "int"} and rule.column != "*":
             excess = rule.tolerance.excess(_as_float(x), _as_float(y)) if len(x) else np.zeros(0)

@@ -18,7 +18,8 @@ def fake(E_c, undecided=()):
         calls.append(E)
         decided = not any(math.isclose(E, u) for u in undecided)
         return ContactOutcome(B=2.0, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
-                       touched=decided and E > E_c, decided=decided, t_contact=math.nan, h_tip_min=0.1,
+                       touched=decided and E > E_c, closure="finite" if decided and E > E_c else "",
+                       decided=decided, t_contact=math.nan, h_tip_min=0.1,
                        T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps", T_end=10.0,
                        zm_end=0.5, static_residual=0.0, static_distance=0.0, verified=decided, n_steps=1)
 
@@ -68,6 +69,41 @@ def test_the_resolution_check_asks_agreement_to_the_bracket_s_precision(E_c_seco
     out = _check(lambda E, opts=None: second(E), 10.0, 10.01, DEFAULT_SOLVER.updated(n_nodes=81), runs)
     assert out["check_status"] == status, out
     assert len(runs) == 2 and all(r["role"] == "check" for r in runs)
+
+
+def test_above_the_static_edge_the_tips_close_as_one_over_T_an_asymptotic_closure():
+    """B = 8, E = 12.3586 (above the static regime-I edge 12.358): the tip gap falls as H(0) = c/T (local exponent
+    within 5 % of -1 from T = 1e3, within 1 % from 1e6 to 1e7; H(0) T from 0.049 to 0.043) with Zm fixed, and the contact event comes only once H(0) is below the
+    stepper's absolute tolerance: an asymptotic closure, its contact time inf."""
+    import numpy as np
+
+    from elastocap.studies.contact_threshold import run_outcome
+    from elastocap.dynamics.simulate import simulate
+    from elastocap.params import tanner_constant
+
+    E, B = 12.358585, 8.0
+    options = DEFAULT_SOLVER.updated(n_nodes=41, stop_at_contact=True)
+    out = run_outcome(E, B, aspect=0.0072, tanner_gamma=60.0, options=options)
+    assert out.touched and out.closure == "asymptotic" and out.t_contact == math.inf
+    assert out.run_status == "contact_reached"
+    tr = simulate(E, B, k=tanner_constant(E, 0.0072, 60.0), contact="sharp", options=options.updated(t_end=1e7),
+                  profile_times=[]).trajectory
+    T, h = tr["T"].to_numpy(), tr["h_tip"].to_numpy()
+    window = (T > 1e3) & (T < 1e7)
+    slope = np.diff(np.log(h[window])) / np.diff(np.log(T[window]))
+    assert np.all(np.abs(slope + 1) < 0.05) and np.all(np.abs(slope[T[window][1:] > 1e6] + 1) < 0.01)
+    c = h[window] * T[window]
+    assert 0.04 < c.min() and c.max() < 0.05
+    assert np.ptp(tr["zm"].to_numpy()[window]) < 1e-5
+
+
+def test_below_the_crossing_a_contact_is_finite_and_timed():
+    """B = 2 above E_c: the tips close at a resolved time (the gap before it above the stepper's tolerance)."""
+    from elastocap.studies.contact_threshold import run_outcome
+
+    out = run_outcome(11.87, 2.0, aspect=0.0072, tanner_gamma=60.0,
+                      options=DEFAULT_SOLVER.updated(n_nodes=41, stop_at_contact=True))
+    assert out.touched and out.closure == "finite" and 0.1 < out.t_contact < 2.0
 
 
 def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():

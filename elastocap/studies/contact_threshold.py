@@ -48,7 +48,7 @@ _log = logging.getLogger(__name__)
 AT_REST = (RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.STALLED_SEALED)
 """End states of a run at rest (or filled): a run ending so without contact never touches."""
 
-RUN_COLUMNS = ["B", "E", "k", "contact", "delta", "n_nodes", "rtol", "touched", "decided", "t_contact",
+RUN_COLUMNS = ["B", "E", "k", "contact", "delta", "n_nodes", "rtol", "touched", "closure", "decided", "t_contact",
                "h_tip_min", "T_h_tip_min", "h_tip_end", "run_status", "T_end", "zm_end", "static_residual",
                "static_distance", "verified", "n_steps", "role"]
 
@@ -86,6 +86,7 @@ class ContactOutcome:
     n_nodes: int
     rtol: float
     touched: bool
+    closure: str
     decided: bool
     t_contact: float
     h_tip_min: float
@@ -100,18 +101,32 @@ class ContactOutcome:
     n_steps: int
 
 
-def contact_outcome(run) -> dict:
-    """(touched, decided, t_contact, h_tip_min, T_h_tip_min) of one ``SimulationResult``."""
+def closure(trajectory, first: int, gap_resolved: float) -> str:
+    """How the sheets came to touch at row ``first`` (the first row in contact): ``finite`` where the tip gap of
+    the row before was above ``gap_resolved`` (the stepper's absolute tolerance on H, ``atol_rel rtol``), so that
+    the crossing of H(0) = 0 is resolved; ``asymptotic`` where the gap had already closed below it: the tips close
+    as T -> infinity (H(0) ~ 1/T above the static regime-I edge, results.md section 6.2), and the step at which
+    H(0) crosses zero is set by rounding."""
+    before = trajectory["h_tip"].to_numpy(dtype=float)[max(first - 1, 0)]
+    return "finite" if before > gap_resolved else "asymptotic"
+
+
+def contact_outcome(run, gap_resolved: float = 0.0) -> dict:
+    """(touched, closure, decided, t_contact, h_tip_min, T_h_tip_min) of one ``SimulationResult``; an
+    ``asymptotic`` closure (``closure``) has t_contact = inf, the time of a contact reached only in the limit."""
     tr = run.trajectory
     status = RunStatus(run.status)
     first = t_contact(tr)
     touched = first.ok or status == RunStatus.INTERIOR_CONTACT
-    when = first.value
-    if not first.ok and touched:
+    when, how = first.value, ""
+    if first.ok:
+        how = closure(tr, int(np.searchsorted(tr["T"].to_numpy(), first.value)), gap_resolved)
+        when = math.inf if how == "asymptotic" else when
+    elif touched:
         hit = run.events[run.events["kind"] == "interior_contact"]
-        when = float(hit["T"].iloc[0]) if len(hit) else float(tr["T"].iloc[-1])
+        when, how = (float(hit["T"].iloc[0]) if len(hit) else float(tr["T"].iloc[-1])), "finite"
     approach = closest_approach(tr)
-    return dict(touched=bool(touched), decided=bool(touched or status in AT_REST), t_contact=float(when),
+    return dict(touched=bool(touched), closure=how, decided=bool(touched or status in AT_REST), t_contact=float(when),
                 h_tip_min=float(approach.value), T_h_tip_min=float(approach.details.get("T", math.nan)))
 
 
@@ -122,7 +137,8 @@ def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="
     tr = run.trajectory
     return ContactOutcome(B=float(B), E=float(E), k=float(k), contact=contact,
                    delta=float(delta) if contact == "film" and delta is not None else math.nan,
-                   n_nodes=options.n_nodes, rtol=options.rtol, **contact_outcome(run),
+                   n_nodes=options.n_nodes, rtol=options.rtol,
+                   **contact_outcome(run, gap_resolved=options.atol_rel * options.rtol),
                    h_tip_end=float(tr["h_tip"].iloc[-1]) if len(tr) else math.nan,
                    run_status=str(run.status), T_end=float(tr["T"].iloc[-1]) if len(tr) else math.nan,
                    zm_end=float(tr["zm"].iloc[-1]) if len(tr) else math.nan, static_residual=run.rest.residual,
