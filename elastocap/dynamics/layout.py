@@ -3,12 +3,13 @@
 The wet region ``Zc <= Z <= Zm`` (``Zc = 0`` outside regime III) is mapped to ``0 <= S <= 1`` by
 ``Z = Zc + (Zm - Zc) S`` (the paper's ``S = Z/Zm``, section 4). Every node carries five unknowns, in this
 order: the gap ``H``, its ``slope`` ``H_Z``, the ``moment`` ``H_ZZ``, the ``shear`` ``H_ZZZ`` and the liquid
-``pressure`` ``P``. After the nodes come the global unknowns: ``zm``, ``theta_sq`` (the square of the
-dynamic contact angle, so that Tanner's law stays regular as ``theta_d -> 0``) and, in regime III only,
-``zc``. Node-major order keeps the Newton matrix banded apart from these last columns.
+``pressure`` ``P`` (``FIELDS``). After the nodes come the global unknowns (``GLOBALS``): ``zm``, ``theta_sq``
+(the square of the dynamic contact angle, so that Tanner's law stays regular as ``theta_d -> 0``) and, in
+regime III only, ``zc``. Node-major order keeps the Newton matrix banded apart from these last columns.
 
 Nodes are graded towards ``S = 0`` (``tip_graded_nodes``): see its docstring for the error analysis behind it.
-This module is the only place that knows the layout; everything else asks it for indices.
+This module is the only place that knows the layout; everything else asks it for indices (the compiled Newton
+iterations too: ``native.c_header`` writes these names and positions as C macros).
 """
 
 from __future__ import annotations
@@ -20,7 +21,12 @@ import numpy as np
 from elastocap.model import REGIMES
 
 FIELDS = ("H", "slope", "moment", "shear", "pressure")
+"""The unknowns of every node, in their order within the node."""
 N_FIELDS = len(FIELDS)
+GLOBALS = ("zm", "theta_sq", "zc")
+"""The global unknowns after the nodes, in their order (``zc`` in regime III only)."""
+KINDS = FIELDS + GLOBALS
+"""The kinds of unknown: each node field, then each global. ``StateLayout.kinds`` gives every unknown's."""
 
 
 def tip_graded_nodes(n_nodes: int) -> np.ndarray:
@@ -76,11 +82,11 @@ class StateLayout:
         self.dS = np.diff(self.S)
         self.S.flags.writeable = self.dS.flags.writeable = False
         n_node_unknowns = N_FIELDS * self.n_nodes
-        self.izm = n_node_unknowns
-        self.itheta = n_node_unknowns + 1
-        self.izc = n_node_unknowns + 2 if regime == "III" else None
-        self.size = n_node_unknowns + (3 if regime == "III" else 2)
-        self.globals = [self.izm, self.itheta] + ([self.izc] if self.izc is not None else [])
+        self.global_names = GLOBALS if regime == "III" else GLOBALS[:-1]
+        self.izm, self.itheta = (n_node_unknowns + GLOBALS.index(name) for name in ("zm", "theta_sq"))
+        self.izc = n_node_unknowns + GLOBALS.index("zc") if regime == "III" else None
+        self.size = n_node_unknowns + len(self.global_names)
+        self.globals = [n_node_unknowns + GLOBALS.index(name) for name in self.global_names]
 
     def field(self, name: str) -> slice:
         """Slice of ``name`` (one of FIELDS) over all nodes."""
@@ -89,6 +95,13 @@ class StateLayout:
     def index(self, node, name: str):
         """Index (or array of indices) of ``name`` at ``node``."""
         return N_FIELDS * np.asarray(node) + FIELDS.index(name)
+
+    def kinds(self) -> np.ndarray:
+        """The index in ``KINDS`` of every unknown."""
+        out = np.empty(self.size, dtype=np.int64)
+        out[: self.izm] = np.tile(np.arange(N_FIELDS), self.n_nodes)
+        out[self.globals] = [KINDS.index(name) for name in self.global_names]
+        return out
 
     def error_mask(self) -> np.ndarray:
         """Unknowns in the local error norm: the gap at every node, Zm and Zc (the rest are algebraic)."""

@@ -52,14 +52,14 @@ import numpy as np
 
 from elastocap.dynamics import codegen
 from elastocap.dynamics.contact_model import FilmParameters
-from elastocap.dynamics.layout import N_FIELDS, StateLayout
+from elastocap.dynamics.layout import KINDS, N_FIELDS, StateLayout
 from elastocap.numerics.linalg import BorderedBandedLayout, BorderedBandedLU, Pattern, band_storage
 from elastocap.dynamics.native import NativeNewton
 from elastocap.model import disjoining_pressure
 from elastocap.numerics.roots import bracketed_root
 
-N_GROUPS = N_FIELDS + 3
-"""Unknowns grouped by size: the five node fields, Zm, theta_d^2, Zc."""
+N_GROUPS = len(KINDS)
+"""Unknowns grouped by size: by kind (``layout.KINDS``: the five node fields, Zm, theta_d^2, Zc)."""
 DIAGNOSTICS_BATCH = 32
 """States per mapped diagnostics call when a run's rows are completed (``rows.complete``)."""
 THETA_SERIES = 1e-6
@@ -291,12 +291,7 @@ class ElastocapillaryProblem:
         self.pattern = self._fn.pattern
         self.n_rows = lay.size
         self.banded = BorderedBandedLayout(self.pattern, len(lay.globals))
-        cols = self.pattern.cols
-        group = np.where(cols < lay.izm, cols % N_FIELDS, N_FIELDS)
-        group[cols == lay.itheta] = N_FIELDS + 1
-        if lay.izc is not None:
-            group[cols == lay.izc] = N_FIELDS + 2
-        self._row_group = self.pattern.rows * N_GROUPS + group
+        self._row_group = self.pattern.rows * N_GROUPS + lay.kinds()[self.pattern.cols]
         delta, amp = (film.delta, film.amplitude) if film is not None else (0.0, 0.0)
         self.p = np.array([self.E, self.B, self.k, delta, amp])
         self.n_groups = N_GROUPS
@@ -348,7 +343,7 @@ class ElastocapillaryProblem:
         lay = self.layout
         out = np.ones(N_GROUPS)
         out[:N_FIELDS] = np.abs(y[: lay.izm].reshape(lay.n_nodes, N_FIELDS)).max(axis=0)
-        out[N_FIELDS] = out[N_FIELDS + 2] = abs(y[lay.izm])
+        out[KINDS.index("zm")] = out[KINDS.index("zc")] = abs(y[lay.izm])
         return out
 
     def factorise(self, values):
