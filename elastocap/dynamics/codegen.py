@@ -37,6 +37,8 @@ from pathlib import Path
 
 import casadi as ca
 
+from elastocap.dynamics import native
+
 CFLAGS = ("-O1", "-shared", "-fPIC", "-ffp-contract=off")
 """-O1: the calls as fast as at -O2 for less than half the compile (-O0 compiles faster but slows the
 Jacobian; docs/decisions/codegen.md); -ffp-contract=off: no fused multiply-add, so the doubles are the
@@ -155,16 +157,13 @@ a set that has ``bdf_residual``."""
 
 def source(functions: list[ca.Function], prefix: str = "") -> str:
     """The C source of ``functions``; with their ``bdf_residual`` (named ``prefix + "bdf_residual"``), the Newton
-    iterations of ``NEWTON_SOURCE`` on it, exported as ``prefix + "newton"``."""
+    iterations of ``NEWTON_SOURCE`` on it, after the declarations of their interface (``native.c_header``)."""
     gen = ca.CodeGenerator("elastocap_generated.c")
     for fn in functions:
         gen.add(fn)
     text = gen.dump()
     if any(fn.name() == prefix + "bdf_residual" for fn in functions):
-        text += "".join(f"\n#define ELASTOCAP_{name} {prefix}{symbol}" for name, symbol in
-                        (("RESIDUAL", "bdf_residual"), ("RESIDUAL_WORK", "bdf_residual_work"), ("NEWTON", "newton"),
-                         ("FACTORISE", "factorise"), ("GBSV", "gbsv")))
-        text += "\n" + NEWTON_SOURCE.read_text()
+        text += "\n" + native.c_header(prefix) + NEWTON_SOURCE.read_text()
     return text
 
 
@@ -205,8 +204,8 @@ def library(functions: list[ca.Function], prefix: str) -> Path | None:
 
 def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[str, ca.Function] | None:
     """``functions`` (by name) as loaded generated code, the same names, inputs and outputs, and, when they include
-    ``bdf_residual``, the compiled Newton iterations, factorisation and band solve under the name ``"newton"``
-    (three ``ctypes`` functions of ``NEWTON_SOURCE``); None if they cannot be built (the notice says why)."""
+    ``bdf_residual``, the compiled Newton iterations, factorisation and solves under the name ``"newton"`` (the
+    ``native.Library`` of ``NEWTON_SOURCE``); None if they cannot be built (the notice says why)."""
     renamed = {name: _renamed(fn, prefix) for name, fn in functions.items()}
     path = library(list(renamed.values()), prefix)
     if path is None:
@@ -214,8 +213,7 @@ def compile_functions(functions: dict[str, ca.Function], prefix: str) -> dict[st
     try:
         out = {name: ca.external(fn.name(), str(path)) for name, fn in renamed.items()}
         if "bdf_residual" in functions:
-            native = ctypes.CDLL(str(path))
-            out["newton"] = tuple(getattr(native, prefix + name) for name in ("newton", "factorise", "gbsv"))
+            out["newton"] = native.Library(ctypes.CDLL(str(path)), prefix)
         return out
     except (RuntimeError, OSError, AttributeError) as exc:
         _notice(f"loading generated C failed ({exc})")

@@ -1,19 +1,18 @@
-/* The simplified Newton iterations of one BDF step, compiled beside the generated residual.
+/* The simplified Newton iterations of one BDF step and the factorisation and solves of its bordered banded
+   matrix, compiled beside the generated residual: docs/newton.md is what they compute, step by step (the
+   iterations N1-N7, the factorisation F1-F4, the solves S1-S2), the same description as the Python of
+   elastocap/numerics/bdf.py (newton_iterations) and elastocap/numerics/linalg.py (BorderedBandedLU, without
+   refinement); tests/test_newton.py runs both on the same inputs.
 
-   The same iteration as elastocap/numerics/bdf.py (VariableOrderBDF._iterate), for problems
-   whose Newton matrix is factored by elastocap/numerics/linalg.py (BorderedBandedLU, without refinement):
-   correction dy = damping A^-1 R with the kept factors, y <- y - dy, the iterate rejected when dy is not finite
-   or the state is not admissible (ElastocapillaryProblem.admissible), the residual of
-   docs/model.md section 3 evaluated by the generated function ELASTOCAP_RESIDUAL (bdf_residual:
-   (y, ghist, a0, p) -> (R, g)) and judged by its largest |R_i| / scale_i. It stops converged below tol, or
-   on a stall (the residual above slow_factor times the previous one) or after max_newton iterations with the
-   best iterate so far; residuals are judged against ElastocapillaryProblem.row_scale at the first iterate. The
-   banded solve is LAPACK dgbtrs's algorithm on dgbtrf's factors (row interchanges
-   and unit lower band, then the upper band of width kl + ku), the border by the Schur complement's inverse.
+   The residual of docs/model.md section 3 is the generated function ELASTOCAP_RESIDUAL (bdf_residual:
+   (y, ghist, a0, p) -> (R, g)); the admissibility test is ElastocapillaryProblem.admissible, the row scale
+   ElastocapillaryProblem.row_scale.
 
-   This file is appended to the generated source by elastocap/dynamics/codegen.py, which defines
-   ELASTOCAP_RESIDUAL, ELASTOCAP_RESIDUAL_WORK and the exported names ELASTOCAP_NEWTON, ELASTOCAP_FACTORISE and
-   ELASTOCAP_GBSV. */
+   This file is appended to the generated source by elastocap/dynamics/codegen.py after the declarations that
+   elastocap/dynamics/native.py writes (c_header): the struct elastocap_newton_data, the prototypes of the
+   exported functions ELASTOCAP_NEWTON, ELASTOCAP_FACTORISE, ELASTOCAP_SOLVE and ELASTOCAP_GBSV, the names of
+   the generated functions called, and the state layout of elastocap/dynamics/layout.py (ELASTOCAP_N_FIELDS,
+   ELASTOCAP_FIELD_*, ELASTOCAP_KIND_*). Nothing here repeats them. */
 
 #include <math.h>
 #include <stdlib.h>
@@ -23,28 +22,14 @@
    floating-point contraction off and no reassociation the doubles are the same at every level. */
 #pragma GCC optimize ("O3")
 
-typedef struct {
-    long long n, nb, k, kl, ku, ldab, m;
-    long long izm, izc, n_nodes, n_fields, with_film;
-    long long max_newton, n_groups, n_rg;
-    double a0, damping, tol, slow_factor;
-    const double *lu;             /* dgbtrf factors, column-major ldab x nb */
-    const int *piv;               /* dgbtrf pivots, 0-based */
-    const double *X;              /* A11^-1 A12, row-major nb x k */
-    const double *A21;            /* row-major k x nb */
-    const double *schur_inverse;  /* row-major k x k */
-    const double *ghist, *p;
-    const double *abs_A_by_group;  /* row-major n x n_groups: sum of |dR_i/dy_j| over the unknowns j of a group */
-    const long long *rg_rows, *rg_cols;
-    const double *abs_Rg;          /* |dR/dgdot| on its pattern (rg_rows, rg_cols), n_rg entries */
-} elastocap_newton_data;
 
-/* ElastocapillaryProblem.row_scale: per row, sum_groups |A| size(group) + sum |dR/dgdot| (|a0 g| + |ghist|),
-   at least 1e-300 (VariableOrderBDF._row_scale); the sizes of the groups as ElastocapillaryProblem._group_scale. */
+/* ElastocapillaryProblem.row_scale (docs/newton.md, N2): per row, sum over the kinds of unknown of
+   |A| size(kind) + sum |dR/dgdot| (|a0 g| + |ghist|), at least ELASTOCAP_ROW_SCALE_FLOOR; the sizes of the kinds
+   as ElastocapillaryProblem._group_scale. */
 static void row_scale(const elastocap_newton_data *d, const double *y, const double *g, double *scale,
                       double *sizes) {
-    const long long f = d->n_fields, ng = d->n_groups;
-    for (long long c = 0; c < f; ++c) {
+    const long long f = ELASTOCAP_N_FIELDS, ng = ELASTOCAP_N_KINDS;
+    for (long long c = 0; c < f; ++c) {  /* the kinds begin with the fields */
         double largest = 0.0;
         for (long long i = 0; i < d->n_nodes; ++i) {
             double a = fabs(y[i * f + c]);
@@ -52,8 +37,8 @@ static void row_scale(const elastocap_newton_data *d, const double *y, const dou
         }
         sizes[c] = largest;
     }
-    sizes[f] = sizes[f + 2] = fabs(y[d->izm]);
-    sizes[f + 1] = 1.0;
+    sizes[ELASTOCAP_KIND_ZM] = sizes[ELASTOCAP_KIND_ZC] = fabs(y[d->izm]);
+    sizes[ELASTOCAP_KIND_THETA_SQ] = 1.0;
     for (long long r = 0; r < d->n; ++r) {
         double s = 0.0;
         for (long long c = 0; c < ng; ++c) s += d->abs_A_by_group[r * ng + c] * sizes[c];
@@ -63,7 +48,8 @@ static void row_scale(const elastocap_newton_data *d, const double *y, const dou
         long long c = d->rg_cols[e];
         scale[d->rg_rows[e]] += d->abs_Rg[e] * (fabs(d->a0 * g[c]) + fabs(d->ghist[c]));
     }
-    for (long long r = 0; r < d->n; ++r) scale[r] = scale[r] > 1e-300 ? scale[r] : 1e-300;
+    for (long long r = 0; r < d->n; ++r)
+        scale[r] = scale[r] > ELASTOCAP_ROW_SCALE_FLOOR ? scale[r] : ELASTOCAP_ROW_SCALE_FLOOR;
 }
 
 static int relative_residual(const elastocap_newton_data *d, const double *R, const double *scale, double *rel) {
@@ -239,16 +225,23 @@ static void solve(const elastocap_newton_data *d, const double *rhs, double *x, 
     }
 }
 
+/* The solution of A x = rhs with the factors of ELASTOCAP_FACTORISE in d (nb, k, kl, ku, ldab, lu, piv, X, A21,
+   schur_inverse; work: k doubles): the solve of the iterations. */
+void ELASTOCAP_SOLVE(const elastocap_newton_data *d, const double *rhs, double *x, double *work) {
+    solve(d, rhs, x, work);
+}
+
 static int admissible(const elastocap_newton_data *d, const double *y) {
     double zm = y[d->izm], zc = d->izc >= 0 ? y[d->izc] : 0.0;
-    if (!(zc < zm && zm < 1.0) || zc < -1e-12) return 0;
-    const long long f = d->n_fields, nn = d->n_nodes;
+    if (!(zc < zm && zm < 1.0) || zc < -d->zc_slack) return 0;
+    const long long f = ELASTOCAP_N_FIELDS, nn = d->n_nodes;
+    const double *H = y + ELASTOCAP_FIELD_H;  /* the gap of node i at H[i * f] */
     double least = INFINITY;
     if (d->with_film) {
-        for (long long i = 0; i < nn; ++i) least = y[i * f] < least ? y[i * f] : least;
+        for (long long i = 0; i < nn; ++i) least = H[i * f] < least ? H[i * f] : least;
     } else {
         for (long long i = 0; i + 1 < nn; ++i) {
-            double s = y[i * f] + y[(i + 1) * f];
+            double s = H[i * f] + H[(i + 1) * f];
             least = s < least ? s : least;
         }
     }
@@ -262,7 +255,7 @@ int ELASTOCAP_NEWTON(const elastocap_newton_data *d, double *y, double *R, doubl
     const long long n = d->n, m = d->m;
     long long sz_arg, sz_res, sz_iw, sz_w;
     ELASTOCAP_RESIDUAL_WORK(&sz_arg, &sz_res, &sz_iw, &sz_w);
-    double *buffer = malloc(sizeof(double) * (size_t)(5 * n + 2 * m + d->k + d->n_groups + sz_w + 1));
+    double *buffer = malloc(sizeof(double) * (size_t)(5 * n + 2 * m + d->k + ELASTOCAP_N_KINDS + sz_w + 1));
     long long *iw = malloc(sizeof(long long) * (size_t)(sz_iw + 1));
     const double **arg = malloc(sizeof(double *) * (size_t)(sz_arg > 4 ? sz_arg : 4));
     double **res = malloc(sizeof(double *) * (size_t)(sz_res > 2 ? sz_res : 2));
@@ -271,7 +264,7 @@ int ELASTOCAP_NEWTON(const elastocap_newton_data *d, double *y, double *R, doubl
         return -1;
     }
     double *best_y = buffer, *best_R = best_y + n, *dy = best_R + n, *scale = dy + n, *start = scale + n;
-    double *best_g = start + n, *sizes = best_g + m, *work = sizes + d->n_groups, *w = work + d->k;
+    double *best_g = start + n, *sizes = best_g + m, *work = sizes + ELASTOCAP_N_KINDS, *w = work + d->k;
     double a0 = d->a0;
     double best_rel = INFINITY, previous = INFINITY, rel = INFINITY, first = INFINITY;
     memcpy(start, y, (size_t)n * sizeof(double));

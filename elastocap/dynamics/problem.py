@@ -60,6 +60,8 @@ from elastocap.numerics.roots import bracketed_root
 
 N_GROUPS = len(KINDS)
 """Unknowns grouped by size: by kind (``layout.KINDS``: the five node fields, Zm, theta_d^2, Zc)."""
+ZC_SLACK = 1e-12
+"""A Newton iterate with Zc below -ZC_SLACK is not admissible."""
 DIAGNOSTICS_BATCH = 32
 """States per mapped diagnostics call when a run's rows are completed (``rows.complete``)."""
 THETA_SERIES = 1e-6
@@ -269,6 +271,8 @@ class ElastocapillaryProblem:
     ``film`` is the ``contact_model.FilmParameters`` of the film model (regime-I end conditions only) or None.
     """
 
+    zc_slack = ZC_SLACK
+
     def __init__(self, E, B, k=0.0, n_nodes=81, regime="I", film: FilmParameters | None = None):
         if film is not None and regime != "I":
             raise ValueError("the film model uses the regime-I end conditions only")
@@ -359,7 +363,7 @@ class ElastocapillaryProblem:
         lay = self.layout
         zm = y[lay.izm]
         zc = y[lay.izc] if lay.izc is not None else 0.0
-        if not (zc < zm < 1.0) or zc < -1e-12:
+        if not (zc < zm < 1.0) or zc < -self.zc_slack:
             return False
         H = y[lay.field("H")]
         if self.film is not None:

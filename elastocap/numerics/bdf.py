@@ -19,9 +19,9 @@ Contract of a problem (``DAEProblem`` gives defaults for small dense problems):
 ``g(t, y)``, ``residual(t, y, gdot)``, ``linearise(t, y, gdot) -> (R_y, R_gdot g_y)`` values on ``problem.pattern``,
 ``factorise(values) -> object with solve(rhs)``, ``row_scale(y, gterms)`` (per row, the sum of the magnitudes
 of its terms at the last linearisation, ``gterms`` the sizes of the BDF terms of each g), ``admissible(t, y)``;
-optionally ``iterations`` (None, or a callable that does ``VariableOrderBDF._iterate`` and returns
-``(converged, y, g, relative residual, iterations, solves, first relative residual)``, or None where it cannot;
-compiled code).
+optionally ``iterations`` (None, or a callable ``(factorisation, y, a0, ghist, damping, tol, max_newton,
+slow_factor)`` that does ``newton_iterations`` and returns its ``Iterations``, or None where it cannot; compiled
+code). docs/newton.md states the iterations and the stepper's rules around them.
 """
 
 from __future__ import annotations
@@ -236,6 +236,59 @@ class NewtonResult(NamedTuple):
     residual: float
 
 
+ROW_SCALE_FLOOR = 1e-300
+"""The least row scale: a residual is judged against at least this (docs/newton.md, N2)."""
+SLOW_FACTOR = {False: 0.3, True: 10.0}
+"""The stall factor of the iterations with a kept (False) or a fresh (True) Newton matrix (docs/newton.md)."""
+
+
+class Iterations(NamedTuple):
+    """The outcome of the Newton iterations of one solve (``newton_iterations``, docs/newton.md): ``converged``;
+    ``y`` and ``g`` of the converged iterate, else of the best (the smallest relative residual; the start and
+    ``g`` None if none had a finite residual); its relative ``residual`` (inf if none); ``iterations``, the index
+    of the last iterate whose residual was evaluated; ``solves`` with the factorisation; ``first``, the relative
+    residual of the first iterate (inf if it converged)."""
+
+    converged: bool
+    y: np.ndarray
+    g: np.ndarray | None
+    residual: float
+    iterations: int
+    solves: int
+    first: float
+
+
+def newton_iterations(problem, t, factorisation, y, a0, ghist, damping, tol, max_newton, slow_factor) -> Iterations:
+    """The simplified Newton iterations for R(t, y, a0 g(y) + ghist) = 0 from y with ``factorisation`` (of the
+    kept Newton matrix), steps N1-N7 of docs/newton.md; a problem's compiled ``iterations`` do the same."""
+    scale = None
+    previous = first = math.inf
+    best = (y, None, math.inf)
+    solves = 0
+    for it in range(max_newton + 1):
+        R, g = problem.bdf_residual(t, y, a0, ghist)
+        if scale is None:
+            scale = np.maximum(problem.row_scale(y, np.abs(a0 * g) + np.abs(ghist)), ROW_SCALE_FLOOR)
+        rel = float(np.max(np.abs(R) / scale))
+        if not rel < math.inf:
+            break
+        if rel < tol:
+            return Iterations(True, y, g, rel, it, solves, first)
+        if it == 0:
+            first = rel
+        if rel < best[2]:
+            best = (y, g, rel)
+        if it == max_newton or (it >= 1 and rel > slow_factor * previous):
+            break
+        previous = rel
+        dy = damping * factorisation.solve(R)
+        solves += 1
+        y = y - dy
+        if not (np.isfinite(dy.sum()) and problem.admissible(t, y)):
+            break
+    return Iterations(False, *best, it, solves, first)
+
+
 class VariableOrderBDF:
     """One integration of a DAE problem, advanced by ``step()``.
 
@@ -308,12 +361,8 @@ class VariableOrderBDF:
         self._lin = self.problem.linearise(t, y, gdot)
         self.n_jacobians += 1
 
-    def _row_scale(self, y, gdot, gterms):
-        """Per row, the sum of the magnitudes of its terms: what a residual is judged against."""
-        return np.maximum(self.problem.row_scale(y, gterms), 1e-300)
-
     def _newton(self, t, y0, a0, ghist) -> "NewtonResult":
-        """Solve R(t, y, a0 g(y) + ghist) = 0 from y0: a ``NewtonResult``.
+        """Solve R(t, y, a0 g(y) + ghist) = 0 from y0: a ``NewtonResult`` (docs/newton.md, the stepper's rules).
 
         First with the kept factorisation while a0 is within a factor ``REUSE`` of the a0 it was made with (the
         corrections are then scaled by 2 / (1 + a0 / a0_factor), as in SUNDIALS IDA); if that stalls, once more
@@ -338,55 +387,24 @@ class VariableOrderBDF:
         return result
 
     def _iterate(self, t, y, a0, ghist, fresh, damping) -> "NewtonResult":
-        """Newton iterations from y with the kept factorisation: converged, else the best iterate (the smallest
-        relative residual)."""
+        """The iterations from y with the kept factorisation (the problem's compiled ``iterations`` where it has
+        them, else ``newton_iterations``), counted, and the refresh rule applied: the converged iterate, else the
+        best."""
         p = self.problem
+        slow_factor = SLOW_FACTOR[fresh]
+        out = None
         if getattr(p, "iterations", None) is not None:
-            native = p.iterations(self._fac, y, a0, ghist, damping, self.newton_tol, self.max_newton,
-                                  10.0 if fresh else 0.3)
-            if native is not None:
-                return self._native_result(native, a0, ghist, fresh)
-        previous = math.inf
-        rel = math.inf
-        scale = None
-        best = NewtonResult(False, y, None, math.inf)
-        for it in range(self.max_newton + 1):
-            R, gy = p.bdf_residual(t, y, a0, ghist)
-            gdot = a0 * gy + ghist
-            if scale is None:
-                scale = self._row_scale(y, gdot, np.abs(a0 * gy) + np.abs(ghist))
-            rel = float(np.max(np.abs(R) / scale))
-            if not rel < math.inf:
-                return best
-            if rel < self.newton_tol:
-                if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
-                    self._refresh = True
-                self._g_new = gy
-                return NewtonResult(True, y, gdot, rel)
-            if it == 0:
-                first = rel
-            if rel < best.residual:
-                best = NewtonResult(False, y, gdot, rel)
-            slow = rel > (10.0 if fresh else 0.3) * previous
-            if it == self.max_newton or (it >= 1 and slow):
-                break
-            previous = rel
-            dy = self._fac.solve(R)
-            self.n_newton += 1
-            y = y - damping * dy
-            if not (np.isfinite(dy.sum()) and p.admissible(t, y)):
-                break
-        return best
-
-    def _native_result(self, native, a0, ghist, fresh):
-        """``_iterate``'s result from the compiled iterations (``problem.iterations``): the same bookkeeping."""
-        ok, y, gy, rel, it, solves, first = native
-        self.n_newton += solves
-        if ok:
-            if not fresh and it >= 2 and (rel / first) ** (1.0 / it) > REFRESH_RATE:
-                self._refresh = True
-            self._g_new = gy
-        return NewtonResult(ok, y, a0 * gy + ghist, rel)
+            out = p.iterations(self._fac, y, a0, ghist, damping, self.newton_tol, self.max_newton, slow_factor)
+        if out is None:
+            out = newton_iterations(p, t, self._fac, y, a0, ghist, damping, self.newton_tol, self.max_newton,
+                                    slow_factor)
+        self.n_newton += out.solves
+        if not out.converged:
+            return NewtonResult(False, out.y, None if out.g is None else a0 * out.g + ghist, out.residual)
+        if not fresh and out.iterations >= 2 and (out.residual / out.first) ** (1.0 / out.iterations) > REFRESH_RATE:
+            self._refresh = True
+        self._g_new = out.g
+        return NewtonResult(True, out.y, a0 * out.g + ghist, out.residual)
 
     # ---- one step --------------------------------------------------------------------------------------
     def _err_norm(self, e, y):

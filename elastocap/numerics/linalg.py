@@ -9,6 +9,9 @@ few vector operations. Two factorisations:
   (the dynamic problem: nodal unknowns in node order, then Zm, theta_d^2, Zc). The banded block is
   factored by LAPACK ``dgbtrf`` and the border by its Schur complement (a k x k dense system), which costs
   a few banded solves instead of a general sparse LU with fill-in.
+
+docs/newton.md states the bordered banded factorisation and its solves step by step (F1-F4, S1-S3), the
+description that ``elastocap/dynamics/newton.c`` (``native.NativeLU``) implements too.
 """
 
 from __future__ import annotations
@@ -144,7 +147,8 @@ class BorderedBandedLayout:
 
 
 class BorderedBandedLU:
-    """LU of [[A11, A12], [A21, A22]] with A11 banded: A11 by dgbtrf, then the Schur complement of A22."""
+    """LU of [[A11, A12], [A21, A22]] with A11 banded: A11 by dgbtrf, then the Schur complement of A22
+    (docs/newton.md, F1-F4; ``solve`` S1-S3)."""
 
     def __init__(self, layout: BorderedBandedLayout, values, refine_with: Pattern | None = None):
         self.layout = layout
