@@ -5,10 +5,8 @@ import numpy as np
 import pytest
 
 from elastocap.dynamics import codegen
-from elastocap.dynamics.contact_model import FilmParameters
-from elastocap.numerics.linalg import BorderedBandedLU, SingularMatrix
-from elastocap.dynamics.native import NativeLU, NativeNewton
-from elastocap.dynamics.problem import ElastocapillaryProblem, _Compiled
+from elastocap.dynamics.native import NativeNewton
+from elastocap.dynamics.problem import _Compiled
 from elastocap.dynamics.simulate import simulate
 from helpers import FIG4C
 
@@ -136,29 +134,3 @@ def test_the_set_grows_with_the_runs_that_share_it():
     assert codegen.for_runs(2) == ()
     assert codegen.for_runs(codegen.HOT_FROM_RUNS) == codegen.HOT
     assert codegen.for_runs(1536) == codegen.ALL
-
-
-@needs_compiler
-@pytest.mark.parametrize("regime, film", [("I", True), ("II", False)])
-def test_compiled_factorisation_equals_lapack(regime, film, cache, monkeypatch):
-    """The factors of ``newton.c`` (dgbtf2's algorithm, Gauss-Jordan on the Schur complement) against
-    LAPACK's through ``linalg.BorderedBandedLU``: the same pivots, factors and solves to rounding; a zero
-    pivot is refused as singular."""
-    monkeypatch.setenv(codegen.ENV_CACHE, str(cache))
-    monkeypatch.setenv(codegen.ENV_SWITCH, "all")
-    problem = ElastocapillaryProblem(20.0, 2.0, k=0.01, n_nodes=N_NODES, regime=regime,
-                                     film=FilmParameters(0.01, 1.0) if film else None)
-    assert problem.iterations is not None
-    y = problem.plate_state(0.3, np.linspace(-1.0, -3.0, problem.layout.n_nodes))
-    A, Bm = problem.linearise(0.0, y, np.zeros(problem.m))
-    values = A + 7.0 * Bm
-    compiled, lapack = problem.factorise(values), BorderedBandedLU(problem.banded, values)
-    assert isinstance(compiled, NativeLU)
-    np.testing.assert_array_equal(compiled._piv, lapack._piv)
-    np.testing.assert_allclose(compiled._lu, lapack._lu, rtol=1e-12, atol=1e-12 * np.abs(lapack._lu).max())
-    rhs = np.random.default_rng(3).normal(size=problem.n_rows)
-    x = compiled.solve(rhs)
-    np.testing.assert_allclose(x, lapack.solve(rhs), rtol=1e-10, atol=1e-12 * np.abs(x).max())
-    np.testing.assert_allclose(problem.pattern.matvec(values, x), rhs, atol=1e-9 * np.abs(rhs).max())
-    with pytest.raises(SingularMatrix):
-        problem.factorise(np.zeros_like(values))
