@@ -33,7 +33,7 @@ class SolverOptions(SectionOptions):
     * ``film_contact_factor``: film states count as touching where H <= this times delta (their regime labels,
       ``contact.film_regime``);
     * ``atol_rel``: the stepper's absolute error tolerance as a fraction of ``rtol`` (``atol = atol_rel rtol``);
-    * ``max_order``: highest order of the variable-order BDF stepper (``stepper.VariableOrderBDF``; 2 is plain
+    * ``max_order``: highest order of the variable-order BDF stepper (``numerics.bdf.VariableOrderBDF``; 2 is plain
       BDF2, 5 the highest it has);
     * ``newton_tol``: a Newton iterate is accepted when every row's residual is below this relative to the sum
       of the magnitudes of that row's terms;
