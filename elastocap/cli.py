@@ -17,7 +17,8 @@ import time
 
 from . import __version__, inputs, params
 from .dynamics.api import simulate
-from .dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DEFAULT_DELTA
+from .dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
+from .model import CONTACT_MODELS
 from .dynamics.options import DEFAULT_SOLVER
 from .params import parameters
 from .statics.api import equilibria

@@ -144,7 +144,7 @@ def check_run(E, B, k, contact, delta, film_amplitude, settings: dict) -> dict:
     """The checked arguments of one dynamic run: E, B, k, contact, delta, film_amplitude and each given setting,
     by ``DYNAMICS`` (``settings`` with None values are left out). Refuses ``delta`` and ``film_amplitude`` with the
     sharp model, and a ``zm0`` not below a tenth of the rigid height 1/B."""
-    from elastocap.dynamics.contact_model import CONTACT_MODELS
+    from elastocap.model import CONTACT_MODELS
 
     out = {"E": DYNAMICS["E"].check(E), "B": DYNAMICS["B"].check(B)}
     if k is None:

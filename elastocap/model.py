@@ -11,6 +11,8 @@ import numpy as np
 REGIMES = ("I", "II", "III")
 CONTACT_REGIMES = ("II", "III")
 """The regimes in which the sheets touch (the tips in II, a coalesced zone in III)."""
+CONTACT_MODELS = ("sharp", "film")
+"""How touching sheets are modelled: sharp contact with regimes I/II/III, or a residual film (model.md section 3)."""
 FILLED = "filled"
 
 

@@ -3,6 +3,8 @@
 import subprocess
 
 import pytest
+
+from elastocap.model import CONTACT_MODELS
 import yaml
 
 from conftest import ROOT, copy_workflow, snakemake_cmd, subprocess_env
@@ -218,7 +220,7 @@ def test_solver_defaults_have_one_source():
     physics = {"contact": contact_model.DEFAULT_CONTACT, "delta": contact_model.DEFAULT_DELTA}
     for name, spec in solver.items():
         assert spec["default"] == (physics[name] if name in physics else getattr(DEFAULT_SOLVER, name)), name
-    assert solver["contact"]["enum"] == list(contact_model.CONTACT_MODELS)
+    assert solver["contact"]["enum"] == list(CONTACT_MODELS)
 
 
 @pytest.mark.workflow

@@ -6,6 +6,8 @@ import dataclasses
 
 import pytest
 
+from elastocap.model import CONTACT_MODELS
+
 from conftest import ROOT
 from elastocap.config import load_schema
 
@@ -85,7 +87,7 @@ def test_map_and_boundary_defaults_are_the_schema_defaults():
         if name != "boundaries":
             assert value["default"] == defaults[name], name
     assert (DEFAULT_MAP.contact, DEFAULT_MAP.delta) == (contact_model.DEFAULT_CONTACT, contact_model.DEFAULT_DELTA)
-    assert spec["contact"]["enum"] == list(contact_model.CONTACT_MODELS)
+    assert spec["contact"]["enum"] == list(CONTACT_MODELS)
     boundaries = spec["boundaries"]["properties"]
     assert set(boundaries) == set(f.name for f in dataclasses.fields(BoundaryOptions))
     for name, value in boundaries.items():

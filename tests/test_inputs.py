@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 import elastocap
 from elastocap import cli, inputs
-from elastocap.dynamics.contact_model import CONTACT_MODELS
+from elastocap.model import CONTACT_MODELS
 
 FLAGS = {"E": "--E", "B": "--B", "k": "--k", "delta": "--delta", "zm0": "--zm0", "n_nodes": "--n-nodes",
          "rtol": "--rtol", "steady_tol": "--steady-tol", "t_end": "--t-end", "max_steps": "--max-steps",

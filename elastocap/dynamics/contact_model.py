@@ -1,4 +1,5 @@
-"""The physics of contact a run is given (not a solver setting): the contact model and the film thickness.
+"""The physics of contact a run is given (not a solver setting): the contact model (one of
+``model.CONTACT_MODELS``) and the film thickness.
 
 ``dynamics.solver.contact`` and ``dynamics.solver.delta`` in the configuration are the cases' defaults of these
 (``elastocap.config.resolve_case``); ``simulate``'s ``contact=`` and ``delta=`` take them per run. The film model
@@ -9,7 +10,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-CONTACT_MODELS = ("sharp", "film")
 DEFAULT_CONTACT = "film"
 """The paper's experiments keep a liquid film between touching sheets."""
 DEFAULT_DELTA = 1e-2

@@ -11,7 +11,8 @@ from dataclasses import asdict, dataclass, field
 
 import numpy as np
 
-from elastocap.dynamics.contact_model import CONTACT_MODELS, DEFAULT_CONTACT, DEFAULT_DELTA
+from elastocap.dynamics.contact_model import DEFAULT_CONTACT, DEFAULT_DELTA
+from elastocap.model import CONTACT_MODELS
 from elastocap.dynamics.options import SolverOptions
 from elastocap.grids import grid_axis, grid_points
 from elastocap.params import TANNER_GAMMA
