@@ -143,3 +143,19 @@ def static_bvp(regime, E, B, zm, zc=0.0, n=60, tol=1e-10, bc_tol=None, max_nodes
     y0[4] = h_s + (1.0 - h_s) * xi
     p0 = [zm, zc] if three else [zm]
     return solve_bvp(rhs, bc, xi, y0, p=np.array(p0), tol=tol, bc_tol=bc_tol, max_nodes=max_nodes)
+
+
+def fake_contact_outcome(E, E_c=7.3, B=2.0, undecided=()):
+    """The ``ContactOutcome`` of a run at E against a sharp threshold at E_c (touching above it, at a finite time);
+    a run at an E in ``undecided`` decides nothing (``max_steps``)."""
+    import math
+
+    from elastocap.studies.contact_threshold import ContactOutcome
+
+    decided = not any(math.isclose(E, u) for u in undecided)
+    touched = decided and E > E_c
+    return ContactOutcome(B=B, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6, touched=touched,
+                          closure="finite" if touched else "", decided=decided, t_contact=math.nan, h_tip_min=0.1,
+                          T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps",
+                          T_end=10.0, zm_end=0.5, static_residual=0.0, static_distance=0.0, verified=decided,
+                          n_steps=1)

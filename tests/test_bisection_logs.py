@@ -11,18 +11,11 @@ import types
 import pytest
 
 from conftest import ROOT
+from helpers import fake_contact_outcome as fake_outcome
 from elastocap.dynamics.status import RunStatus
 from elastocap.studies import boundaries as bd
 from elastocap.studies import contact_threshold as ct
 from elastocap.studies.options import BoundaryOptions, ContactThresholdOptions, MapOptions, ThresholdCheck
-
-
-def fake_outcome(E, E_c=7.3, B=2.0, undecided=()):
-    decided = not any(math.isclose(E, u) for u in undecided)
-    return ct.ContactOutcome(B=B, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
-                      touched=decided and E > E_c, decided=decided, t_contact=math.nan, h_tip_min=0.1,
-                      T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps",
-                      T_end=10.0, zm_end=0.5, static_residual=0.0, static_distance=0.0, verified=decided, n_steps=1)
 
 
 def threshold_lines(caplog):

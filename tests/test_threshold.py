@@ -6,7 +6,8 @@ import math
 import pytest
 
 from elastocap.dynamics.options import DEFAULT_SOLVER
-from elastocap.studies.contact_threshold import ContactOutcome, bisect_threshold, contact_threshold_curve
+from elastocap.studies.contact_threshold import bisect_threshold, contact_threshold_curve
+from helpers import fake_contact_outcome
 from elastocap.studies.options import ContactThresholdOptions, ThresholdCheck
 
 
@@ -16,12 +17,7 @@ def fake(E_c, undecided=()):
 
     def probe(E):
         calls.append(E)
-        decided = not any(math.isclose(E, u) for u in undecided)
-        return ContactOutcome(B=2.0, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6,
-                       touched=decided and E > E_c, closure="finite" if decided and E > E_c else "",
-                       decided=decided, t_contact=math.nan, h_tip_min=0.1,
-                       T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps", T_end=10.0,
-                       zm_end=0.5, static_residual=0.0, static_distance=0.0, verified=decided, n_steps=1)
+        return fake_contact_outcome(E, E_c, undecided=undecided)
 
     probe.calls = calls
     return probe
