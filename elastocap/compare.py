@@ -72,6 +72,7 @@ RULES = (
       for column, tolerance in (("T_end", Tolerance(rel=1e-4)), ("T_h_tip_min", Tolerance(rel=0.05)),
                                 ("h_tip_min", Tolerance(rel=1e-6, abs=1e-12)),
                                 ("h_tip_end", Tolerance(rel=1e-6, abs=1e-12)),
+                                ("h_tip_decade_before", Tolerance(rel=1e-6, abs=1e-12)),
                                 ("zm_end", Tolerance(rel=1e-6, abs=1e-12)), ("n_steps", Tolerance(rel=0.1, abs=5)))),
     Rule("*", "cpu_s*", None, "CPU time is measured, not computed"),
     Rule("*", "*cpu*", None, "CPU time is measured, not computed"),

@@ -155,7 +155,7 @@ def fake_contact_outcome(E, E_c=7.3, B=2.0, undecided=()):
     decided = not any(math.isclose(E, u) for u in undecided)
     touched = decided and E > E_c
     return ContactOutcome(B=B, E=E, k=0.0, contact="sharp", delta=math.nan, n_nodes=41, rtol=1e-6, touched=touched,
-                          closure="finite" if touched else "", decided=decided, t_contact=math.nan, h_tip_min=0.1,
+                          closure="finite" if touched else "", h_tip_decade_before=math.nan, decided=decided, t_contact=math.nan, h_tip_min=0.1,
                           T_h_tip_min=1.0, h_tip_end=0.1, run_status="equilibrium" if decided else "max_steps",
                           T_end=10.0, zm_end=0.5, static_residual=0.0, static_distance=0.0, verified=decided,
                           n_steps=1)

@@ -81,6 +81,7 @@ def test_above_the_static_edge_the_tips_close_as_one_over_T_an_asymptotic_closur
     options = DEFAULT_SOLVER.updated(n_nodes=41, stop_at_contact=True)
     out = run_outcome(E, B, aspect=0.0072, tanner_gamma=60.0, options=options)
     assert out.touched and out.closure == "asymptotic" and out.t_contact == math.inf
+    assert out.h_tip_decade_before < 1e-8
     assert out.run_status == "contact_reached"
     tr = simulate(E, B, k=tanner_constant(E, 0.0072, 60.0), contact="sharp", options=options.updated(t_end=1e7),
                   profile_times=[]).trajectory
@@ -100,6 +101,7 @@ def test_below_the_crossing_a_contact_is_finite_and_timed():
     out = run_outcome(11.87, 2.0, aspect=0.0072, tanner_gamma=60.0,
                       options=DEFAULT_SOLVER.updated(n_nodes=41, stop_at_contact=True))
     assert out.touched and out.closure == "finite" and 0.1 < out.t_contact < 2.0
+    assert out.h_tip_decade_before > 1e-2
 
 
 def test_sharp_threshold_at_B_2_same_bracket_at_41_and_81_nodes():

@@ -48,7 +48,7 @@ _log = logging.getLogger(__name__)
 AT_REST = (RunStatus.EQUILIBRIUM, RunStatus.FILLED, RunStatus.STALLED_SEALED)
 """End states of a run at rest (or filled): a run ending so without contact never touches."""
 
-RUN_COLUMNS = ["B", "E", "k", "contact", "delta", "n_nodes", "rtol", "touched", "closure", "decided", "t_contact",
+RUN_COLUMNS = ["B", "E", "k", "contact", "delta", "n_nodes", "rtol", "touched", "closure", "h_tip_decade_before", "decided", "t_contact",
                "h_tip_min", "T_h_tip_min", "h_tip_end", "run_status", "T_end", "zm_end", "static_residual",
                "static_distance", "verified", "n_steps", "role"]
 
@@ -87,6 +87,7 @@ class ContactOutcome:
     rtol: float
     touched: bool
     closure: str
+    h_tip_decade_before: float
     decided: bool
     t_contact: float
     h_tip_min: float
@@ -101,32 +102,43 @@ class ContactOutcome:
     n_steps: int
 
 
-def closure(trajectory, first: int, gap_resolved: float) -> str:
-    """How the sheets came to touch at row ``first`` (the first row in contact): ``finite`` where the tip gap of
-    the row before was above ``gap_resolved`` (the stepper's absolute tolerance on H, ``atol_rel rtol``), so that
-    the crossing of H(0) = 0 is resolved; ``asymptotic`` where the gap had already closed below it: the tips close
-    as T -> infinity (H(0) ~ 1/T above the static regime-I edge, results.md section 6.2), and the step at which
-    H(0) crosses zero is set by rounding."""
-    before = trajectory["h_tip"].to_numpy(dtype=float)[max(first - 1, 0)]
-    return "finite" if before > gap_resolved else "asymptotic"
+RESOLVED_GAP = 1e3
+"""A tip gap counts as resolved above this many times the stepper's absolute tolerance (``closure``)."""
 
 
-def contact_outcome(run, gap_resolved: float = 0.0) -> dict:
-    """(touched, closure, decided, t_contact, h_tip_min, T_h_tip_min) of one ``SimulationResult``; an
-    ``asymptotic`` closure (``closure``) has t_contact = inf, the time of a contact reached only in the limit."""
+def gap_decade_before(trajectory, T_contact: float) -> float:
+    """H(0) at the first row at or after T_contact / 10: the gap a decade of time before the contact."""
+    T = trajectory["T"].to_numpy(dtype=float)
+    return float(trajectory["h_tip"].to_numpy(dtype=float)[min(np.searchsorted(T, T_contact / 10), len(T) - 1)])
+
+
+def closure(gap_before: float, atol: float) -> str:
+    """How the sheets came to touch, from the tip gap a decade of time before the contact (``gap_decade_before``):
+    ``finite`` where it was resolved (above ``RESOLVED_GAP`` atol, atol the stepper's absolute tolerance on H), a
+    gap closed in finite time; ``asymptotic`` where it was already below: the tips close as T -> infinity (H(0) ~
+    1/T above the static regime-I edge, results.md section 6.2), and the step at which H(0) crosses zero is set by
+    rounding."""
+    return "finite" if gap_before > RESOLVED_GAP * atol else "asymptotic"
+
+
+def contact_outcome(run, atol: float = 0.0) -> dict:
+    """(touched, closure, h_tip_decade_before, decided, t_contact, h_tip_min, T_h_tip_min) of one
+    ``SimulationResult``; an ``asymptotic`` closure has t_contact = inf, a contact reached only in the limit."""
     tr = run.trajectory
     status = RunStatus(run.status)
     first = t_contact(tr)
     touched = first.ok or status == RunStatus.INTERIOR_CONTACT
-    when, how = first.value, ""
+    when, how, before = first.value, "", math.nan
     if first.ok:
-        how = closure(tr, int(np.searchsorted(tr["T"].to_numpy(), first.value)), gap_resolved)
+        before = gap_decade_before(tr, first.value)
+        how = closure(before, atol)
         when = math.inf if how == "asymptotic" else when
     elif touched:
         hit = run.events[run.events["kind"] == "interior_contact"]
         when, how = (float(hit["T"].iloc[0]) if len(hit) else float(tr["T"].iloc[-1])), "finite"
     approach = closest_approach(tr)
-    return dict(touched=bool(touched), closure=how, decided=bool(touched or status in AT_REST), t_contact=float(when),
+    return dict(touched=bool(touched), closure=how, h_tip_decade_before=before,
+                decided=bool(touched or status in AT_REST), t_contact=float(when),
                 h_tip_min=float(approach.value), T_h_tip_min=float(approach.details.get("T", math.nan)))
 
 
@@ -138,7 +150,7 @@ def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="
     return ContactOutcome(B=float(B), E=float(E), k=float(k), contact=contact,
                    delta=float(delta) if contact == "film" and delta is not None else math.nan,
                    n_nodes=options.n_nodes, rtol=options.rtol,
-                   **contact_outcome(run, gap_resolved=options.atol_rel * options.rtol),
+                   **contact_outcome(run, atol=options.atol_rel * options.rtol),
                    h_tip_end=float(tr["h_tip"].iloc[-1]) if len(tr) else math.nan,
                    run_status=str(run.status), T_end=float(tr["T"].iloc[-1]) if len(tr) else math.nan,
                    zm_end=float(tr["zm"].iloc[-1]) if len(tr) else math.nan, static_residual=run.rest.residual,
