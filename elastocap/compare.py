@@ -50,30 +50,35 @@ EXACT = Tolerance()
 @dataclass(frozen=True)
 class Rule:
     """Columns ``column`` (fnmatch) of tables ``table`` (a path pattern relative to the tree) are compared with
-    ``tolerance`` (None: not compared), for the stated ``reason``; with ``unless = (name, value)``, except on the
-    rows where column ``name`` is ``value`` in both trees (that column compared by its own rule)."""
+    ``tolerance`` (None: not compared), for the stated ``reason``."""
 
     table: str
     column: str
     tolerance: Tolerance | None
     reason: str
-    unless: tuple[str, str] | None = None
 
 
-ASYMPTOTIC = ("closure", "asymptotic")
-"""A threshold run whose tips closed only as T -> infinity: its contact's time and state are at the stepper's
-absolute tolerance (``studies.contact_threshold.closure``)."""
+@dataclass(frozen=True)
+class RowExemption:
+    """On the rows of tables ``table`` where column ``where[0]`` is ``where[1]`` in both trees, ``columns`` are not
+    compared (every other row meets their rule), for the stated ``reason``; the ``where`` column is compared as
+    usual."""
+
+    table: str
+    where: tuple[str, str]
+    columns: tuple[str, ...]
+    reason: str
+
+
+EXEMPTIONS = (
+    RowExemption("*contact_threshold_runs*", ("closure", "asymptotic"),
+                 ("T_end", "T_h_tip_min", "h_tip_min", "h_tip_end", "h_tip_decade_before", "zm_end", "n_steps"),
+                 "an asymptotic closure ends at the step where H(0) ~ 1/T crosses zero by rounding "
+                 "(studies.contact_threshold.closure)"),
+)
 
 
 RULES = (
-    *(Rule("*contact_threshold_runs*", column, tolerance,
-           "as elsewhere; not on an asymptotic closure, which ends at the step where H(0) ~ 1/T crosses zero by "
-           "rounding", unless=ASYMPTOTIC)
-      for column, tolerance in (("T_end", Tolerance(rel=1e-4)), ("T_h_tip_min", Tolerance(rel=0.05)),
-                                ("h_tip_min", Tolerance(rel=1e-6, abs=1e-12)),
-                                ("h_tip_end", Tolerance(rel=1e-6, abs=1e-12)),
-                                ("h_tip_decade_before", Tolerance(rel=1e-6, abs=1e-12)),
-                                ("zm_end", Tolerance(rel=1e-6, abs=1e-12)), ("n_steps", Tolerance(rel=0.1, abs=5)))),
     Rule("*", "cpu_s*", None, "CPU time is measured, not computed"),
     Rule("*", "*cpu*", None, "CPU time is measured, not computed"),
     Rule("*", "wall*", None, "wall time is measured"),
@@ -184,10 +189,7 @@ def compare_table(name: str, a: dict, b: dict) -> list[Finding]:
         rule = rule_for(name, column)
         if rule.tolerance is None:
             continue
-        x, y = a[column], b[column]
-        if rule.unless is not None and rule.unless[0] in a:
-            skip = (a[rule.unless[0]] == rule.unless[1]) & (b[rule.unless[0]] == rule.unless[1])
-            y = np.where(skip, x, y)
+        x, y = a[column], _exempted(name, column, a, b)
         kinds = {_kind(x), _kind(y)}
         if kinds == {"float"} or kinds <= {"float", "int"} and rule.column != "*":
             excess = rule.tolerance.excess(_as_float(x), _as_float(y)) if len(x) else np.zeros(0)
@@ -203,6 +205,16 @@ def compare_table(name: str, a: dict, b: dict) -> list[Finding]:
                 else "identical"
         out.append(Finding(name, column, worst, detail, rule.reason))
     return out
+
+
+def _exempted(table: str, column: str, a: dict, b: dict) -> np.ndarray:
+    """b's column with a's values on the rows an ``EXEMPTIONS`` entry takes out of the comparison."""
+    y = b[column]
+    for e in EXEMPTIONS:
+        if fnmatch.fnmatch(table, e.table) and column in e.columns and e.where[0] in a:
+            name, value = e.where
+            y = np.where((a[name] == value) & (b[name] == value), a[column], y)
+    return y
 
 
 def _as_number(v):

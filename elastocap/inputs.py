@@ -29,6 +29,10 @@ class Domain:
     def interval(self) -> str:
         return f"{'(' if self.lo_open else '['}{self.lo:g}, {self.hi:g}]"
 
+    def allowed(self) -> str:
+        """The allowed values as model.md's table gives them: "[8, 4000], integer", "0 or [1e-06, 10]"."""
+        return ("0 or " if self.zero else "") + self.interval() + (", integer" if self.integer else "")
+
     def describe(self) -> str:
         """The allowed values in words: "in [0.1, 10000]", "an integer in [8, 4000]", "0 or in [1e-06, 10]"."""
         if self.integer:
@@ -59,10 +63,8 @@ class Flag:
 
     name: str
     meaning: str
-    integer = False
-    zero = False
 
-    def interval(self) -> str:
+    def allowed(self) -> str:
         return "true or false"
 
     def describe(self) -> str:
@@ -179,5 +181,4 @@ def check_run(E, B, k, contact, delta, film_amplitude, settings: dict) -> dict:
 
 def table(domains: dict) -> list[tuple[str, str, str]]:
     """(name, allowed values, meaning) of each input, for model.md and the CLI's help."""
-    return [(d.name, ("0 or " if d.zero else "") + d.interval() + (", integer" if d.integer else ""), d.meaning)
-            for d in domains.values()]
+    return [(d.name, d.allowed(), d.meaning) for d in domains.values()]

@@ -61,6 +61,11 @@ class SolverOptions(SectionOptions):
     newton_tol: float = 1e-10
     stop_at_contact: bool = False
 
+    @property
+    def atol(self) -> float:
+        """The stepper's absolute error tolerance, ``atol_rel rtol``."""
+        return self.atol_rel * self.rtol
+
     @classmethod
     def from_section(cls, section=None, where=None, **overrides) -> "SolverOptions":
         """The options of a ``dynamics.solver`` section (its physics keys, ``contact_model.PHYSICS_KEYS``,

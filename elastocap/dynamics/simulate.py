@@ -259,7 +259,7 @@ class Run:
     # ---- the run -------------------------------------------------------------------------------------
     def _stepper(self, problem, t, y, h0):
         o = self.options
-        return VariableOrderBDF(problem, t, y, rtol=o.rtol, atol=o.atol_rel * o.rtol,
+        return VariableOrderBDF(problem, t, y, rtol=o.rtol, atol=o.atol,
                                 error_groups=problem.layout.error_groups(), h0=h0, h_max_rel=o.h_max_rel,
                                 max_order=o.max_order, newton_tol=o.newton_tol)
 

@@ -121,9 +121,10 @@ def closure(gap_before: float, atol: float) -> str:
     return "finite" if gap_before > RESOLVED_GAP * atol else "asymptotic"
 
 
-def contact_outcome(run, atol: float = 0.0) -> dict:
+def contact_outcome(run, atol: float) -> dict:
     """(touched, closure, h_tip_decade_before, decided, t_contact, h_tip_min, T_h_tip_min) of one
-    ``SimulationResult``; an ``asymptotic`` closure has t_contact = inf, a contact reached only in the limit."""
+    ``SimulationResult`` integrated with absolute tolerance ``atol`` (``SolverOptions.atol``); an ``asymptotic``
+    closure has t_contact = inf, a contact reached only in the limit."""
     tr = run.trajectory
     status = RunStatus(run.status)
     first = t_contact(tr)
@@ -150,7 +151,7 @@ def run_outcome(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact="
     return ContactOutcome(B=float(B), E=float(E), k=float(k), contact=contact,
                    delta=float(delta) if contact == "film" and delta is not None else math.nan,
                    n_nodes=options.n_nodes, rtol=options.rtol,
-                   **contact_outcome(run, atol=options.atol_rel * options.rtol),
+                   **contact_outcome(run, atol=options.atol),
                    h_tip_end=float(tr["h_tip"].iloc[-1]) if len(tr) else math.nan,
                    run_status=str(run.status), T_end=float(tr["T"].iloc[-1]) if len(tr) else math.nan,
                    zm_end=float(tr["zm"].iloc[-1]) if len(tr) else math.nan, static_residual=run.rest.residual,

@@ -49,7 +49,7 @@ def measure_run(E, B, *, aspect, tanner_gamma, options: SolverOptions, contact, 
     run = simulate(E, B, k=tanner_constant(E, aspect, tanner_gamma), contact=contact, delta=delta, options=options,
                    profile_times=[])
     tr = run.trajectory
-    out = contact_outcome(run)
+    out = contact_outcome(run, atol=options.atol)
     ts = t_star(tr)
     tw = tau_wait(tr, run_status=str(run.status))
     first = t_contact(tr)
